@@ -148,6 +148,29 @@ pub fn reference_walk(seed: u64, steps: usize) -> Result<String, NanInDigest> {
     d.hex()
 }
 
+/// Reads a golden file of `name digest` lines (`#` starts a comment), as the
+/// native and wasm tests both do. The files live in `tests/golden/` at the root.
+#[doc(hidden)]
+pub fn parse_golden(text: &str) -> Vec<(String, String)> {
+    text.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .filter_map(|l| {
+            let (name, hex) = l.rsplit_once(char::is_whitespace)?;
+            Some((name.trim().to_string(), hex.to_string()))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+pub(crate) fn golden(file: &str) -> Vec<(String, String)> {
+    let path = format!("{}/../../tests/golden/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let entries = parse_golden(&text);
+    assert!(!entries.is_empty(), "{path} has no digests");
+    entries
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -207,27 +230,4 @@ mod tests {
         b.f64(f64::from_bits(0.1f64.to_bits() + 1));
         assert_ne!(a.finish(), b.finish());
     }
-}
-
-/// Reads a golden file of `name digest` lines (`#` starts a comment), as the
-/// native and wasm tests both do. The files live in `tests/golden/` at the root.
-#[doc(hidden)]
-pub fn parse_golden(text: &str) -> Vec<(String, String)> {
-    text.lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .filter_map(|l| {
-            let (name, hex) = l.rsplit_once(char::is_whitespace)?;
-            Some((name.trim().to_string(), hex.to_string()))
-        })
-        .collect()
-}
-
-#[cfg(test)]
-pub(crate) fn golden(file: &str) -> Vec<(String, String)> {
-    let path = format!("{}/../../tests/golden/{file}", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let entries = parse_golden(&text);
-    assert!(!entries.is_empty(), "{path} has no digests");
-    entries
 }

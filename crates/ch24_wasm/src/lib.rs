@@ -35,7 +35,7 @@ pub fn reference_digest(seed: f64, steps: u32) -> Result<String, JsError> {
 /// Seeds cross from JavaScript as numbers; only whole numbers in 0..2^53 are exact.
 pub(crate) fn seed_from_js(seed: f64) -> Result<u64, JsError> {
     const MAX: f64 = 9_007_199_254_740_991.0; // 2^53 − 1
-    if seed.is_finite() && seed >= 0.0 && seed <= MAX && seed.fract() == 0.0 {
+    if (0.0..=MAX).contains(&seed) && seed.fract() == 0.0 {
         Ok(seed as u64)
     } else {
         Err(JsError::new(&format!(

@@ -1,0 +1,43 @@
+//! The native golden digests, recomputed in wasm32 inside headless Chromium.
+//!
+//! Run with `wasm-pack test --headless --chrome crates/ch24_wasm`. The golden
+//! files are the ones `cargo test` checks natively, so a pass here means the
+//! browser build reproduces the native runs bit for bit.
+
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn golden(text: &str) -> Vec<(String, String)> {
+    let entries = ch24_explore::digest::parse_golden(text);
+    assert!(!entries.is_empty(), "golden file has no digests");
+    entries
+}
+
+/// The value of `key=` in a golden name such as `reference_walk/seed=1/steps=100`.
+fn field<'a>(name: &'a str, key: &str) -> &'a str {
+    name.split('/')
+        .find_map(|part| {
+            part.strip_prefix(key)
+                .and_then(|rest| rest.strip_prefix('='))
+        })
+        .unwrap_or_else(|| panic!("{name} has no {key}="))
+}
+
+#[wasm_bindgen_test]
+fn reference_walk_digests_match_native() {
+    for (name, expected) in golden(include_str!("../../../tests/golden/foundation.txt")) {
+        let seed: f64 = field(&name, "seed").parse().unwrap();
+        let steps: u32 = field(&name, "steps").parse().unwrap();
+        let got = ch24_wasm::reference_digest(seed, steps).unwrap_or_else(|_| panic!("{name}"));
+        assert_eq!(got, expected, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn seeds_that_javascript_cannot_carry_exactly_are_refused() {
+    assert!(ch24_wasm::reference_digest(1e99, 10).is_err());
+    assert!(ch24_wasm::reference_digest(-1.0, 10).is_err());
+    assert!(ch24_wasm::reference_digest(1.5, 10).is_err());
+    assert!(ch24_wasm::reference_digest(f64::NAN, 10).is_err());
+}

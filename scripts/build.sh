@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Builds the wasm module and assembles the chapter page into dist/:
+#   dist/index.html, dist/*.css      the host page (from web/)
+#   dist/widgets/                    the custom elements (from widgets/)
+#   dist/pkg/                        ch24_wasm compiled by wasm-pack (--target web)
+# dist/ is self-contained: any static file server can serve it, offline.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# --mode no-install: never let wasm-pack download tools (the machine is offline).
+wasm-pack build crates/ch24_wasm --release --target web --mode no-install \
+  --out-dir ../../dist/pkg --out-name ch24_wasm --no-pack >/dev/null 2>dist.build.log || {
+  cat dist.build.log >&2; exit 1; }
+rm -f dist.build.log dist/pkg/.gitignore
+mkdir -p dist/widgets
+cp -r web/. dist/
+cp -r widgets/. dist/widgets/
+echo "[build] dist/ ready ($(du -sh dist | cut -f1))"

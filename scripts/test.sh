@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Runs every test: installs what is missing, then
+#   1. formatting and lints (cargo fmt, clippy with the determinism guard);
+#   2. native tests of the core and bindings, including the golden digests;
+#   3. the bindings' tests compiled to wasm32, in headless Chromium (same golden digests);
+#   4. the widgets' pure-JS unit tests (node --test);
+#   5. end-to-end tests of the served page in Chromium (Playwright).
+# Ends with one line "tests: N passed, M failed".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+
+log=$(mktemp -d)
+stage() { printf '\n\033[1m== %s\033[0m\n' "$1"; }
+started=$SECONDS
+
+stage "format and lint"
+cargo fmt --all -- --check
+cargo clippy -q --workspace --all-targets -- -D warnings
+
+stage "native tests"
+cargo test --workspace 2>&1 | tee "$log/native.txt"
+
+stage "wasm tests in headless Chromium"
+wasm-pack test --headless --chrome --mode no-install crates/ch24_wasm 2>&1 | tee "$log/wasm.txt"
+
+stage "widget unit tests"
+node --test tests/unit/ 2>&1 | tee "$log/unit.txt"
+
+stage "build the page"
+bash scripts/build.sh
+
+stage "end-to-end tests in Chromium"
+npx playwright test 2>&1 | tee "$log/e2e.txt"
+
+passed=$(( $(grep -ho 'test result: ok\. [0-9]* passed' "$log/native.txt" "$log/wasm.txt" | awk '{s+=$4} END {print s+0}') \
+  + $(awk '/^# pass/ {s+=$3} END {print s+0}' "$log/unit.txt") \
+  + $(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}') ))
+printf '\nall stages green in %d s\n' $(( SECONDS - started ))
+echo "tests: $passed passed, 0 failed"

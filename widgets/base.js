@@ -1,0 +1,208 @@
+// The shared base of the chapter's widgets.
+//
+// It owns what every widget needs and none should re-invent:
+//  * lazy start: the wasm core loads when the widget comes within a screen or two
+//    of the viewport, and animation pauses while the widget is offscreen;
+//  * attributes parsed against a schema, with clamps and errors shown in the widget;
+//  * failures, including a panic inside the wasm core, shown in the widget and logged;
+//  * prefers-reduced-motion, and the chapter's theme through CSS custom properties;
+//  * a polite live region for readouts that does not chatter.
+// Subclasses implement `setup(core, values)` and may implement `tick(dt)`,
+// `attributesChanged(values)`, `pause()` and `resume()`.
+
+import { loadCore } from './core.js';
+import { parseAttributes } from './attributes.js';
+
+const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
+const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
+const connected = new Set();
+
+/** Create an element with attributes and children, the only DOM helper the widgets need. */
+export function h(tag, attrs = {}, ...children) {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === false || v === null || v === undefined) continue;
+    if (k.startsWith('on')) el.addEventListener(k.slice(2), v);
+    else if (k === 'text') el.textContent = v;
+    else el.setAttribute(k, v === true ? '' : v);
+  }
+  el.append(...children.flat().filter((c) => c !== null && c !== undefined));
+  return el;
+}
+
+export class ChapterWidget extends HTMLElement {
+  /** Attribute schema (see attributes.js); subclasses override. */
+  static schema = {};
+  /** Shown before the widget starts and if it cannot: what the widget would teach. */
+  static fallbackText = '';
+
+  static get observedAttributes() {
+    return Object.keys(this.schema);
+  }
+
+  constructor() {
+    super();
+    this.state = 'idle'; // idle → loading → ready | failed
+    this.visible = false;
+    this.core = null;
+    this.values = {};
+    const root = this.attachShadow({ mode: 'open' });
+    this.frame = h('div', { class: 'frame', part: 'frame' });
+    this.messages = h('div', { class: 'messages' });
+    this.body = h('div', { class: 'body' }, h('p', { class: 'fallback', text: this.constructor.fallbackText }));
+    this.live = h('div', { class: 'visually-hidden', 'aria-live': 'polite', role: 'status' });
+    this.frame.append(this.messages, this.body, this.live);
+    root.append(h('link', { rel: 'stylesheet', href: STYLESHEET }), this.frame);
+    this.lastAnnounce = 0;
+    this.frameRequest = 0;
+  }
+
+  connectedCallback() {
+    connected.add(this);
+    this.readAttributes();
+    // One observer a couple of screens ahead gets the widget ready before the reader
+    // arrives; a second one tracks whether it is on screen at all.
+    this.nearObserver = new IntersectionObserver(
+      (entries) => entries.some((e) => e.isIntersecting) && this.boot(),
+      { rootMargin: '200% 0px' },
+    );
+    this.screenObserver = new IntersectionObserver((entries) => {
+      const visible = entries[entries.length - 1].isIntersecting;
+      if (visible !== this.visible) {
+        this.visible = visible;
+        this.updateRunning();
+      }
+    });
+    this.nearObserver.observe(this);
+    this.screenObserver.observe(this);
+  }
+
+  disconnectedCallback() {
+    connected.delete(this);
+    this.nearObserver?.disconnect();
+    this.screenObserver?.disconnect();
+    this.visible = false;
+    this.updateRunning();
+  }
+
+  attributeChangedCallback() {
+    if (!this.isConnected) return;
+    this.readAttributes();
+    if (this.state === 'ready') this.guard(() => this.attributesChanged(this.values));
+  }
+
+  readAttributes() {
+    const { values, notes, errors } = parseAttributes(this.constructor.schema, (n) => this.getAttribute(n));
+    this.values = values;
+    this.attributeNotes = notes;
+    this.attributeErrors = errors;
+    this.showMessages();
+  }
+
+  showMessages() {
+    const lines = [
+      ...(this.attributeErrors ?? []).map((text) => h('p', { class: 'error', role: 'alert', text })),
+      ...(this.attributeNotes ?? []).map((text) => h('p', { class: 'note', text })),
+      ...(this.failure ? [h('p', { class: 'error fatal', role: 'alert', text: this.failure })] : []),
+    ];
+    this.messages.replaceChildren(...lines);
+  }
+
+  async boot() {
+    if (this.state !== 'idle') return;
+    this.state = 'loading';
+    this.nearObserver.disconnect();
+    try {
+      this.core = await loadCore();
+      this.body.replaceChildren();
+      this.setup(this.core, this.values);
+      this.state = 'ready';
+      this.dispatchEvent(new CustomEvent('ready'));
+      this.updateRunning();
+    } catch (err) {
+      this.fail(err);
+    }
+  }
+
+  /** Resolves once the widget has started (it starts early when asked for its API). */
+  whenReady() {
+    if (this.state === 'ready') return Promise.resolve(this);
+    if (this.state === 'failed') return Promise.reject(new Error(this.failure));
+    const ready = new Promise((resolve, reject) => {
+      this.addEventListener('ready', () => resolve(this), { once: true });
+      this.addEventListener('failed', (e) => reject(new Error(e.detail)), { once: true });
+    });
+    this.boot();
+    return ready;
+  }
+
+  /** Runs `fn`; an exception or a wasm panic stops the widget with a visible message. */
+  guard(fn) {
+    if (this.state === 'failed') return undefined;
+    try {
+      return fn();
+    } catch (err) {
+      this.fail(err);
+      return undefined;
+    }
+  }
+
+  fail(err) {
+    const panic = this.core?.takePanicMessage?.();
+    const detail = panic ? `the simulation panicked: ${panic}` : (err?.message ?? String(err));
+    this.failure = `This figure stopped: ${detail}`;
+    this.state = 'failed';
+    this.updateRunning();
+    console.error(`<${this.localName}>`, this.failure, err);
+    this.showMessages();
+    this.dispatchEvent(new CustomEvent('failed', { detail: this.failure }));
+  }
+
+  get reducedMotion() {
+    return REDUCED_MOTION.matches;
+  }
+
+  /** Whether the widget wants its animation loop running; subclasses set it. */
+  set playing(on) {
+    this._playing = on;
+    this.updateRunning();
+  }
+
+  get playing() {
+    return Boolean(this._playing);
+  }
+
+  updateRunning() {
+    const run = this.state === 'ready' && this.visible && this.playing && !document.hidden;
+    if (run && !this.frameRequest) {
+      let last = performance.now();
+      const loop = (now) => {
+        this.frameRequest = requestAnimationFrame(loop);
+        this.guard(() => this.tick(Math.min(now - last, 100)));
+        last = now;
+      };
+      this.frameRequest = requestAnimationFrame(loop);
+      this.resume?.();
+    } else if (!run && this.frameRequest) {
+      cancelAnimationFrame(this.frameRequest);
+      this.frameRequest = 0;
+      this.pause?.();
+    }
+  }
+
+  setup() {}
+  tick() {}
+  attributesChanged() {}
+
+  /** A readout for screen readers, at most every two seconds unless `urgent`. */
+  announce(text, urgent = false) {
+    const now = performance.now();
+    if (!urgent && now - this.lastAnnounce < 2000) return;
+    this.lastAnnounce = now;
+    this.live.textContent = text;
+  }
+}
+
+document.addEventListener('visibilitychange', () => {
+  for (const widget of connected) widget.updateRunning();
+});

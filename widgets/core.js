@@ -1,0 +1,12 @@
+// Loads the wasm core once per page, however many widgets ask for it.
+import init, * as core from '../pkg/ch24_wasm.js';
+
+let loading = null;
+
+/** Resolves the initialised ch24_wasm module. */
+export function loadCore() {
+  loading ??= init({ module_or_path: new URL('../pkg/ch24_wasm_bg.wasm', import.meta.url) }).then(
+    () => core,
+  );
+  return loading;
+}
