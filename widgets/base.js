@@ -12,6 +12,7 @@
 
 import { loadCore } from './core.js';
 import { parseAttributes } from './attributes.js';
+import { restoreFromLink, saveToLink, linkTo } from './permalink.js';
 
 const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
 const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
@@ -35,6 +36,8 @@ export class ChapterWidget extends HTMLElement {
   static schema = {};
   /** Shown before the widget starts and if it cannot: what the widget would teach. */
   static fallbackText = '';
+  /** Attributes that a shared link carries (see permalink.js). */
+  static permalink = [];
 
   static get observedAttributes() {
     return Object.keys(this.schema);
@@ -59,6 +62,9 @@ export class ChapterWidget extends HTMLElement {
 
   connectedCallback() {
     connected.add(this);
+    this.reflecting = true;
+    restoreFromLink(this, this.constructor.permalink);
+    this.reflecting = false;
     this.readAttributes();
     // One observer a couple of screens ahead gets the widget ready before the reader
     // arrives; a second one tracks whether it is on screen at all.
@@ -86,7 +92,7 @@ export class ChapterWidget extends HTMLElement {
   }
 
   attributeChangedCallback() {
-    if (!this.isConnected) return;
+    if (!this.isConnected || this.reflecting) return;
     this.readAttributes();
     if (this.state === 'ready') this.guard(() => this.attributesChanged(this.values));
   }
@@ -188,6 +194,36 @@ export class ChapterWidget extends HTMLElement {
       this.frameRequest = 0;
       this.pause?.();
     }
+  }
+
+  /**
+   * Records a control's new value as the attribute and in the page's link, without
+   * re-entering `attributesChanged` (the control already applied it).
+   */
+  remember(name, value) {
+    this.reflecting = true;
+    this.setAttribute(name, String(value));
+    this.reflecting = false;
+    this.values[name] = value;
+    if (this.constructor.permalink.includes(name)) saveToLink(this, name, value);
+  }
+
+  /** A "copy link" button for the current settings of this widget. */
+  copyLinkButton() {
+    const button = h('button', { type: 'button', class: 'copy-link', text: 'Copy link' });
+    button.addEventListener('click', async () => {
+      const url = linkTo(this);
+      try {
+        await navigator.clipboard.writeText(url);
+        this.announce('Link copied.', true);
+        button.textContent = 'Link copied';
+      } catch {
+        // No clipboard (insecure context, denied): show the link to copy by hand.
+        window.prompt('Copy this link', url);
+      }
+      setTimeout(() => (button.textContent = 'Copy link'), 1500);
+    });
+    return button;
   }
 
   setup() {}
