@@ -7,6 +7,10 @@ use wasm_bindgen::prelude::*;
 
 mod panic;
 
+mod active_localization;
+mod d_optimality;
+mod exploration;
+
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.
@@ -28,8 +32,7 @@ pub fn random_seed() -> Result<f64, JsError> {
 #[wasm_bindgen(js_name = referenceDigest)]
 pub fn reference_digest(seed: f64, steps: u32) -> Result<String, JsError> {
     let seed = seed_from_js(seed)?;
-    ch24_explore::digest::reference_walk(seed, steps as usize)
-        .map_err(|e| JsError::new(&e.to_string()))
+    ch24_explore::digest::reference_walk(seed, steps as usize).map_err(to_js_error)
 }
 
 /// Seeds cross from JavaScript as numbers; only whole numbers in 0..2^53 are exact.
@@ -42,4 +45,16 @@ pub(crate) fn seed_from_js(seed: f64) -> Result<u64, JsError> {
             "seed must be a whole number from 0 to 2^53 - 1, got {seed}"
         )))
     }
+}
+
+/// Any core error becomes a JavaScript `Error` carrying the core's message.
+pub(crate) fn to_js_error(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// Plain data (summaries, candidates) crosses as ordinary JS objects.
+#[allow(dead_code)] // until the widget modules use it
+pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
+    let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
+    value.serialize(&serializer).map_err(to_js_error)
 }
