@@ -17,6 +17,10 @@ started=$SECONDS
 stage "format and lint"
 cargo fmt --all -- --check
 cargo clippy -q --workspace --all-targets -- -D warnings
+# The core must stay free of browser crates: the bindings are the only bridge.
+if cargo tree -p ch24_explore -e normal | grep -E 'wasm-bindgen|js-sys|web-sys'; then
+  echo "ch24_explore depends on a browser crate" >&2; exit 1
+fi
 
 stage "native tests"
 cargo test --workspace 2>&1 | tee "$log/native.txt"
