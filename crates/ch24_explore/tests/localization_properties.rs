@@ -1,0 +1,33 @@
+//! Property tests of the active-localization scorer: mutual information is
+//! never negative, whatever the belief and the detector noise.
+
+use ch24_explore::active_localization::{score_candidates, DetourConfig, Model};
+use ch24_explore::belief::Belief;
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn information_is_never_negative_at_any_noise(noise in 0.0f64..=0.5) {
+        let model = Model::new(&DetourConfig::with_noise(noise)).unwrap();
+        for c in score_candidates(&model.start_belief(), &model) {
+            prop_assert!(c.info_bits >= 0.0, "{} at {}: {}", c.name, noise, c.info_bits);
+        }
+    }
+
+    #[test]
+    fn information_is_never_negative_for_any_belief(
+        noise in 0.0f64..=0.5,
+        weights in proptest::collection::vec(0.0f64..1.0, 100),
+    ) {
+        let model = Model::new(&DetourConfig::with_noise(noise)).unwrap();
+        // An all-zero draw is not a belief; such a case is simply skipped.
+        if let Some(belief) = Belief::from_weights(weights) {
+            for c in score_candidates(&belief, &model) {
+                prop_assert!(c.info_bits >= 0.0, "{}: {}", c.name, c.info_bits);
+                prop_assert!(c.h_predicted_bits + 1e-12 >= c.h_bel_bits, "prediction sharpened");
+            }
+        }
+    }
+}
