@@ -140,7 +140,10 @@ fn run() -> Result<(), String> {
     }
     let r = report(&args)?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&r).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&r).map_err(|e| e.to_string())?
+        );
     } else {
         print_table(&r);
     }

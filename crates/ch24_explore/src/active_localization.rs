@@ -69,10 +69,16 @@ impl fmt::Display for DetourError {
                 write!(f, "motion slip must be a number in 0..=0.5, got {v}")
             }
             Self::BadWeight { name, value } => {
-                write!(f, "weight {name} must be finite and non-negative, got {value}")
+                write!(
+                    f,
+                    "weight {name} must be finite and non-negative, got {value}"
+                )
             }
             Self::BadTolerance(v) => {
-                write!(f, "success tolerance must be finite and non-negative, got {v}")
+                write!(
+                    f,
+                    "success tolerance must be finite and non-negative, got {v}"
+                )
             }
             Self::ZeroStepCap => write!(f, "the step cap must be at least one decision"),
             Self::ZeroTrials => write!(f, "a trial batch needs at least one trial"),
@@ -206,7 +212,9 @@ impl DetourConfig {
         if self.step_cap == 0 {
             return Err(DetourError::ZeroStepCap);
         }
-        Corridor::from_layout(&self.layout).map(|_| ()).map_err(DetourError::Corridor)
+        Corridor::from_layout(&self.layout)
+            .map(|_| ())
+            .map_err(DetourError::Corridor)
     }
 }
 
@@ -660,11 +668,11 @@ impl Detour {
         // The truth always lies in the predicted support (same kernel, same
         // clamping), so a zero-evidence reading cannot occur; if it ever did,
         // keeping the prediction is the safe fallback.
-        self.belief = match predicted.correct(|i| self.model.detector.likelihood(reading, features[i]))
-        {
-            Some((posterior, _)) => posterior,
-            None => predicted,
-        };
+        self.belief =
+            match predicted.correct(|i| self.model.detector.likelihood(reading, features[i])) {
+                Some((posterior, _)) => posterior,
+                None => predicted,
+            };
         reading
     }
 
@@ -686,7 +694,10 @@ impl Detour {
 
     /// The outcome so far (final once [`Detour::done`]).
     pub fn outcome(&self) -> TrialOutcome {
-        let goal = self.model.corridor.position_m(self.model.corridor.goal_cell);
+        let goal = self
+            .model
+            .corridor
+            .position_m(self.model.corridor.goal_cell);
         let true_position_m = self.true_position_m();
         TrialOutcome {
             seed: self.seed,

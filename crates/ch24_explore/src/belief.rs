@@ -141,7 +141,7 @@ impl Belief {
             .map(|(i, &b)| likelihood(i) * b)
             .collect();
         let evidence: f64 = out.iter().sum();
-        if !(evidence > 0.0) {
+        if evidence.is_nan() || evidence <= 0.0 {
             return None;
         }
         for v in &mut out {

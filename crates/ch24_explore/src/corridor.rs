@@ -118,7 +118,10 @@ impl Corridor {
             if c < n {
                 Ok(c)
             } else {
-                Err(format!("{what} at {x} m lies outside the {} m corridor", layout.length_m))
+                Err(format!(
+                    "{what} at {x} m lies outside the {} m corridor",
+                    layout.length_m
+                ))
             }
         };
         let spacing = whole_cells(layout.door_spacing_m, cell_m, "door spacing")?;

@@ -25,7 +25,12 @@ fn whole_door_spacings_score_zero_bits() {
         // Hold, two forward, two back and the direct route (four spacings).
         assert_eq!(whole.len(), 6, "noise {noise}");
         for c in whole {
-            assert!(c.info_bits.abs() < 1e-12, "{} at noise {noise}: {}", c.name, c.info_bits);
+            assert!(
+                c.info_bits.abs() < 1e-12,
+                "{} at noise {noise}: {}",
+                c.name,
+                c.info_bits
+            );
             assert_eq!(format!("{:.3}", c.info_bits), "0.000", "{}", c.name);
         }
     }
@@ -37,7 +42,11 @@ fn alcove_detour_is_the_only_informative_move() {
         let scores = start_candidates(&DetourConfig::with_noise(noise)).unwrap();
         let detour = candidate(&scores, CandidateKind::AlcoveDetour);
         assert!(!detour.whole_spacings);
-        assert!(detour.info_bits > 0.0, "noise {noise}: {}", detour.info_bits);
+        assert!(
+            detour.info_bits > 0.0,
+            "noise {noise}: {}",
+            detour.info_bits
+        );
     }
 }
 
@@ -63,7 +72,11 @@ fn detour_gains_information_yet_its_net_change_is_negative() {
 fn info_and_net_differ_by_the_entropy_the_motion_adds() {
     for c in start_candidates(&DetourConfig::default()).unwrap() {
         let added = c.h_predicted_bits - c.h_bel_bits;
-        assert!((c.info_bits - c.net_bits - added).abs() < 1e-12, "{}", c.name);
+        assert!(
+            (c.info_bits - c.net_bits - added).abs() < 1e-12,
+            "{}",
+            c.name
+        );
     }
 }
 
@@ -78,21 +91,37 @@ fn entropy_greedy_chooses_the_detour_at_default_noise() {
 
 #[test]
 fn entropy_greedy_succeeds_in_at_least_ninety_percent_of_trials() {
-    let s = run_trials(&DetourConfig::default(), 200, Policy::EntropyGreedy, DEFAULT_BASE_SEED)
-        .unwrap();
+    let s = run_trials(
+        &DetourConfig::default(),
+        200,
+        Policy::EntropyGreedy,
+        DEFAULT_BASE_SEED,
+    )
+    .unwrap();
     assert!(s.success_rate >= 0.90, "success {}", s.success_rate);
 }
 
 #[test]
 fn goal_greedy_is_right_about_half_the_time() {
-    let s = run_trials(&DetourConfig::default(), 200, Policy::GoalGreedy, DEFAULT_BASE_SEED)
-        .unwrap();
-    assert!((0.35..=0.65).contains(&s.success_rate), "success {}", s.success_rate);
+    let s = run_trials(
+        &DetourConfig::default(),
+        200,
+        Policy::GoalGreedy,
+        DEFAULT_BASE_SEED,
+    )
+    .unwrap();
+    assert!(
+        (0.35..=0.65).contains(&s.success_rate),
+        "success {}",
+        s.success_rate
+    );
 }
 
 #[test]
 fn flip_noise_lies_in_the_slider_range() {
-    let flip = flip_noise(&DetourConfig::default()).unwrap().expect("a flip");
+    let flip = flip_noise(&DetourConfig::default())
+        .unwrap()
+        .expect("a flip");
     assert!(flip > 0.0 && flip < 0.5, "flip {flip}");
     let argmax = |noise: f64| {
         let s = start_candidates(&DetourConfig::with_noise(noise)).unwrap();
@@ -134,7 +163,10 @@ fn stepping_a_session_matches_running_it() {
         records.push(r);
     }
     assert!(stepped.done());
-    assert!(stepped.step(Policy::EntropyGreedy).is_none(), "no step after done");
+    assert!(
+        stepped.step(Policy::EntropyGreedy).is_none(),
+        "no step after done"
+    );
     let mut run = Detour::new(config, 11).unwrap();
     assert_eq!(run.run(Policy::EntropyGreedy), stepped.outcome());
     assert_eq!(run.digest(), stepped.digest());
