@@ -138,8 +138,10 @@ impl DoorDetector {
 /// Defaults: `w_i` = 25 m/bit, `w_c` = 0.8 per metre driven, `w_t` = 1 per metre
 /// still owed. `w_c < w_t` so that a metre driven toward the goal is worth
 /// something (otherwise holding, creeping and driving straight all tie), and
-/// `w_i` is set so that at the default noise the alcove's bits pay for the
-/// 7.5 m round trip, while near noise 0.29 they no longer do (exercise 4).
+/// `w_i` is set so that at the default noise the alcove's bits pay for what the
+/// detour adds over the direct route at the start,
+/// `3.75·(w_c + w_t) + (w_t − w_c)·10 = 8.75`, i.e. 0.35 bits at 25 m/bit; above
+/// noise ≈ 0.254 the alcove is worth less than that (exercise 4).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct UtilityWeights {
     pub w_i: f64,
