@@ -55,6 +55,7 @@ pub enum DetourError {
     BadTolerance(f64),
     ZeroStepCap,
     ZeroTrials,
+    StartOutOfRange { index: usize, hypotheses: usize },
     Corridor(String),
     Nan(NanInDigest),
 }
@@ -82,6 +83,10 @@ impl fmt::Display for DetourError {
             }
             Self::ZeroStepCap => write!(f, "the step cap must be at least one decision"),
             Self::ZeroTrials => write!(f, "a trial batch needs at least one trial"),
+            Self::StartOutOfRange { index, hypotheses } => write!(
+                f,
+                "start hypothesis {index} does not exist (there are {hypotheses})"
+            ),
             Self::Corridor(why) => write!(f, "invalid corridor: {why}"),
             Self::Nan(e) => write!(f, "{e}"),
         }
@@ -547,13 +552,41 @@ impl Detour {
     pub fn new(config: DetourConfig, seed: u64) -> Result<Self, DetourError> {
         let model = Model::new(&config)?;
         let mut rng = SeededRng::new(seed);
-        let starts = &model.corridor.start_cells;
-        let start_index = rng.below(starts.len() as u64) as usize;
-        let true_cell = starts[start_index];
+        let start_index = rng.below(model.corridor.start_cells.len() as u64) as usize;
+        Ok(Self::from_parts(config, model, rng, seed, start_index))
+    }
+
+    /// Like [`Detour::new`] but with the true start chosen by the caller (the
+    /// widget's "put the robot at hypothesis k"); no draw is spent on the start.
+    pub fn with_start(
+        config: DetourConfig,
+        seed: u64,
+        start_index: usize,
+    ) -> Result<Self, DetourError> {
+        let model = Model::new(&config)?;
+        let hypotheses = model.corridor.start_cells.len();
+        if start_index >= hypotheses {
+            return Err(DetourError::StartOutOfRange {
+                index: start_index,
+                hypotheses,
+            });
+        }
+        let rng = SeededRng::new(seed);
+        Ok(Self::from_parts(config, model, rng, seed, start_index))
+    }
+
+    fn from_parts(
+        config: DetourConfig,
+        model: Model,
+        rng: SeededRng,
+        seed: u64,
+        start_index: usize,
+    ) -> Self {
+        let true_cell = model.corridor.start_cells[start_index];
         let belief = model.start_belief();
         let mut digest = Digest::new();
         digest.u64(seed).usize(start_index);
-        Ok(Self {
+        Self {
             config,
             model,
             rng,
@@ -566,7 +599,7 @@ impl Detour {
             done: false,
             history: Vec::new(),
             digest,
-        })
+        }
     }
 
     pub fn config(&self) -> &DetourConfig {

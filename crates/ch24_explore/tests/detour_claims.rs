@@ -199,3 +199,22 @@ fn slider_refuses_nan_and_keeps_the_old_noise() {
     assert!(d.set_noise(0.5).is_ok());
     assert_eq!(d.config().noise, 0.5);
 }
+
+#[test]
+fn chosen_start_is_honoured_and_a_missing_one_refused() {
+    let d = Detour::with_start(DetourConfig::default(), 5, 1).unwrap();
+    assert_eq!(d.true_position_m(), 10.0);
+    assert_eq!(d.start_index(), 1);
+    let err = Detour::with_start(DetourConfig::default(), 5, 2).unwrap_err();
+    assert!(matches!(err, DetourError::StartOutOfRange { .. }));
+}
+
+#[test]
+fn goal_greedy_from_the_other_door_arrives_confident_and_wrong() {
+    // The tie between the hypotheses goes to the rear one (7.5 m), so a robot
+    // truly at 10 m drives the direct route and stops 2.5 m past the goal.
+    let mut d = Detour::with_start(DetourConfig::default(), 5, 1).unwrap();
+    let outcome = d.run(Policy::GoalGreedy);
+    assert!(outcome.arrived && !outcome.success);
+    assert!((outcome.true_position_m - 20.0).abs() <= 0.5);
+}
