@@ -50,8 +50,8 @@ pub const BRANCH_STEPS: usize = 24;
 const DECISION_PATH: [(f64, f64); 4] = [(1.0, 1.5), (6.0, 1.5), (10.5, 1.5), (10.5, 6.5)];
 /// Into room E (x 4–8 m, y 4.5–9 m) and around it.
 const PUSH_ON_PATH: [(f64, f64); 4] = [(10.5, 6.5), (7.2, 6.5), (6.0, 7.8), (4.8, 6.2)];
-/// Back south through D and C, then west into B, past the early nodes.
-const CLOSE_LOOP_PATH: [(f64, f64); 3] = [(10.5, 6.5), (10.5, 1.5), (6.0, 1.5)];
+/// Back south through D and C, then west through B to the edge of room A.
+const CLOSE_LOOP_PATH: [(f64, f64); 3] = [(10.5, 6.5), (10.5, 1.5), (2.5, 1.5)];
 
 /// The scenario's inputs: a seed and the two noise sliders.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -457,6 +457,95 @@ fn drive_from(
         graph.add_odometry(z, *omega)?;
     }
     Ok(())
+}
+
+/// One row of the chapter's chain table.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ChainRow {
+    pub steps: usize,
+    pub free_nodes: usize,
+    pub factors: usize,
+    pub log_det: f64,
+    pub d_opt: f64,
+}
+
+/// The table's last row: one loop closure on a 12-step chain, measured by
+/// refactoring and by the determinant lemma.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LoopClosureCheck {
+    /// Seed of the chain stream; the closure's chain is its fourth draw,
+    /// after the 2-, 5- and 12-step chains of the table.
+    pub chain_seed: u64,
+    pub steps: usize,
+    pub from: usize,
+    pub to: usize,
+    /// log det after − log det before, both by Cholesky.
+    pub increment: f64,
+    /// log det(I + Ω_c A_c Ω⁻¹ A_cᵀ).
+    pub closed_form: f64,
+    pub log_det_after: f64,
+    pub d_opt_after: f64,
+}
+
+/// The chapter's worked numbers, recomputed on our own seeded chains.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WorkedExample {
+    /// log det Ω_e of one odometry factor, σ = (0.05 m, 0.05 m, 0.03 rad).
+    pub per_edge_log_det: f64,
+    pub chains: Vec<ChainRow>,
+    pub loop_closure: LoopClosureCheck,
+}
+
+/// The chain lengths of the chapter's table.
+pub const CHAIN_STEPS: [usize; 3] = [2, 5, 12];
+/// The seed our documented chains are drawn from.
+pub const CHAIN_SEED: u64 = 24;
+
+fn chain_row(graph: &PoseGraph) -> Result<ChainRow, GraphError> {
+    let c = crate::optimality::log_det(graph)?;
+    Ok(ChainRow {
+        steps: graph.factors().len(),
+        free_nodes: graph.free_node_count(),
+        factors: graph.factors().len(),
+        log_det: c,
+        d_opt: crate::optimality::d_opt_from_log_det(c, graph.dim()),
+    })
+}
+
+/// Random-shaped chains of odometry factors with σ = (0.05, 0.05, 0.03), and
+/// a loop closure with σ = (0.05, 0.05, 0.02) from node 0 to node 12,
+/// measured noise-free (so it adds information without moving the estimate).
+pub fn worked_example(chain_seed: u64) -> Result<WorkedExample, GraphError> {
+    use crate::optimality::{d_opt_from_log_det, factor_log_det, log_det};
+    use crate::pose_graph::{information_from_sigmas, random_odometry_chain};
+    let omega = information_from_sigmas(0.05, 0.05, 0.03)?;
+    let per_edge_log_det = factor_log_det(&omega).ok_or(GraphError::NoFreeNodes)?;
+    let mut rng = SeededRng::new(chain_seed);
+    let chains = CHAIN_STEPS
+        .iter()
+        .map(|&n| chain_row(&random_odometry_chain(n, &omega, &mut rng)?))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut g = random_odometry_chain(12, &omega, &mut rng)?;
+    let omega_c = information_from_sigmas(0.05, 0.05, 0.02)?;
+    let before = log_det(&g)?;
+    let closed_form = loop_closure_increment(&g, 0, 12, &omega_c)?;
+    let z = g.relative_pose(0, 12);
+    g.add_factor(0, 12, z, omega_c, FactorKind::LoopClosure)?;
+    let after = log_det(&g)?;
+    Ok(WorkedExample {
+        per_edge_log_det,
+        chains,
+        loop_closure: LoopClosureCheck {
+            chain_seed,
+            steps: 12,
+            from: 0,
+            to: 12,
+            increment: after - before,
+            closed_form,
+            log_det_after: after,
+            d_opt_after: d_opt_from_log_det(after, g.dim()),
+        },
+    })
 }
 
 #[cfg(test)]
