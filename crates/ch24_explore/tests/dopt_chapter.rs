@@ -1,0 +1,200 @@
+//! The chapter's worked numbers and the scenario's phenomenon.
+
+use ch24_explore::active_slam::{
+    worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED,
+};
+use ch24_explore::optimality::{criteria, factor_log_det, log_det};
+use ch24_explore::pose_graph::{information_from_sigmas, random_odometry_chain, Sigmas};
+use ch24_explore::rng::SeededRng;
+
+#[test]
+fn per_edge_log_det_is_18_996_nats() {
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let l = factor_log_det(&omega).unwrap();
+    assert!((l - 18.996).abs() < 5e-4, "{l}");
+    // 2 ln(1/0.05²) + ln(1/0.03²), on a calculator.
+    let by_hand = 2.0 * libm::log(400.0) + libm::log(1.0 / 0.0009);
+    assert!((l - by_hand).abs() < 1e-12);
+}
+
+#[test]
+fn chains_of_2_5_12_steps_match_the_chapter_table() {
+    let w = worked_example(CHAIN_SEED).unwrap();
+    let expected = [(2, 37.99), (5, 94.98), (12, 227.95)];
+    for (row, (steps, table)) in w.chains.iter().zip(expected) {
+        assert_eq!(row.steps, steps);
+        assert_eq!(row.free_nodes, steps);
+        assert!((row.log_det - table).abs() < 5e-3, "{steps}: {}", row.log_det);
+        assert!((row.log_det - steps as f64 * w.per_edge_log_det).abs() < 1e-9);
+        assert!((row.d_opt - 562.29).abs() < 5e-3, "{}", row.d_opt);
+    }
+}
+
+#[test]
+fn tree_log_det_is_geometry_free_for_other_seeds_too() {
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let per_edge = factor_log_det(&omega).unwrap();
+    for seed in [1, 7, 2026] {
+        let mut rng = SeededRng::new(seed);
+        for n in [2usize, 5, 12] {
+            let g = random_odometry_chain(n, &omega, &mut rng).unwrap();
+            assert!((log_det(&g).unwrap() - n as f64 * per_edge).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn one_loop_closure_gain_is_positive_and_equals_the_determinant_lemma() {
+    let lc = worked_example(CHAIN_SEED).unwrap().loop_closure;
+    assert!(lc.increment > 0.0);
+    assert!(
+        (lc.increment - lc.closed_form).abs() < 1e-9,
+        "{} vs {}",
+        lc.increment,
+        lc.closed_form
+    );
+    // Only the closure moves the normalised criterion.
+    assert!(lc.d_opt_after > 562.29);
+}
+
+fn run(seed: u64) -> Scenario {
+    Scenario::run(&ScenarioConfig {
+        seed,
+        ..ScenarioConfig::default()
+    })
+    .unwrap()
+}
+
+#[test]
+fn pushing_on_leaves_d_opt_unchanged() {
+    for seed in [1, 24, 2026] {
+        let s = run(seed).push_on.summary();
+        let rel = (s.d_opt_after - s.d_opt_before).abs() / s.d_opt_before;
+        assert!(rel < 1e-12, "seed {seed}: {rel}");
+        assert!(s.delta_log_det > 0.0);
+        // Odometry alone cannot pull the drift back.
+        assert!((s.error_after_m - s.error_before_m).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn closing_the_loop_raises_d_opt_and_lowers_the_error() {
+    // The golden seeds; see the next test for why not every seed.
+    for seed in [1, 24, 2026] {
+        let s = run(seed);
+        let (push, close) = (s.push_on.summary(), s.close_loop.summary());
+        assert!(close.d_opt_after > close.d_opt_before * 1.01, "seed {seed}");
+        assert!(close.error_after_m < close.error_before_m, "seed {seed}");
+        // The raw determinant barely separates the branches; Dopt does.
+        let raw = (close.delta_log_det - push.delta_log_det) / push.delta_log_det;
+        assert!(raw.abs() < 0.1, "seed {seed}: {raw}");
+    }
+}
+
+#[test]
+fn closing_the_loop_lowers_the_error_on_average_and_always_raises_d_opt() {
+    // One closure is a single noisy measurement: on an individual draw where
+    // dead reckoning happened to be lucky, spreading its correction round the
+    // loop can leave the RMS error higher. Over many seeds it wins clearly.
+    let (mut before, mut after, mut better) = (0.0, 0.0, 0);
+    let seeds = 0..30u64;
+    for seed in seeds.clone() {
+        let s = run(seed);
+        let c = s.close_loop.summary();
+        assert!(c.d_opt_after > c.d_opt_before, "seed {seed}");
+        before += c.error_before_m;
+        after += c.error_after_m;
+        better += usize::from(c.error_after_m < c.error_before_m);
+    }
+    assert!(after < 0.85 * before, "mean {before} -> {after}");
+    assert!(better * 2 > seeds.count(), "{better} improved");
+}
+
+#[test]
+fn determinant_lemma_predicts_the_scenario_closure() {
+    let s = run(24);
+    let lc = s.close_loop.loop_closure.expect("the close-loop branch has a closure");
+    assert!(lc.predicted_increment > 0.0);
+    assert!(lc.from < lc.to);
+    let kind = s.close_loop.graph.factors().last().unwrap().kind;
+    assert_eq!(kind, ch24_explore::pose_graph::FactorKind::LoopClosure);
+}
+
+#[test]
+fn same_seed_gives_the_same_digests() {
+    let (a, b) = (run(24), run(24));
+    assert_eq!(a.push_on.digest, b.push_on.digest);
+    assert_eq!(a.close_loop.digest, b.close_loop.digest);
+    assert_ne!(a.push_on.digest, run(25).push_on.digest);
+}
+
+#[test]
+fn criteria_are_ordered_e_below_a_below_d() {
+    let s = run(1);
+    for c in [s.criteria, s.push_on.after, s.close_loop.after] {
+        assert!(c.e_opt <= c.a_opt * (1.0 + 1e-12) && c.a_opt <= c.d_opt, "{c:?}");
+        assert!(c.e_opt > 0.0);
+    }
+}
+
+#[test]
+fn widget_accessors_cover_every_node_and_edge() {
+    let s = run(2026);
+    assert_eq!(s.ellipses.len(), s.decision.node_count());
+    assert_eq!(s.estimates().len(), s.truth.len());
+    assert_eq!(s.edges().len(), s.decision.factors().len());
+    let b = s.branch(BranchKind::CloseLoop);
+    assert_eq!(b.ellipses.len(), b.graph.node_count());
+    assert_eq!(b.estimates().len(), b.truth.len());
+    assert_eq!(b.ellipses[0].semi_major, 0.0, "the gauge is certain");
+    assert!(b.ellipses.iter().skip(1).all(|e| e.semi_major >= e.semi_minor && e.semi_minor > 0.0));
+    let json = serde_json::to_string(&s).unwrap();
+    assert!(json.contains("\"loop_closure\""));
+    let taken = s.take(BranchKind::PushOn);
+    assert_eq!(taken.kind, BranchKind::PushOn);
+}
+
+#[test]
+fn odometry_slider_changes_drift_but_not_the_push_on_invariance() {
+    let config = ScenarioConfig {
+        odometry: Sigmas::new(0.1, 0.1, 0.05),
+        loop_closure: Sigmas::new(0.2, 0.2, 0.1),
+        ..ScenarioConfig::default()
+    };
+    let s = Scenario::run(&config).unwrap();
+    let p = s.push_on.summary();
+    assert!((p.d_opt_after - p.d_opt_before).abs() < 1e-9 * p.d_opt_before);
+    assert!(s.close_loop.summary().d_opt_after > p.d_opt_after);
+}
+
+#[test]
+fn invalid_sigmas_are_refused_with_their_name() {
+    let cases = [
+        (Sigmas::new(0.0, 0.03, 0.02), "odometry.sigma_x"),
+        (Sigmas::new(0.03, f64::NAN, 0.02), "odometry.sigma_y"),
+        (Sigmas::new(0.03, 0.03, -0.1), "odometry.sigma_theta"),
+        (Sigmas::new(0.03, 0.03, f64::INFINITY), "odometry.sigma_theta"),
+    ];
+    for (odometry, name) in cases {
+        let config = ScenarioConfig {
+            odometry,
+            ..ScenarioConfig::default()
+        };
+        let err = Scenario::run(&config).unwrap_err().to_string();
+        assert!(err.contains(name), "{err}");
+    }
+    let config = ScenarioConfig {
+        loop_closure: Sigmas::new(0.05, 0.05, 0.0),
+        ..ScenarioConfig::default()
+    };
+    let err = Scenario::run(&config).unwrap_err().to_string();
+    assert!(err.contains("loop_closure.sigma_theta"), "{err}");
+}
+
+#[test]
+fn criteria_of_a_chain_report_its_dimension() {
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let g = random_odometry_chain(5, &omega, &mut SeededRng::new(3)).unwrap();
+    let c = criteria(&g).unwrap();
+    assert_eq!(c.dim, 15);
+}

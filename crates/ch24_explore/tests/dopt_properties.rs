@@ -1,0 +1,172 @@
+//! Property tests of the pose graph's information matrix and criteria.
+
+use ch24_explore::g2o::{read_g2o, write_g2o};
+use ch24_explore::graph_optimizer::{chi2, optimize, GaussNewton};
+use ch24_explore::optimality::{
+    criteria, factor_log_det, log_det, log_det_with_factor, loop_closure_increment,
+    marginal_covariances,
+};
+use ch24_explore::pose_graph::{
+    information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information,
+    PoseGraph,
+};
+use ch24_explore::rng::SeededRng;
+use ch24_explore::se2::Pose2;
+use nalgebra::Matrix3;
+use proptest::prelude::*;
+
+fn config() -> ProptestConfig {
+    // The machine is shared: a few dozen cases per property is plenty here.
+    ProptestConfig::with_cases(32)
+}
+
+fn random_information(rng: &mut SeededRng) -> Information {
+    information_from_sigmas(rng.range(0.01, 0.5), rng.range(0.01, 0.5), rng.range(0.005, 0.3))
+        .unwrap()
+}
+
+/// A tree plus `extra` random factors, with estimates nudged off the
+/// measurements so that the linearisation point is not a consistent one.
+fn random_graph(seed: u64, free: usize, extra: usize) -> PoseGraph {
+    let mut rng = SeededRng::new(seed);
+    let omega = random_information(&mut rng);
+    let mut g = random_tree(free, &omega, &mut rng).unwrap();
+    for _ in 0..extra {
+        let i = rng.below(g.node_count() as u64) as usize;
+        let j = (i + 1 + rng.below(free as u64) as usize) % g.node_count();
+        let z = Pose2::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-3.0, 3.0));
+        let info = random_information(&mut rng);
+        g.add_factor(i, j, z, info, FactorKind::LoopClosure).unwrap();
+    }
+    let nudged: Vec<Pose2> = g
+        .estimates()
+        .iter()
+        .map(|p| Pose2::new(p.x + rng.normal(0.1), p.y + rng.normal(0.1), p.theta + rng.normal(0.1)))
+        .collect();
+    g.set_estimates(&nudged).unwrap();
+    g
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn tree_identity_holds_for_random_trees(seed in any::<u64>(), free in 1usize..25) {
+        let mut rng = SeededRng::new(seed);
+        let omega = random_information(&mut rng);
+        let g = random_tree(free, &omega, &mut rng).unwrap();
+        prop_assert!(g.is_tree());
+        let expected = free as f64 * factor_log_det(&omega).unwrap();
+        let got = log_det(&g).unwrap();
+        prop_assert!((got - expected).abs() <= 1e-9 * expected.abs().max(1.0), "{} vs {}", got, expected);
+    }
+
+    #[test]
+    fn tree_identity_holds_at_any_linearisation_point(seed in any::<u64>(), free in 1usize..15) {
+        let g = random_graph(seed, free, 0);
+        let omega = g.factors()[0].information();
+        let expected = free as f64 * factor_log_det(&omega).unwrap();
+        prop_assert!((log_det(&g).unwrap() - expected).abs() <= 1e-9 * expected.abs().max(1.0));
+    }
+
+    #[test]
+    fn adding_any_factor_never_lowers_log_det(seed in any::<u64>(), free in 1usize..15, extra in 0usize..4) {
+        let g = random_graph(seed, free, extra);
+        let mut rng = SeededRng::new(seed ^ 0x5eed);
+        let i = rng.below(g.node_count() as u64) as usize;
+        let j = (i + 1 + rng.below(free as u64) as usize) % g.node_count();
+        let info = random_information(&mut rng);
+        let before = log_det(&g).unwrap();
+        let after = log_det_with_factor(&g, i, j, &info).unwrap();
+        let lemma = loop_closure_increment(&g, i, j, &info).unwrap();
+        prop_assert!(after >= before - 1e-9, "{} -> {}", before, after);
+        prop_assert!(lemma >= 0.0);
+        prop_assert!((after - before - lemma).abs() <= 1e-7 * after.abs().max(1.0));
+    }
+
+    #[test]
+    fn log_det_matches_dense_lu_determinant(seed in any::<u64>(), free in 1usize..7, extra in 0usize..4) {
+        let g = random_graph(seed, free, extra);
+        let dense = g.information_dense().unwrap();
+        let det = dense.lu().determinant();
+        prop_assert!(det > 0.0);
+        let lu = libm::log(det);
+        let got = log_det(&g).unwrap();
+        prop_assert!((got - lu).abs() <= 1e-8 * lu.abs().max(1.0), "{} vs {}", got, lu);
+    }
+
+    #[test]
+    fn marginals_match_the_dense_inverse(seed in any::<u64>(), free in 1usize..7, extra in 0usize..3) {
+        let g = random_graph(seed, free, extra);
+        let inv = g.information_dense().unwrap().try_inverse().unwrap();
+        let marginals = marginal_covariances(&g).unwrap();
+        for node in 1..g.node_count() {
+            let b = g.free_index(node).unwrap();
+            let dense = inv.fixed_view::<3, 3>(3 * b, 3 * b).into_owned();
+            let diff: Matrix3<f64> = dense - marginals[node];
+            prop_assert!(diff.abs().max() <= 1e-9 * dense.abs().max().max(1e-12));
+        }
+    }
+
+    #[test]
+    fn g2o_write_read_round_trips(seed in any::<u64>(), steps in 1usize..20, loops in 0usize..4) {
+        let mut rng = SeededRng::new(seed);
+        let omega = random_information(&mut rng);
+        let mut g = random_odometry_chain(steps, &omega, &mut rng).unwrap();
+        for _ in 0..loops {
+            if steps < 2 { break; }
+            let i = rng.below((steps - 1) as u64) as usize;
+            let j = i + 2 + rng.below((steps - 1 - i) as u64) as usize;
+            let z = g.relative_pose(i, j);
+            let mut info = random_information(&mut rng);
+            info[(0, 1)] = 0.1 * libm::sqrt(info[(0, 0)] * info[(1, 1)]);
+            info[(1, 0)] = info[(0, 1)];
+            g.add_factor(i, j, z, info, FactorKind::LoopClosure).unwrap();
+        }
+        let text = write_g2o(&g);
+        let back = read_g2o(&text).unwrap();
+        prop_assert_eq!(&back, &g);
+        prop_assert_eq!(write_g2o(&back), text);
+    }
+}
+
+#[test]
+fn e_opt_by_subspace_iteration_matches_dense_eigenvalues() {
+    // 40 free nodes = 120 dimensions: past the dense cut-off, so the
+    // envelope-based subspace iteration answers.
+    let g = random_graph(11, 40, 3);
+    let c = criteria(&g).unwrap();
+    let dense = nalgebra::SymmetricEigen::new(g.information_dense().unwrap()).eigenvalues;
+    let lambda_min = dense.min();
+    assert!((c.e_opt - lambda_min).abs() <= 1e-8 * lambda_min, "{} vs {lambda_min}", c.e_opt);
+    let n = dense.len() as f64;
+    let a = n / dense.iter().map(|l| 1.0 / l).sum::<f64>();
+    assert!((c.a_opt - a).abs() <= 1e-8 * a);
+}
+
+#[test]
+fn gauss_newton_lowers_chi2_and_leaves_a_consistent_tree_alone() {
+    // A chain with a consistent closure, started from nudged estimates.
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let mut rng = SeededRng::new(5);
+    let mut g = random_odometry_chain(12, &omega, &mut rng).unwrap();
+    let z = g.relative_pose(0, 12).compose(&Pose2::new(0.05, -0.03, 0.02));
+    g.add_factor(0, 12, z, omega, FactorKind::LoopClosure).unwrap();
+    let nudged: Vec<Pose2> = g
+        .estimates()
+        .iter()
+        .map(|p| Pose2::new(p.x + rng.normal(0.05), p.y + rng.normal(0.05), p.theta))
+        .collect();
+    g.set_estimates(&nudged).unwrap();
+    let r = optimize(&g, &GaussNewton::default()).unwrap();
+    assert!(r.converged);
+    assert!(r.final_chi2 < r.initial_chi2);
+    assert!((chi2(&g, &r.estimates) - r.final_chi2).abs() < 1e-12);
+
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let tree = random_odometry_chain(10, &omega, &mut SeededRng::new(2)).unwrap();
+    let r = optimize(&tree, &GaussNewton::default()).unwrap();
+    for (a, b) in r.estimates.iter().zip(tree.estimates()) {
+        assert!(a.distance(&b) < 1e-9);
+    }
+}
