@@ -57,8 +57,10 @@ fn print_json(worked: &WorkedExample, scenario: &Scenario) {
     let chains: Vec<_> = worked
         .chains
         .iter()
-        .map(|c| json!({ "steps": c.steps, "free_nodes": c.free_nodes, "factors": c.factors,
-                         "log_det": c.log_det, "d_opt": c.d_opt }))
+        .map(|c| {
+            json!({ "steps": c.steps, "free_nodes": c.free_nodes, "factors": c.factors,
+                         "log_det": c.log_det, "d_opt": c.d_opt })
+        })
         .collect();
     let lc = &worked.loop_closure;
     let out = json!({
@@ -109,11 +111,7 @@ fn print_tables(worked: &WorkedExample, scenario: &Scenario) {
     let lc = &worked.loop_closure;
     println!(
         "{:<34} {:>10} {:>8} {:>12.2} {:>10.2}",
-        "12-step chain + 1 loop closure",
-        12,
-        13,
-        lc.log_det_after,
-        lc.d_opt_after
+        "12-step chain + 1 loop closure", 12, 13, lc.log_det_after, lc.d_opt_after
     );
     println!(
         "Loop closure 0 -> 12 (σθ = 0.02) on chain draw 4 of seed {}: +{:.3} nats \

@@ -296,7 +296,14 @@ impl DecisionState<'_> {
         truth.extend_from_slice(&tail[1..]);
         let mut graph = self.graph.clone();
         let odo = config.odometry.information()?;
-        drive_from(&mut graph, &truth, self.truth.len() - 1, &config.odometry, &odo, rng)?;
+        drive_from(
+            &mut graph,
+            &truth,
+            self.truth.len() - 1,
+            &config.odometry,
+            &odo,
+            rng,
+        )?;
         let loop_closure = match kind {
             BranchKind::PushOn => None,
             BranchKind::CloseLoop => Some(close_loop(&mut graph, &truth, config, rng)?),
@@ -371,7 +378,11 @@ fn close_loop(
     let early = nearest_early_node(truth, last);
     let omega_c = config.loop_closure.information()?;
     let predicted_increment = loop_closure_increment(graph, early, last, &omega_c)?;
-    let z = noisy_measurement(&truth[early].between(&truth[last]), &config.loop_closure, rng);
+    let z = noisy_measurement(
+        &truth[early].between(&truth[last]),
+        &config.loop_closure,
+        rng,
+    );
     graph.add_factor(early, last, z, omega_c, FactorKind::LoopClosure)?;
     Ok(LoopClosure {
         from: early,
@@ -384,7 +395,10 @@ fn nearest_early_node(truth: &[Pose2], last: usize) -> usize {
     let candidates = last / 2;
     (0..candidates.max(1))
         .min_by(|&a, &b| {
-            let (da, db) = (truth[a].distance(&truth[last]), truth[b].distance(&truth[last]));
+            let (da, db) = (
+                truth[a].distance(&truth[last]),
+                truth[b].distance(&truth[last]),
+            );
             da.total_cmp(&db)
         })
         .unwrap_or(0)

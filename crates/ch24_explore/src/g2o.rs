@@ -68,11 +68,7 @@ impl Record<'_> {
         } else {
             Err(err(
                 self.line,
-                format!(
-                    "{} needs {n} fields, found {}",
-                    self.tag,
-                    self.fields.len()
-                ),
+                format!("{} needs {n} fields, found {}", self.tag, self.fields.len()),
             ))
         }
     }
@@ -112,7 +108,10 @@ pub fn read_g2o(text: &str) -> Result<PoseGraph, G2oError> {
         r.expect_fields(4)?;
         let id = r.id(0)?;
         let pose = Pose2::new(r.number(1)?, r.number(2)?, r.number(3)?);
-        if index_of.insert(id, graph.add_node_with_id(id, pose)).is_some() {
+        if index_of
+            .insert(id, graph.add_node_with_id(id, pose))
+            .is_some()
+        {
             return Err(err(r.line, format!("vertex {id} is defined twice")));
         }
     }

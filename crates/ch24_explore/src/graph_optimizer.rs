@@ -74,7 +74,10 @@ pub fn chi2(graph: &PoseGraph, estimates: &[Pose2]) -> f64 {
 /// Minimises χ² over the free nodes (the gauge stays where it is), starting
 /// from the graph's estimates. Errors name the node for a disconnected graph
 /// or a singular system.
-pub fn optimize(graph: &PoseGraph, options: &GaussNewton) -> Result<OptimizationReport, GraphError> {
+pub fn optimize(
+    graph: &PoseGraph,
+    options: &GaussNewton,
+) -> Result<OptimizationReport, GraphError> {
     graph.check_connected()?;
     let mut x = graph.estimates();
     let initial_chi2 = chi2(graph, &x);

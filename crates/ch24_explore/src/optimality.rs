@@ -142,7 +142,9 @@ impl EnvelopeFactor {
 
     /// log det Ω = 2 Σ ln L_kk, in nats.
     pub fn log_det(&self) -> f64 {
-        2.0 * (0..self.dim()).map(|i| libm::log(self.diag(i))).sum::<f64>()
+        2.0 * (0..self.dim())
+            .map(|i| libm::log(self.diag(i)))
+            .sum::<f64>()
     }
 
     /// Solves L y = b in place, starting at row `from` (rows before it are zero).
@@ -202,10 +204,11 @@ fn envelope_of(graph: &PoseGraph, blocks: &[(usize, usize, Matrix3<f64>)]) -> En
 /// Factors an envelope assembled for `graph`, turning a failed pivot into an
 /// error that names the node and the component.
 pub fn factor_envelope(graph: &PoseGraph, env: Envelope) -> Result<EnvelopeFactor, GraphError> {
-    env.cholesky().map_err(|row| GraphError::NotPositiveDefinite {
-        node: graph.nodes()[graph.node_of_free(row / 3)].id,
-        component: COMPONENT[row % 3],
-    })
+    env.cholesky()
+        .map_err(|row| GraphError::NotPositiveDefinite {
+            node: graph.nodes()[graph.node_of_free(row / 3)].id,
+            component: COMPONENT[row % 3],
+        })
 }
 
 /// Checks connectivity, assembles Ω in its envelope and factors it.

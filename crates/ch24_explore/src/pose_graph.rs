@@ -46,7 +46,10 @@ impl fmt::Display for GraphError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::UnknownNode { index, nodes } => {
-                write!(f, "factor refers to node #{index}, but the graph has {nodes} nodes")
+                write!(
+                    f,
+                    "factor refers to node #{index}, but the graph has {nodes} nodes"
+                )
             }
             Self::SelfLoop { node } => write!(f, "factor joins node {node} to itself"),
             Self::InformationNotPositiveDefinite { from, to } => write!(
@@ -250,7 +253,11 @@ impl PoseGraph {
         measurement: Pose2,
         information: Information,
     ) -> Result<usize, GraphError> {
-        let last = self.nodes.len().checked_sub(1).ok_or(GraphError::NoFreeNodes)?;
+        let last = self
+            .nodes
+            .len()
+            .checked_sub(1)
+            .ok_or(GraphError::NoFreeNodes)?;
         let estimate = self.nodes[last].estimate.compose(&measurement);
         let next = self.add_node(estimate);
         match self.add_factor(last, next, measurement, information, FactorKind::Odometry) {
@@ -528,11 +535,17 @@ mod tests {
     fn information_from_sigmas_rejects_nonpositive_and_nan() {
         assert!(matches!(
             information_from_sigmas(0.0, 0.1, 0.1),
-            Err(GraphError::InvalidSigma { name: "sigma_x", .. })
+            Err(GraphError::InvalidSigma {
+                name: "sigma_x",
+                ..
+            })
         ));
         assert!(matches!(
             information_from_sigmas(0.1, f64::NAN, 0.1),
-            Err(GraphError::InvalidSigma { name: "sigma_y", .. })
+            Err(GraphError::InvalidSigma {
+                name: "sigma_y",
+                ..
+            })
         ));
         assert!(matches!(
             information_from_sigmas(0.1, 0.1, -1.0),

@@ -59,7 +59,11 @@ impl Pose2 {
 
     pub fn inverse(&self) -> Pose2 {
         let (c, s) = self.cos_sin();
-        Pose2::new(-c * self.x - s * self.y, s * self.x - c * self.y, -self.theta)
+        Pose2::new(
+            -c * self.x - s * self.y,
+            s * self.x - c * self.y,
+            -self.theta,
+        )
     }
 
     /// The relative pose `self⁻¹ ∘ other`: where `other` sits as seen from `self`.

@@ -1,8 +1,6 @@
 //! The chapter's worked numbers and the scenario's phenomenon.
 
-use ch24_explore::active_slam::{
-    worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED,
-};
+use ch24_explore::active_slam::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
 use ch24_explore::optimality::{criteria, factor_log_det, log_det};
 use ch24_explore::pose_graph::{information_from_sigmas, random_odometry_chain, Sigmas};
 use ch24_explore::rng::SeededRng;
@@ -24,7 +22,11 @@ fn chains_of_2_5_12_steps_match_the_chapter_table() {
     for (row, (steps, table)) in w.chains.iter().zip(expected) {
         assert_eq!(row.steps, steps);
         assert_eq!(row.free_nodes, steps);
-        assert!((row.log_det - table).abs() < 5e-3, "{steps}: {}", row.log_det);
+        assert!(
+            (row.log_det - table).abs() < 5e-3,
+            "{steps}: {}",
+            row.log_det
+        );
         assert!((row.log_det - steps as f64 * w.per_edge_log_det).abs() < 1e-9);
         assert!((row.d_opt - 562.29).abs() < 5e-3, "{}", row.d_opt);
     }
@@ -113,7 +115,10 @@ fn closing_the_loop_lowers_the_error_on_average_and_always_raises_d_opt() {
 #[test]
 fn determinant_lemma_predicts_the_scenario_closure() {
     let s = run(24);
-    let lc = s.close_loop.loop_closure.expect("the close-loop branch has a closure");
+    let lc = s
+        .close_loop
+        .loop_closure
+        .expect("the close-loop branch has a closure");
     assert!(lc.predicted_increment > 0.0);
     assert!(lc.from < lc.to);
     let kind = s.close_loop.graph.factors().last().unwrap().kind;
@@ -132,7 +137,10 @@ fn same_seed_gives_the_same_digests() {
 fn criteria_are_ordered_e_below_a_below_d() {
     let s = run(1);
     for c in [s.criteria, s.push_on.after, s.close_loop.after] {
-        assert!(c.e_opt <= c.a_opt * (1.0 + 1e-12) && c.a_opt <= c.d_opt, "{c:?}");
+        assert!(
+            c.e_opt <= c.a_opt * (1.0 + 1e-12) && c.a_opt <= c.d_opt,
+            "{c:?}"
+        );
         assert!(c.e_opt > 0.0);
     }
 }
@@ -147,7 +155,11 @@ fn widget_accessors_cover_every_node_and_edge() {
     assert_eq!(b.ellipses.len(), b.graph.node_count());
     assert_eq!(b.estimates().len(), b.truth.len());
     assert_eq!(b.ellipses[0].semi_major, 0.0, "the gauge is certain");
-    assert!(b.ellipses.iter().skip(1).all(|e| e.semi_major >= e.semi_minor && e.semi_minor > 0.0));
+    assert!(b
+        .ellipses
+        .iter()
+        .skip(1)
+        .all(|e| e.semi_major >= e.semi_minor && e.semi_minor > 0.0));
     let json = serde_json::to_string(&s).unwrap();
     assert!(json.contains("\"loop_closure\""));
     let taken = s.take(BranchKind::PushOn);
@@ -173,7 +185,10 @@ fn invalid_sigmas_are_refused_with_their_name() {
         (Sigmas::new(0.0, 0.03, 0.02), "odometry.sigma_x"),
         (Sigmas::new(0.03, f64::NAN, 0.02), "odometry.sigma_y"),
         (Sigmas::new(0.03, 0.03, -0.1), "odometry.sigma_theta"),
-        (Sigmas::new(0.03, 0.03, f64::INFINITY), "odometry.sigma_theta"),
+        (
+            Sigmas::new(0.03, 0.03, f64::INFINITY),
+            "odometry.sigma_theta",
+        ),
     ];
     for (odometry, name) in cases {
         let config = ScenarioConfig {

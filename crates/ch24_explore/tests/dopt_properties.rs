@@ -7,8 +7,7 @@ use ch24_explore::optimality::{
     marginal_covariances,
 };
 use ch24_explore::pose_graph::{
-    information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information,
-    PoseGraph,
+    information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information, PoseGraph,
 };
 use ch24_explore::rng::SeededRng;
 use ch24_explore::se2::Pose2;
@@ -21,8 +20,12 @@ fn config() -> ProptestConfig {
 }
 
 fn random_information(rng: &mut SeededRng) -> Information {
-    information_from_sigmas(rng.range(0.01, 0.5), rng.range(0.01, 0.5), rng.range(0.005, 0.3))
-        .unwrap()
+    information_from_sigmas(
+        rng.range(0.01, 0.5),
+        rng.range(0.01, 0.5),
+        rng.range(0.005, 0.3),
+    )
+    .unwrap()
 }
 
 /// A tree plus `extra` random factors, with estimates nudged off the
@@ -34,14 +37,25 @@ fn random_graph(seed: u64, free: usize, extra: usize) -> PoseGraph {
     for _ in 0..extra {
         let i = rng.below(g.node_count() as u64) as usize;
         let j = (i + 1 + rng.below(free as u64) as usize) % g.node_count();
-        let z = Pose2::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-3.0, 3.0));
+        let z = Pose2::new(
+            rng.range(-2.0, 2.0),
+            rng.range(-2.0, 2.0),
+            rng.range(-3.0, 3.0),
+        );
         let info = random_information(&mut rng);
-        g.add_factor(i, j, z, info, FactorKind::LoopClosure).unwrap();
+        g.add_factor(i, j, z, info, FactorKind::LoopClosure)
+            .unwrap();
     }
     let nudged: Vec<Pose2> = g
         .estimates()
         .iter()
-        .map(|p| Pose2::new(p.x + rng.normal(0.1), p.y + rng.normal(0.1), p.theta + rng.normal(0.1)))
+        .map(|p| {
+            Pose2::new(
+                p.x + rng.normal(0.1),
+                p.y + rng.normal(0.1),
+                p.theta + rng.normal(0.1),
+            )
+        })
         .collect();
     g.set_estimates(&nudged).unwrap();
     g
@@ -100,10 +114,10 @@ proptest! {
         let g = random_graph(seed, free, extra);
         let inv = g.information_dense().unwrap().try_inverse().unwrap();
         let marginals = marginal_covariances(&g).unwrap();
-        for node in 1..g.node_count() {
+        for (node, marginal) in marginals.iter().enumerate().skip(1) {
             let b = g.free_index(node).unwrap();
             let dense = inv.fixed_view::<3, 3>(3 * b, 3 * b).into_owned();
-            let diff: Matrix3<f64> = dense - marginals[node];
+            let diff: Matrix3<f64> = dense - marginal;
             prop_assert!(diff.abs().max() <= 1e-9 * dense.abs().max().max(1e-12));
         }
     }
@@ -138,7 +152,11 @@ fn e_opt_by_subspace_iteration_matches_dense_eigenvalues() {
     let c = criteria(&g).unwrap();
     let dense = nalgebra::SymmetricEigen::new(g.information_dense().unwrap()).eigenvalues;
     let lambda_min = dense.min();
-    assert!((c.e_opt - lambda_min).abs() <= 1e-8 * lambda_min, "{} vs {lambda_min}", c.e_opt);
+    assert!(
+        (c.e_opt - lambda_min).abs() <= 1e-8 * lambda_min,
+        "{} vs {lambda_min}",
+        c.e_opt
+    );
     let n = dense.len() as f64;
     let a = n / dense.iter().map(|l| 1.0 / l).sum::<f64>();
     assert!((c.a_opt - a).abs() <= 1e-8 * a);
@@ -150,8 +168,11 @@ fn gauss_newton_lowers_chi2_and_leaves_a_consistent_tree_alone() {
     let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
     let mut rng = SeededRng::new(5);
     let mut g = random_odometry_chain(12, &omega, &mut rng).unwrap();
-    let z = g.relative_pose(0, 12).compose(&Pose2::new(0.05, -0.03, 0.02));
-    g.add_factor(0, 12, z, omega, FactorKind::LoopClosure).unwrap();
+    let z = g
+        .relative_pose(0, 12)
+        .compose(&Pose2::new(0.05, -0.03, 0.02));
+    g.add_factor(0, 12, z, omega, FactorKind::LoopClosure)
+        .unwrap();
     let nudged: Vec<Pose2> = g
         .estimates()
         .iter()

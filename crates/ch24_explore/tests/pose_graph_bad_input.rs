@@ -60,7 +60,10 @@ fn unknown_and_duplicate_vertices_are_named_with_their_line() {
 
 #[test]
 fn non_positive_definite_information_in_g2o_is_named() {
-    let bad = GOOD.replace("400 0 0 400 0 1111\nEDGE_SE2 1 2", "400 500 0 400 0 1111\nEDGE_SE2 1 2");
+    let bad = GOOD.replace(
+        "400 0 0 400 0 1111\nEDGE_SE2 1 2",
+        "400 500 0 400 0 1111\nEDGE_SE2 1 2",
+    );
     let e = read_g2o(&bad).unwrap_err();
     assert_eq!(e.line, 5);
     assert!(e.message.contains("positive definite"), "{e}");
@@ -90,15 +93,36 @@ fn non_positive_definite_factor_is_refused() {
     g.add_node(Pose2::new(1.0, 0.0, 0.0));
     let indefinite = Matrix3::new(1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0);
     let e = g
-        .add_factor(0, 1, Pose2::new(1.0, 0.0, 0.0), indefinite, FactorKind::Odometry)
+        .add_factor(
+            0,
+            1,
+            Pose2::new(1.0, 0.0, 0.0),
+            indefinite,
+            FactorKind::Odometry,
+        )
         .unwrap_err();
-    assert_eq!(e, GraphError::InformationNotPositiveDefinite { from: 0, to: 1 });
+    assert_eq!(
+        e,
+        GraphError::InformationNotPositiveDefinite { from: 0, to: 1 }
+    );
     let asymmetric = Matrix3::new(1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
     assert!(g
-        .add_factor(0, 1, Pose2::new(1.0, 0.0, 0.0), asymmetric, FactorKind::Odometry)
+        .add_factor(
+            0,
+            1,
+            Pose2::new(1.0, 0.0, 0.0),
+            asymmetric,
+            FactorKind::Odometry
+        )
         .is_err());
     assert!(matches!(
-        g.add_factor(0, 4, Pose2::identity(), Matrix3::identity(), FactorKind::Odometry),
+        g.add_factor(
+            0,
+            4,
+            Pose2::identity(),
+            Matrix3::identity(),
+            FactorKind::Odometry
+        ),
         Err(GraphError::UnknownNode { index: 4, .. })
     ));
 }
