@@ -532,14 +532,15 @@ fn chain_row(graph: &PoseGraph) -> Result<ChainRow, GraphError> {
 pub fn worked_example(chain_seed: u64) -> Result<WorkedExample, GraphError> {
     use crate::optimality::{d_opt_from_log_det, factor_log_det, log_det};
     use crate::pose_graph::{information_from_sigmas, random_odometry_chain};
-    let omega = information_from_sigmas(0.05, 0.05, 0.03)?;
-    let per_edge_log_det = factor_log_det(&omega).ok_or(GraphError::NoFreeNodes)?;
-    let mut rng = SeededRng::new(chain_seed);
+    let odometry_info = information_from_sigmas(0.05, 0.05, 0.03)?;
+    let per_edge_log_det = factor_log_det(&odometry_info)
+        .ok_or(GraphError::InformationNotPositiveDefinite { from: 0, to: 1 })?;
+    let mut stream = SeededRng::new(chain_seed);
     let chains = CHAIN_STEPS
         .iter()
-        .map(|&n| chain_row(&random_odometry_chain(n, &omega, &mut rng)?))
+        .map(|&steps| chain_row(&random_odometry_chain(steps, &odometry_info, &mut stream)?))
         .collect::<Result<Vec<_>, _>>()?;
-    let mut g = random_odometry_chain(12, &omega, &mut rng)?;
+    let mut g = random_odometry_chain(12, &odometry_info, &mut stream)?;
     let omega_c = information_from_sigmas(0.05, 0.05, 0.02)?;
     let before = log_det(&g)?;
     let closed_form = loop_closure_increment(&g, 0, 12, &omega_c)?;

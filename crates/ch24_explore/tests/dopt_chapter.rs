@@ -37,10 +37,10 @@ fn tree_log_det_is_geometry_free_for_other_seeds_too() {
     let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
     let per_edge = factor_log_det(&omega).unwrap();
     for seed in [1, 7, 2026] {
-        let mut rng = SeededRng::new(seed);
-        for n in [2usize, 5, 12] {
-            let g = random_odometry_chain(n, &omega, &mut rng).unwrap();
-            assert!((log_det(&g).unwrap() - n as f64 * per_edge).abs() < 1e-9);
+        let mut stream = SeededRng::new(seed);
+        for steps in [2usize, 5, 12] {
+            let chain = random_odometry_chain(steps, &omega, &mut stream).unwrap();
+            assert!((log_det(&chain).unwrap() - steps as f64 * per_edge).abs() < 1e-9);
         }
     }
 }
@@ -212,4 +212,39 @@ fn criteria_of_a_chain_report_its_dimension() {
     let g = random_odometry_chain(5, &omega, &mut SeededRng::new(3)).unwrap();
     let c = criteria(&g).unwrap();
     assert_eq!(c.dim, 15);
+}
+
+#[test]
+fn slider_extremes_still_give_finite_figures() {
+    use ch24_explore::active_slam::{
+        LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
+    };
+    let corners = [
+        (
+            Sigmas::new(
+                ODOMETRY_SIGMA_XY_MAX,
+                ODOMETRY_SIGMA_XY_MAX,
+                ODOMETRY_SIGMA_THETA_MAX,
+            ),
+            Sigmas::new(LOOP_SIGMA_XY_MAX, LOOP_SIGMA_XY_MAX, LOOP_SIGMA_THETA_MAX),
+        ),
+        (Sigmas::new(1e-3, 1e-3, 1e-4), Sigmas::new(1e-3, 1e-3, 1e-4)),
+    ];
+    for seed in [1, 24] {
+        for (odometry, loop_closure) in corners {
+            let s = Scenario::run(&ScenarioConfig {
+                seed,
+                odometry,
+                loop_closure,
+            })
+            .unwrap();
+            for b in [&s.push_on, &s.close_loop] {
+                let sum = b.summary();
+                assert!(!sum.digest.starts_with("nan"), "seed {seed}");
+                assert!(sum.d_opt_after.is_finite() && sum.e_opt_after > 0.0);
+                assert!(sum.error_after_m.is_finite());
+            }
+            assert!(s.push_on.graph.is_tree() && !s.close_loop.graph.is_tree());
+        }
+    }
 }
