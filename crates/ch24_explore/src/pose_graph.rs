@@ -557,6 +557,21 @@ mod tests {
     }
 
     #[test]
+    fn simulated_odometry_is_the_true_motion_plus_small_noise() {
+        let truth = [
+            Pose2::new(0.0, 0.0, 0.0),
+            Pose2::new(1.0, 0.0, 0.5),
+            Pose2::new(1.5, 0.8, 1.2),
+        ];
+        let sigmas = Sigmas::new(1e-6, 1e-6, 1e-6);
+        let z = simulate_odometry(&truth, &sigmas, &mut SeededRng::new(9));
+        assert_eq!(z.len(), 2);
+        for (w, m) in truth.windows(2).zip(&z) {
+            assert!(w[0].between(&w[1]).distance(m) < 1e-4);
+        }
+    }
+
+    #[test]
     fn gauge_rows_and_columns_are_deleted() {
         let omega = information_from_sigmas(0.1, 0.1, 0.1).unwrap();
         let g = random_odometry_chain(4, &omega, &mut SeededRng::new(1)).unwrap();
