@@ -1,0 +1,85 @@
+//! The public entry points that take user input, fed arbitrary input: each must
+//! answer with a value or an error, never a panic. (The Frontier Chaser's parsers
+//! and explorer configuration have their own property tests beside the engine.)
+
+use ch24_explore::active_localization::{run_trials, DetourConfig, Policy};
+use ch24_explore::active_slam::{Scenario, ScenarioConfig};
+use ch24_explore::corridor::{Corridor, CorridorLayout};
+use ch24_explore::g2o::read_g2o;
+use ch24_explore::optimality::criteria;
+use ch24_explore::pose_graph::Sigmas;
+use proptest::prelude::*;
+
+/// Floats that include the awkward ones: NaN, infinities, negatives, zero, huge.
+fn any_f64() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(0.0),
+        Just(-0.0),
+        -1e6f64..1e6,
+        -2.0f64..2.0,
+    ]
+}
+
+/// g2o-looking text: real keywords, numbers and junk, in any order.
+fn g2o_text() -> impl Strategy<Value = String> {
+    let token = prop_oneof![
+        Just("VERTEX_SE2".to_string()),
+        Just("EDGE_SE2".to_string()),
+        Just("FIX".to_string()),
+        Just("\n".to_string()),
+        (0u8..6).prop_map(|i| i.to_string()),
+        (-5.0f64..5.0).prop_map(|x| format!("{x}")),
+        Just("nan".to_string()),
+        Just("1e400".to_string()),
+        "[a-z#]{1,4}",
+    ];
+    prop::collection::vec(token, 0..80).prop_map(|t| t.join(" "))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    #[test]
+    fn g2o_reader_never_panics(text in g2o_text()) {
+        if let Ok(graph) = read_g2o(&text) {
+            // A graph that parsed may still be unsolvable; that too must be an error.
+            let _ = criteria(&graph);
+        }
+    }
+
+    #[test]
+    fn scenario_rejects_bad_sigmas_without_panicking(
+        seed in any::<u64>(), a in any_f64(), b in any_f64(), c in any_f64(), d in any_f64()
+    ) {
+        let config = ScenarioConfig {
+            seed,
+            odometry: Sigmas { x: a, y: a, theta: b },
+            loop_closure: Sigmas { x: c, y: c, theta: d },
+        };
+        let _ = Scenario::run(&config);
+    }
+
+    #[test]
+    fn detour_trials_reject_bad_noise_without_panicking(noise in any_f64(), n in 0usize..3) {
+        let config = DetourConfig::with_noise(noise);
+        let _ = run_trials(&config, n, Policy::EntropyGreedy, 1);
+    }
+
+    #[test]
+    fn corridor_layouts_are_validated(
+        cell in any_f64(), length in any_f64(), spacing in any_f64(), goal in any_f64(), start in any_f64()
+    ) {
+        let layout = CorridorLayout {
+            cell_m: cell,
+            length_m: length,
+            door_spacing_m: spacing,
+            goal_m: goal,
+            start_hypotheses_m: vec![start],
+            ..CorridorLayout::default()
+        };
+        let _ = Corridor::from_layout(&layout);
+    }
+}
