@@ -1,0 +1,71 @@
+// Measures the chapter page against its budgets and prints one line per budget.
+// Run after `bash scripts/build.sh`:   node scripts/budgets.mjs [--json]
+// Exit code 1 if a budget is exceeded.
+//
+//   wasm module, gzip          ≤ 250 KB
+//   widget JavaScript, gzip    ≤ 40 KB   (all of dist/widgets/*.js, each gzipped)
+//   first widget frame         ≤ 300 ms after the page's load event, on localhost
+//   one decision in wasm       ≤ 1.3 × native (same machine, same run of this script)
+import { readFileSync, readdirSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { spawn, execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { chromium } from '@playwright/test';
+
+const DIST = 'dist';
+const KB = 1024;
+const results = [];
+const budget = (name, value, limit, unit) => results.push({ name, value, limit, unit, ok: value <= limit });
+
+const gz = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
+budget('wasm module (gzip)', gz(join(DIST, 'pkg', 'ch24_wasm_bg.wasm')) / KB, 250, 'KB');
+const widgetJs = readdirSync(join(DIST, 'widgets')).filter((f) => f.endsWith('.js'));
+budget('widget JavaScript (gzip)', widgetJs.reduce((s, f) => s + gz(join(DIST, 'widgets', f)), 0) / KB, 40, 'KB');
+
+const port = 8125;
+const server = spawn('node', ['scripts/static-server.mjs', DIST, String(port)], { stdio: 'ignore' });
+await new Promise((r) => setTimeout(r, 400));
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+});
+try {
+  const page = await browser.newPage();
+  await page.addInitScript(() => {
+    // The first widget to become ready, relative to the load event.
+    window.__firstReady = new Promise((resolve) => {
+      document.addEventListener('ready', () => resolve(performance.now()), { capture: true, once: true });
+    });
+    window.__load = new Promise((resolve) => addEventListener('load', () => resolve(performance.now())));
+  });
+  await page.goto(`http://127.0.0.1:${port}/`);
+  const firstFrame = await page.evaluate(async () => {
+    const [load, ready] = await Promise.all([window.__load, window.__firstReady]);
+    // One more animation frame: the widget has drawn what it set up.
+    await new Promise((r) => requestAnimationFrame(() => r()));
+    return Math.max(0, ready - load);
+  });
+  budget('first widget frame after load', firstFrame, 300, 'ms');
+
+  const wasmDecision = await page.evaluate(async () => {
+    const core = await import('./widgets/core.js').then((m) => m.loadCore());
+    return core.benchDecisionMs ? core.benchDecisionMs(200) : null;
+  });
+  if (wasmDecision !== null) {
+    const native = Number(execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore', '--example',
+      'autonomous_explore', '--', '--bench-decision', '200'], { encoding: 'utf8' }).trim());
+    budget('one decision, wasm ÷ native', wasmDecision / native, 1.3, '×');
+    results.at(-1).detail = `${wasmDecision.toFixed(3)} ms in wasm, ${native.toFixed(3)} ms native`;
+  }
+} finally {
+  await browser.close();
+  server.kill();
+}
+
+if (process.argv.includes('--json')) console.log(JSON.stringify(results, null, 2));
+else for (const r of results) {
+  const v = r.unit === '×' ? r.value.toFixed(2) : r.value.toFixed(1);
+  console.log(`${r.ok ? 'ok  ' : 'OVER'} ${r.name.padEnd(32)} ${v} ${r.unit} (budget ${r.limit} ${r.unit})${r.detail ? ` — ${r.detail}` : ''}`);
+}
+process.exit(results.every((r) => r.ok) ? 0 : 1);
