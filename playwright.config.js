@@ -2,7 +2,8 @@
 // `scripts/test.sh` builds dist/ first; this config only serves it.
 import { defineConfig } from '@playwright/test';
 
-const PORT = 8124;
+// CH24_E2E_PORT lets two checkouts run their e2e tests at once.
+const PORT = Number(process.env.CH24_E2E_PORT) || 8124;
 
 export default defineConfig({
   testDir: 'tests/e2e',

@@ -70,12 +70,11 @@ export class DisambiguationDetour extends ChapterWidget {
     this.flipNoise = core.detourFlipNoise();
     this.width = 800;
     this.buildControls(values);
-    this.figure = s('svg', { class: 'corridor', role: 'img', 'aria-labelledby': 'detour-figure-title' });
+    this.figure = s('svg', { class: 'corridor', role: 'img' });
     this.readouts = this.buildReadouts();
     this.table = this.buildCandidateTable();
     this.trialPanel = this.buildTrialPanel(values);
     this.body.append(
-      h('p', { class: 'visually-hidden', id: 'detour-figure-title', text: 'Corridor, robot and belief' }),
       this.figure,
       this.buildLegend(),
       this.readouts.root,
@@ -185,7 +184,7 @@ export class DisambiguationDetour extends ChapterWidget {
   }
 
   setTrialsLabel(panel, n) {
-    panel.button.textContent = `Run ${n} trials`;
+    panel.button.textContent = `Run ${n} trial${n === 1 ? '' : 's'}`;
   }
 
   // ---- input ----------------------------------------------------------------------------
@@ -369,7 +368,6 @@ export class DisambiguationDetour extends ChapterWidget {
     layer.push(s('path', { class: 'map-marker', d: `M${mx} ${my - 13} l9 13 l-9 13 l-9 -13 z` }));
     const tx = x(this.session.truePositionM);
     layer.push(s('circle', { class: 'truth-marker', cx: tx, cy: my, r: 6 }));
-    layer.push(s('text', { class: 'label truth-label', x: tx, y: top - 12, 'text-anchor': 'middle', text: narrow ? '' : 'robot' }));
 
     // Belief histogram: one bar per cell on a fixed 0–1 axis, so a collapse reads as height.
     const belief = this.session.belief();
@@ -414,7 +412,7 @@ export class DisambiguationDetour extends ChapterWidget {
     const uLo = Math.min(-20, ...list.map((c) => c.utility));
     const uHi = Math.max(10, ...list.map((c) => c.utility));
     this.table.caption.textContent =
-      `Candidate motions at noise ${this.session.noise.toFixed(3)}: U = 25·I − 0.8·C − T` +
+      `Candidate motions at noise ${this.session.noise.toFixed(3)}; U = w_I·I − w_C·C − w_T·T, T the metres still owed to the goal` +
       (this.flipNoise !== undefined ? `; at the start the argmax flips to the direct route above noise ${this.flipNoise.toFixed(4)}` : '');
     this.table.body.replaceChildren(
       ...list.map((c, i) => this.candidateRow(c, i === argmax, i === choice, { infoMax, costMax, uLo, uHi })),

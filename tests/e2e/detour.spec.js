@@ -1,0 +1,215 @@
+// End-to-end tests of <disambiguation-detour> on the served chapter page.
+import { test, expect } from '@playwright/test';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { golden, field } from './golden.js';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const SHOTS = '/tmp/shots';
+
+/** Opens the page and waits until the figure's widget has started. */
+async function openDetour(page) {
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/');
+  const el = page.locator('disambiguation-detour#detour');
+  await el.scrollIntoViewIfNeeded();
+  await page.evaluate(() => document.querySelector('#detour').whenReady());
+  return { el, errors };
+}
+
+const row = (el, name) => el.locator(`table.candidates tr[data-name="${name}"]`);
+const info = (el, name) => row(el, name).locator('[data-metric="info"]');
+
+/** Mounts a fresh widget with the given attributes and returns what it shows. */
+async function mount(page, attrs) {
+  return page.evaluate(async (attrs) => {
+    const el = document.createElement('disambiguation-detour');
+    for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    document.body.append(el);
+    await el.whenReady();
+    const before = el.candidates().length;
+    [...el.shadowRoot.querySelectorAll('button')].find((b) => b.textContent === 'Step').click();
+    const result = {
+      messages: el.shadowRoot.querySelector('.messages').textContent,
+      candidates: before,
+      steps: el.shadowRoot.querySelector('[data-readout="steps"]').textContent,
+      noise: el.shadowRoot.querySelector('.noise-value').textContent,
+      trialsLabel: el.shadowRoot.querySelector('.trials-button').textContent,
+      failed: el.state === 'failed',
+    };
+    el.remove();
+    return result;
+  }, attrs);
+}
+
+test('the detour widget renders the corridor, the belief and the candidates', async ({ page }) => {
+  const { el, errors } = await openDetour(page);
+  await expect(el.locator('svg.corridor')).toBeVisible();
+  await expect(el.locator('svg.corridor .belief.prior rect')).toHaveCount(2); // two start hypotheses
+  await expect(el.locator('svg.corridor .truth-marker')).toHaveCount(1);
+  await expect(el.locator('svg.corridor .map-marker')).toHaveCount(1);
+  await expect(el.locator('svg.corridor .door').first()).toBeAttached();
+  await expect(el.locator('[data-readout="entropy"]')).toHaveText('1.000');
+  await expect(el.locator('table.candidates tbody tr')).toHaveCount(7);
+  await expect(el.locator('tr[data-argmax="true"]')).toHaveAttribute('data-name', 'alcove_detour');
+  expect(errors).toEqual([]);
+});
+
+test('every whole-spacing candidate reads 0.000 bits and the alcove more', async ({ page }) => {
+  const { el } = await openDetour(page);
+  const list = await el.evaluate((e) => e.candidates());
+  const whole = list.filter((c) => c.whole_spacings);
+  expect(whole.length).toBeGreaterThanOrEqual(5);
+  for (const c of whole) await expect(info(el, c.name), c.name).toHaveText('0.000');
+  const alcove = Number(await info(el, 'alcove_detour').textContent());
+  expect(alcove).toBeGreaterThan(0);
+  expect(alcove).toBeCloseTo(list.find((c) => c.name === 'alcove_detour').info_bits, 3);
+});
+
+test('the noise slider moves the alcove bits, and past the flip point the argmax', async ({ page }) => {
+  const { el } = await openDetour(page);
+  const slider = el.locator('input[type="range"]');
+  const before = await info(el, 'alcove_detour').textContent();
+  await slider.focus();
+  for (let i = 0; i < 4; i++) await slider.press('ArrowRight');
+  await expect(el.locator('.noise-value')).toHaveText('0.120');
+  await expect(info(el, 'alcove_detour')).not.toHaveText(before);
+  const flip = await page.evaluate(async () => (await import('/widgets/core.js')).loadCore().then((c) => c.detourFlipNoise()));
+  expect(flip).toBeCloseTo(0.2544, 3);
+  await slider.fill('0.25');
+  await expect(el.locator('tr[data-argmax="true"]')).toHaveAttribute('data-name', 'alcove_detour');
+  await slider.fill('0.255');
+  await expect(el.locator('tr[data-argmax="true"]')).toHaveAttribute('data-name', 'direct_to_goal');
+  for (const c of await el.evaluate((e) => e.candidates())) {
+    if (c.whole_spacings) await expect(info(el, c.name)).toHaveText('0.000');
+  }
+  await expect(page).toHaveURL(/detour\.noise=0\.255/);
+});
+
+test('runTrials(200) reproduces the golden digests and the native example', async ({ page }) => {
+  test.setTimeout(300_000);
+  const { el } = await openDetour(page);
+  const got = await el.evaluate((e) => e.runTrials(200));
+  expect(got.noise).toBe(0.1);
+  const expected = golden('detour.txt').filter((g) => field(g.name, 'noise') === '0.1');
+  expect(expected).toHaveLength(2);
+  for (const g of expected) {
+    const p = got.policies.find((x) => x.policy === field(g.name, 'policy'));
+    expect(p.digest, g.name).toBe(g.digest);
+    expect(p.trials).toBe(200);
+  }
+  expect(got.policies.find((p) => p.policy === 'entropy_greedy').success_rate).toBe(0.995);
+  expect(got.policies.find((p) => p.policy === 'goal_greedy').success_rate).toBe(0.475);
+
+  // The native example, same flags: the same figures and digests, number for number.
+  const json = execFileSync(
+    'cargo',
+    ['run', '-q', '--release', '-p', 'ch24_explore', '--example', 'disambiguation_detour', '--',
+      '--trials', '200', '--noise', '0.1', '--json'],
+    { cwd: ROOT, encoding: 'utf8', timeout: 280_000 },
+  );
+  const native = JSON.parse(json);
+  expect(got.noise).toBe(native.noise);
+  for (const n of native.policies) {
+    const p = got.policies.find((x) => x.policy === n.policy);
+    expect([p.trials, p.success_rate, p.digest, p.mean_steps]).toEqual([n.trials, n.success_rate, n.digest, n.mean_steps]);
+  }
+  const shown = await el.evaluate((e) => e.candidates());
+  expect(shown.map((c) => c.name)).toEqual(native.candidates.map((c) => c.name));
+  shown.forEach((c, i) => expect(c.info_bits).toBe(native.candidates[i].info_bits));
+
+  // The button shows both success rates and digests.
+  await el.locator('.trials-button').click();
+  await expect(el.locator('table.trials tr[data-policy="entropy_greedy"] [data-field="success"]')).toHaveText('99.5 %');
+  await expect(el.locator('table.trials tr[data-policy="goal_greedy"] [data-field="digest"]')).toHaveText(
+    expected.find((g) => g.name.includes('goal_greedy')).digest,
+  );
+});
+
+test('the page keeps drawing frames while a trial batch runs', async ({ page }) => {
+  const { el } = await openDetour(page);
+  const r = await el.evaluate(async (e) => {
+    const stamps = [];
+    let on = true;
+    const loop = (t) => { stamps.push(t); if (on) requestAnimationFrame(loop); };
+    requestAnimationFrame(loop);
+    let timers = 0;
+    const timer = setInterval(() => timers++, 20);
+    const started = performance.now();
+    const pending = e.runTrials(1000);
+    const statusWhileRunning = e.shadowRoot.querySelector('.trials-status').textContent;
+    const summary = await pending;
+    const elapsed = performance.now() - started;
+    on = false;
+    clearInterval(timer);
+    const gaps = stamps.slice(1).map((t, i) => t - stamps[i]);
+    return { elapsed, frames: stamps.length, maxGap: Math.max(...gaps), timers, statusWhileRunning, n: summary.policies[0].trials };
+  });
+  expect(r.n).toBe(1000);
+  expect(r.statusWhileRunning).toContain('running');
+  // The batch ran in the worker: frames kept coming, none held up by the batch.
+  expect(r.frames).toBeGreaterThan(3);
+  expect(r.maxGap).toBeLessThan(250);
+  expect(r.timers).toBeGreaterThan(1);
+});
+
+test('Run with reduced motion steps at once to the end, with step and done events', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const { el } = await openDetour(page);
+  const events = await el.evaluate((e) => {
+    const seen = { step: 0, done: null };
+    e.addEventListener('step', () => seen.step++);
+    e.addEventListener('done', (ev) => (seen.done = ev.detail));
+    [...e.shadowRoot.querySelectorAll('button')].find((b) => b.textContent === 'Run').click();
+    return seen;
+  });
+  expect(events.step).toBeGreaterThan(0);
+  expect(events.done).not.toBeNull();
+  expect(events.done.steps).toBe(events.step);
+  await expect(el.locator('[data-readout="outcome"]')).toContainText(/^(success|failure):/);
+  await expect(el.locator('svg.corridor .belief.posterior rect').first()).toBeAttached();
+  await expect(el.getByRole('button', { name: 'Step' })).toBeDisabled();
+  await el.getByRole('button', { name: 'Reset' }).click();
+  await expect(el.locator('[data-readout="steps"]')).toHaveText('0');
+});
+
+test('bad attributes give a clamp note or a clear message and still a working widget', async ({ page }) => {
+  await openDetour(page);
+  const cases = [
+    [{ noise: 'abc' }, 'noise="abc" is not a number; using 0.1', '0.100'],
+    [{ noise: '-3' }, 'clamped to 0', '0.000'],
+    [{ noise: 'NaN' }, 'noise="NaN" is not a number', '0.100'],
+    [{ policy: 'random' }, 'policy="random" is not one of entropy_greedy, goal_greedy', '0.100'],
+    [{ trials: '0' }, 'trials="0" is outside 1–1000; clamped to 1', '0.100'],
+  ];
+  for (const [attrs, message, noise] of cases) {
+    const r = await mount(page, attrs);
+    expect(r.failed, JSON.stringify(attrs)).toBe(false);
+    expect(r.messages).toContain(message);
+    expect(r.noise).toBe(noise);
+    expect(r.candidates).toBeGreaterThan(0);
+    expect(r.steps).toBe('1');
+  }
+  expect((await mount(page, { trials: '0' })).trialsLabel).toBe('Run 1 trial');
+  // The API refuses a zero-trial batch with the core's message.
+  const err = await page.evaluate(() => document.querySelector('#detour').runTrials(0).catch((e) => e.message));
+  expect(err).toContain('a trial batch needs at least one trial');
+});
+
+for (const width of [1200, 390]) {
+  for (const scheme of ['light', 'dark']) {
+    test(`screenshot at ${width} px, ${scheme}`, async ({ page }) => {
+      mkdirSync(SHOTS, { recursive: true });
+      await page.setViewportSize({ width, height: 1000 });
+      await page.emulateMedia({ colorScheme: scheme });
+      const { el } = await openDetour(page);
+      await el.getByRole('button', { name: 'Step' }).click();
+      await el.evaluate((e) => e.runTrials(200));
+      await el.locator('table.trials').waitFor();
+      await el.getByRole('button', { name: 'Step' }).focus();
+      await page.locator('#detour-figure').screenshot({ path: `${SHOTS}/detour-${width}-${scheme}.png` });
+    });
+  }
+}
