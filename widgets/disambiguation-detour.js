@@ -139,6 +139,7 @@ export class DisambiguationDetour extends ChapterWidget {
       'p',
       { class: 'legend' },
       item('truth', 'true position'),
+      item('door', 'door'),
       item('map', 'MAP hypothesis'),
       item('prior', 'belief before the first step (prior)'),
       item('posterior', 'belief after correction (posterior)'),
@@ -334,25 +335,31 @@ export class DisambiguationDetour extends ChapterWidget {
     const cellW = x(c.layout.cell_m) - x(0);
     const top = 26; // corridor's upper wall
     const floor = 44; // corridor's height
-    const histTop = top + floor + 46;
+    const histTop = top + floor + 54; // room for the alcove and hypothesis labels
     const histH = 90;
     const H = histTop + histH + 28;
     this.figure.setAttribute('viewBox', `0 0 ${W} ${H}`);
 
     const layer = [];
+    let alcove = null;
     // Floor and walls; doors are openings in the upper wall, the alcove a recess in the lower.
     layer.push(s('rect', { class: 'floor', x: x(0), y: top, width: x(len) - x(0), height: floor }));
     for (const run of featureRuns(c.features)) {
       const x0 = x(run.from * c.layout.cell_m - c.layout.cell_m / 2);
       const x1 = x(run.to * c.layout.cell_m - c.layout.cell_m / 2);
       if (run.feature === 'door') layer.push(s('rect', { class: 'door', x: x0, y: top - 8, width: x1 - x0, height: 8 }));
-      if (run.feature === 'alcove') {
-        layer.push(s('rect', { class: 'floor alcove', x: x0, y: top + floor, width: x1 - x0, height: 12 }));
-        layer.push(s('text', { class: 'label', x: (x0 + x1) / 2, y: top + floor + 26, 'text-anchor': 'middle', text: 'alcove' }));
-      }
+      if (run.feature === 'alcove') alcove = [x0, x1];
     }
     layer.push(s('line', { class: 'wall', x1: x(0), x2: x(len), y1: top, y2: top }));
     layer.push(s('line', { class: 'wall', x1: x(0), x2: x(len), y1: top + floor, y2: top + floor }));
+    if (alcove) {
+      // A recess in the lower wall: floor colour over the wall, walled on three sides.
+      const [x0, x1] = alcove;
+      const b = top + floor;
+      layer.push(s('rect', { class: 'floor', x: x0, y: b - 2, width: x1 - x0, height: 14 }));
+      layer.push(s('path', { class: 'alcove', d: `M${x0} ${b} V${b + 12} H${x1} V${b}` }));
+      layer.push(s('text', { class: 'label', x: (x0 + x1) / 2, y: b + 26, 'text-anchor': 'middle', text: 'alcove' }));
+    }
 
     // Goal: a flag; start hypotheses: ticks under the floor.
     const gx = x(c.layout.goal_m);
@@ -390,9 +397,10 @@ export class DisambiguationDetour extends ChapterWidget {
     const tick = c.layout.door_spacing_m * (narrow ? 2 : 1);
     for (let m = 0; m <= len + 1e-9; m += tick) {
       layer.push(s('line', { class: 'axis', x1: x(m), x2: x(m), y1: y(0), y2: y(0) + 4 }));
-      layer.push(s('text', { class: 'label muted', x: x(m), y: y(0) + 17, 'text-anchor': 'middle', text: `${m}` }));
+      const last = m + tick > len + 1e-9;
+      const text = last ? `${m} m` : `${m}`;
+      layer.push(s('text', { class: 'label muted', x: x(m), y: y(0) + 17, 'text-anchor': last ? 'end' : 'middle', text }));
     }
-    layer.push(s('text', { class: 'label muted', x: x(len), y: y(0) + 17, 'text-anchor': 'end', text: narrow ? '' : 'm' }));
     this.figure.replaceChildren(s('title', { text: this.figureSummary() }), ...layer);
   }
 
@@ -485,7 +493,8 @@ export class DisambiguationDetour extends ChapterWidget {
    * digest, … }] }.
    */
   async runTrials(n = this.values.trials) {
-    await this.whenReady();
+    // Awaited only when needed, so that the 'running…' state shows in the same task as the call.
+    if (this.state !== 'ready') await this.whenReady();
     const p = this.trialPanel;
     const noise = this.values.noise;
     const baseSeed = this.values.seed;
