@@ -43,7 +43,11 @@ fn trial_batches_match_the_native_golden_digests() {
         let noise: f64 = field(&name, "noise").parse().unwrap();
         let summary = detour_trials(noise, trials, policy, BASE_SEED)
             .unwrap_or_else(|e| panic!("{name}: {}", message(e)));
-        assert_eq!(get(&summary, "digest").as_string().unwrap(), expected, "{name}");
+        assert_eq!(
+            get(&summary, "digest").as_string().unwrap(),
+            expected,
+            "{name}"
+        );
         assert_eq!(get(&summary, "policy").as_string().unwrap(), policy);
     }
 }
@@ -96,7 +100,10 @@ fn whole_spacing_candidates_score_zero_and_the_alcove_does_not() {
 fn the_session_reports_its_state() {
     let mut s = DetourSession::new(0.1, BASE_SEED, "entropy_greedy").unwrap();
     assert_eq!(s.belief().len(), 100);
-    assert!((s.entropy_bits() - 1.0).abs() < 1e-12, "two equal hypotheses");
+    assert!(
+        (s.entropy_bits() - 1.0).abs() < 1e-12,
+        "two equal hypotheses"
+    );
     assert!(!s.done());
     let corridor = s.corridor().unwrap();
     assert_eq!(get(&corridor, "cells").as_f64(), Some(100.0));
@@ -105,13 +112,19 @@ fn the_session_reports_its_state() {
     s.set_noise(0.3).unwrap();
     assert_eq!(s.noise(), 0.3);
     assert!(s.set_noise(0.7).is_err());
-    assert_eq!(s.noise(), 0.3, "a refused noise leaves the session as it was");
+    assert_eq!(
+        s.noise(),
+        0.3,
+        "a refused noise leaves the session as it was"
+    );
 }
 
 #[wasm_bindgen_test]
 fn bad_input_is_refused_with_the_core_message() {
     for noise in [f64::NAN, -0.1, 0.51, f64::INFINITY] {
-        let err = DetourSession::new(noise, 1.0, "entropy_greedy").err().unwrap();
+        let err = DetourSession::new(noise, 1.0, "entropy_greedy")
+            .err()
+            .unwrap();
         assert!(message(err).contains("detector noise must be a number in 0..=0.5"));
         let err = detour_trials(noise, 10.0, "goal_greedy", BASE_SEED).unwrap_err();
         assert!(message(err).contains("detector noise"));
