@@ -147,6 +147,7 @@ test('the page keeps drawing frames while a trial batch runs', async ({ page }) 
     const gaps = stamps.slice(1).map((t, i) => t - stamps[i]);
     return { elapsed, frames: stamps.length, maxGap: Math.max(...gaps), timers, statusWhileRunning, n: summary.policies[0].trials };
   });
+  console.log(`1000 × 2 trials: ${r.elapsed.toFixed(0)} ms, ${r.frames} frames, longest gap ${r.maxGap.toFixed(0)} ms`);
   expect(r.n).toBe(1000);
   expect(r.statusWhileRunning).toContain('running');
   // The batch ran in the worker: frames kept coming, none held up by the batch.
@@ -173,6 +174,21 @@ test('Run with reduced motion steps at once to the end, with step and done event
   await expect(el.getByRole('button', { name: 'Step' })).toBeDisabled();
   await el.getByRole('button', { name: 'Reset' }).click();
   await expect(el.locator('[data-readout="steps"]')).toHaveText('0');
+});
+
+test('Run animates the episode one decision at a time until done', async ({ page }) => {
+  const { el } = await openDetour(page);
+  await el.evaluate((e) => {
+    const times = [];
+    e.addEventListener('step', () => times.push(performance.now()));
+    window.detourDone = new Promise((resolve) => e.addEventListener('done', (ev) => resolve({ times, outcome: ev.detail })));
+  });
+  await el.getByRole('button', { name: 'Run', exact: true }).click();
+  const { times, outcome } = await page.evaluate(() => window.detourDone);
+  expect(times.length).toBe(outcome.steps);
+  if (times.length > 1) expect(times[1] - times[0]).toBeGreaterThan(300); // animated, not instant
+  expect(outcome.distance_to_goal_m).toBeGreaterThanOrEqual(0);
+  await expect(el.locator('[data-readout="outcome"]')).toContainText(/^(success|failure):/);
 });
 
 test('bad attributes give a clamp note or a clear message and still a working widget', async ({ page }) => {
