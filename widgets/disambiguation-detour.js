@@ -391,7 +391,8 @@ export class DisambiguationDetour extends ChapterWidget {
       bars.append(s('rect', { x: bx + 0.5, y: y(p), width: Math.max(1, cellW - 1), height: histH * p }));
     });
     layer.push(bars);
-    layer.push(s('line', { class: 'map-line', x1: mx, x2: mx, y1: top + floor, y2: y(0) }));
+    // The MAP guide starts below the feature labels so that it never strikes through them.
+    layer.push(s('line', { class: 'map-line', x1: mx, x2: mx, y1: top + floor + 32, y2: y(0) }));
 
     // Metre axis, every door spacing (every two on a narrow screen).
     const tick = c.layout.door_spacing_m * (narrow ? 2 : 1);

@@ -221,6 +221,7 @@ for (const width of [1200, 390]) {
       await page.setViewportSize({ width, height: 1000 });
       await page.emulateMedia({ colorScheme: scheme });
       const { el } = await openDetour(page);
+      await page.locator('#detour-figure').screenshot({ path: `${SHOTS}/detour-${width}-${scheme}-start.png` });
       await el.getByRole('button', { name: 'Step' }).click();
       await el.evaluate((e) => e.runTrials(200));
       await el.locator('table.trials').waitFor();
