@@ -1,1 +1,764 @@
-//! (to be written)
+//! The exploration loop: identify, select, execute — one cell at a time.
+//!
+//! [`Explorer`] is driven step by step (the browser widget calls
+//! [`Explorer::step`] once per animation tick) or to the end
+//! ([`Explorer::run_to_end`]). Each step moves the robot one cell along its
+//! current path, or rescans in place when the chosen target is the cell it
+//! stands on, then takes a scan and appends a [`TracePoint`].
+//!
+//! Decisions (frontier policies): find the frontier regions, expand the
+//! navigation field from the robot, score one candidate per reachable region,
+//! then either stop or adopt the best candidate's path. A fresh decision is
+//! made when the path runs out and every `replan_every` steps.
+//!
+//! Stop rules, checked at each decision (and the first two before each move):
+//! * `Budget` — distance travelled reached `budget_m`;
+//! * `StepCap` — `max_steps` steps taken (moves and in-place rescans);
+//! * `NoFrontiers` — no frontier region of `min_frontier_size` cells has a
+//!   reachable target;
+//! * `GainRate` — the best `I / C` over the candidates is below `ε`. A
+//!   candidate under the wheels has `C ≈ 0`; its cost is floored at one cell
+//!   (the grid resolution) so the rate stays finite and "I bits for one step";
+//! * `Stalled` — more than `max_stall` consecutive in-place rescans (the
+//!   nearest-frontier stall: the cheapest frontier is where the robot stands,
+//!   and rescanning does not clear it);
+//! * `SweepDone` — the lawnmower ran out of waypoints.
+
+use serde::Serialize;
+
+use crate::digest::Digest;
+use crate::frontier::{detect_frontiers, Frontier};
+use crate::grid::{bresenham, CellClass, OccGrid, Thresholds};
+use crate::info_gain::GainEstimator;
+use crate::nav_field::NavField;
+use crate::policy::{boustrophedon, Policy};
+use crate::rng::SeededRng;
+use crate::sensor::{integrate_scan, simulate_scan, InverseModel, PlannerSensor, Pose, RangeSensor, ScanScratch};
+use crate::utility::{gain_rate, score_candidates, Candidate, Weights};
+use crate::world::World;
+
+/// Why a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    NoFrontiers,
+    GainRate,
+    Budget,
+    StepCap,
+    Stalled,
+    SweepDone,
+}
+
+impl StopReason {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            StopReason::NoFrontiers => "no_frontiers",
+            StopReason::GainRate => "gain_rate",
+            StopReason::Budget => "budget",
+            StopReason::StepCap => "step_cap",
+            StopReason::Stalled => "stalled",
+            StopReason::SweepDone => "sweep_done",
+        }
+    }
+}
+
+/// Everything a run is parameterised by, apart from the world and the seed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Config {
+    pub policy: Policy,
+    /// `w_I` (set from the policy by [`Config::new`]), `w_G`, `w_C` (0–2).
+    pub weights: Weights,
+    /// Gain-per-cost floor ε, bits per metre.
+    pub epsilon: f64,
+    /// Distance budget, metres.
+    pub budget_m: f64,
+    pub max_steps: usize,
+    pub max_stall: usize,
+    pub sensor: RangeSensor,
+    pub planner: PlannerSensor,
+    pub inverse: InverseModel,
+    pub thresholds: Thresholds,
+    pub min_frontier_size: usize,
+    /// Obstacle inflation for the navigation field, cells.
+    pub inflation: usize,
+    /// How far (cells) a target may move from a frontier's representative.
+    pub target_radius: usize,
+    pub replan_every: usize,
+    /// Lawnmower lane spacing, cells.
+    pub lane_spacing: usize,
+    /// Lawnmower margin from the map border, cells.
+    pub lane_margin: usize,
+    /// Log-odds clamp of the belief.
+    pub clamp: f64,
+}
+
+impl Config {
+    pub fn new(policy: Policy) -> Self {
+        Self {
+            policy,
+            weights: Weights {
+                w_i: policy.w_i(),
+                w_g: 0.0,
+                w_c: 0.35,
+            },
+            epsilon: 0.5,
+            budget_m: 150.0,
+            max_steps: 2500,
+            max_stall: 30,
+            sensor: RangeSensor::default(),
+            planner: PlannerSensor::default(),
+            inverse: InverseModel::default(),
+            thresholds: Thresholds::default(),
+            min_frontier_size: 3,
+            inflation: 1,
+            target_radius: 3,
+            replan_every: 8,
+            lane_spacing: 8,
+            lane_margin: 3,
+            clamp: crate::grid::LOG_ODDS_CLAMP,
+        }
+    }
+
+    pub fn with_w_c(mut self, w_c: f64) -> Self {
+        self.weights.w_c = w_c;
+        self
+    }
+
+    pub fn with_epsilon(mut self, epsilon: f64) -> Self {
+        self.epsilon = epsilon;
+        self
+    }
+
+    /// Refuses values the loop cannot give a meaning to.
+    pub fn validate(&self) -> Result<(), String> {
+        let w = &self.weights;
+        if !(w.w_c.is_finite() && (0.0..=2.0).contains(&w.w_c)) {
+            return Err(format!("w_C must be a number in [0, 2] (got {})", w.w_c));
+        }
+        if !(w.w_i.is_finite() && w.w_i >= 0.0) {
+            return Err(format!("w_I must be a non-negative number (got {})", w.w_i));
+        }
+        if !(w.w_g.is_finite() && w.w_g >= 0.0) {
+            return Err(format!("w_G must be a non-negative number (got {})", w.w_g));
+        }
+        if !(self.epsilon.is_finite() && self.epsilon >= 0.0) {
+            return Err(format!(
+                "ε (gain-per-cost floor) must be a non-negative number (got {})",
+                self.epsilon
+            ));
+        }
+        if !(self.budget_m > 0.0) {
+            return Err(format!("budget must be positive metres (got {})", self.budget_m));
+        }
+        if self.max_steps == 0 {
+            return Err("max_steps must be at least 1".into());
+        }
+        if !(self.clamp.is_finite() && self.clamp > 0.0) {
+            return Err(format!("log-odds clamp must be positive (got {})", self.clamp));
+        }
+        self.sensor.validate()?;
+        self.planner.validate()?;
+        self.inverse.validate()?;
+        self.thresholds.validate()?;
+        Ok(())
+    }
+}
+
+/// One step of the trace (what the sparkline and the stopping chart draw).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TracePoint {
+    pub step: usize,
+    pub distance_m: f64,
+    pub entropy_bits: f64,
+    /// Fraction of all cells classified free or occupied.
+    pub cells_resolved: f64,
+    /// Bits cleared so far per metre travelled (0 before the first metre).
+    pub bits_per_metre: f64,
+    /// This step was an in-place rescan (the target was under the wheels).
+    pub stalled: bool,
+}
+
+/// One decision, as the widget shows it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Decision {
+    /// Scored candidates, best first (empty for the lawnmower).
+    pub candidates: Vec<Candidate>,
+    /// Index of the chosen candidate (always 0 when there is one).
+    pub chosen: Option<usize>,
+    /// Where the robot is heading, `[x, y]`.
+    pub target: Option<[usize; 2]>,
+    /// Cells from the robot (excluded) to the target (included).
+    pub path: Vec<[usize; 2]>,
+    /// Best gain-per-cost rate among the candidates, bits per metre.
+    pub best_rate: Option<f64>,
+    pub stop: Option<StopReason>,
+}
+
+/// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub policy: Policy,
+    pub seed: u64,
+    pub w_c: f64,
+    /// Cleared at least 5/6 of the initial entropy (4000 of 4800 bits).
+    pub reached_target: bool,
+    pub distance_to_target_m: Option<f64>,
+    pub total_distance_m: f64,
+    pub final_entropy_bits: f64,
+    pub cells_resolved: f64,
+    pub bits_per_metre: f64,
+    pub stop_reason: StopReason,
+    pub digest: String,
+    pub distance_to_90_m: Option<f64>,
+    pub distance_to_99_m: Option<f64>,
+}
+
+/// The explorer: true world, belief, robot, and the loop's state.
+#[derive(Clone, Debug)]
+pub struct Explorer {
+    world: World,
+    config: Config,
+    seed: u64,
+    rng: SeededRng,
+    grid: OccGrid,
+    cell: usize,
+    heading: f64,
+    /// Remaining path, stored reversed (next cell last).
+    path: Vec<usize>,
+    arrival_heading: Option<f64>,
+    frontiers: Vec<Frontier>,
+    decision: Option<Decision>,
+    trace: Vec<TracePoint>,
+    stop: Option<StopReason>,
+    distance: f64,
+    steps: usize,
+    stall_steps: usize,
+    consecutive_stall: usize,
+    decisions: usize,
+    since_decide: usize,
+    waypoints: Vec<(usize, usize)>,
+    next_waypoint: usize,
+    initial_entropy: f64,
+    scan_scratch: ScanScratch,
+    gain: GainEstimator,
+}
+
+impl Explorer {
+    /// Drops the robot at the world's start with a virgin map and takes the
+    /// first scan (facing +x).
+    pub fn new(world: World, config: Config, seed: u64) -> Result<Self, String> {
+        config.validate()?;
+        let grid = world.blank_grid().with_clamp(config.clamp);
+        let (sx, sy) = world.start();
+        let cell = grid.index(sx, sy);
+        let m = config.lane_margin;
+        let (w, h) = (world.width(), world.height());
+        let waypoints = if w > 2 * m && h > 2 * m {
+            boustrophedon(m, m, w - 1 - m, h - 1 - m, config.lane_spacing)
+        } else {
+            boustrophedon(0, 0, w - 1, h - 1, config.lane_spacing)
+        };
+        let initial_entropy = grid.entropy_bits();
+        let mut e = Self {
+            world,
+            config,
+            seed,
+            rng: SeededRng::new(seed),
+            grid,
+            cell,
+            heading: 0.0,
+            path: Vec::new(),
+            arrival_heading: None,
+            frontiers: Vec::new(),
+            decision: None,
+            trace: Vec::new(),
+            stop: None,
+            distance: 0.0,
+            steps: 0,
+            stall_steps: 0,
+            consecutive_stall: 0,
+            decisions: 0,
+            since_decide: 0,
+            waypoints,
+            next_waypoint: 0,
+            initial_entropy,
+            scan_scratch: ScanScratch::default(),
+            gain: GainEstimator::new(),
+        };
+        e.scan();
+        e.record(false);
+        Ok(e)
+    }
+
+    // ---- accessors ------------------------------------------------------
+
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+    pub fn grid(&self) -> &OccGrid {
+        &self.grid
+    }
+    /// The robot's pose (cell centre, heading).
+    pub fn pose(&self) -> Pose {
+        let (x, y) = self.grid.xy(self.cell);
+        let c = self.grid.cell_center(x, y);
+        Pose {
+            x: c[0],
+            y: c[1],
+            heading: self.heading,
+        }
+    }
+    /// The robot's cell `[x, y]`.
+    pub fn robot_cell(&self) -> [usize; 2] {
+        let (x, y) = self.grid.xy(self.cell);
+        [x, y]
+    }
+    /// Remaining path, next cell first, `[x, y]`.
+    pub fn path(&self) -> Vec<[usize; 2]> {
+        self.path
+            .iter()
+            .rev()
+            .map(|&i| {
+                let (x, y) = self.grid.xy(i);
+                [x, y]
+            })
+            .collect()
+    }
+    /// Frontier regions found by the last decision (frontier policies).
+    pub fn frontiers(&self) -> &[Frontier] {
+        &self.frontiers
+    }
+    /// Frontier regions of the current map, computed now (any policy).
+    pub fn current_frontiers(&self) -> Vec<Frontier> {
+        detect_frontiers(&self.grid, &self.config.thresholds, self.config.min_frontier_size)
+    }
+    /// Candidates of the last decision, best first.
+    pub fn candidates(&self) -> &[Candidate] {
+        self.decision.as_ref().map_or(&[], |d| &d.candidates)
+    }
+    pub fn last_decision(&self) -> Option<&Decision> {
+        self.decision.as_ref()
+    }
+    pub fn trace(&self) -> &[TracePoint] {
+        &self.trace
+    }
+    pub fn stop_reason(&self) -> Option<StopReason> {
+        self.stop
+    }
+    pub fn is_done(&self) -> bool {
+        self.stop.is_some()
+    }
+    pub fn distance_m(&self) -> f64 {
+        self.distance
+    }
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    /// Steps spent rescanning in place because the target was under the wheels.
+    pub fn stall_steps(&self) -> usize {
+        self.stall_steps
+    }
+    pub fn decisions(&self) -> usize {
+        self.decisions
+    }
+    pub fn initial_entropy_bits(&self) -> f64 {
+        self.initial_entropy
+    }
+    /// Lawnmower waypoints `(x, y)` and the index of the next one.
+    pub fn waypoints(&self) -> (&[(usize, usize)], usize) {
+        (&self.waypoints, self.next_waypoint)
+    }
+
+    // ---- the loop -------------------------------------------------------
+
+    /// Identify and select: makes a new decision from the current map and
+    /// adopts its path (or records the stop).
+    pub fn decide(&mut self) -> &Decision {
+        let d = self.make_decision();
+        if let Some(r) = d.stop {
+            self.stop = Some(r);
+        }
+        self.decisions += 1;
+        self.since_decide = 0;
+        self.decision = Some(d);
+        self.decision.as_ref().expect("just set")
+    }
+
+    fn make_decision(&mut self) -> Decision {
+        let mut d = Decision {
+            candidates: Vec::new(),
+            chosen: None,
+            target: None,
+            path: Vec::new(),
+            best_rate: None,
+            stop: None,
+        };
+        if let Some(r) = self.stop.or_else(|| self.limits_reached()) {
+            d.stop = Some(r);
+            return d;
+        }
+        if self.config.policy == Policy::Lawnmower {
+            self.lawnmower_leg(&mut d);
+            return d;
+        }
+        let th = self.config.thresholds;
+        self.frontiers = detect_frontiers(&self.grid, &th, self.config.min_frontier_size);
+        if self.frontiers.is_empty() {
+            // Small regions are dropped only while bigger ones exist: the run
+            // never declares the map finished with a reachable frontier left.
+            self.frontiers = detect_frontiers(&self.grid, &th, 1);
+        }
+        let nav = NavField::new(&self.grid, self.cell, &th, self.config.inflation);
+        let candidates = score_candidates(
+            &self.grid,
+            &self.frontiers,
+            &nav,
+            &self.config.planner,
+            &self.config.weights,
+            self.config.target_radius,
+            &mut self.gain,
+        );
+        if candidates.is_empty() {
+            d.stop = Some(StopReason::NoFrontiers);
+            return d;
+        }
+        let res = self.grid.resolution();
+        let best_rate = candidates
+            .iter()
+            .map(|c| gain_rate(c, res))
+            .fold(f64::NEG_INFINITY, f64::max);
+        d.best_rate = Some(best_rate);
+        if best_rate < self.config.epsilon {
+            d.candidates = candidates;
+            d.stop = Some(StopReason::GainRate);
+            return d;
+        }
+        let best = &candidates[0];
+        let target = self.grid.index(best.target[0], best.target[1]);
+        let path = nav.path_to(target);
+        self.adopt_path(&path, Some(best.heading));
+        d.chosen = Some(0);
+        d.target = Some(best.target);
+        d.path = self.path();
+        d.candidates = candidates;
+        d
+    }
+
+    fn limits_reached(&self) -> Option<StopReason> {
+        if self.distance >= self.config.budget_m {
+            Some(StopReason::Budget)
+        } else if self.steps >= self.config.max_steps {
+            Some(StopReason::StepCap)
+        } else {
+            None
+        }
+    }
+
+    /// `path` runs from the robot's cell to the target, both included.
+    fn adopt_path(&mut self, path: &[usize], arrival_heading: Option<f64>) {
+        self.path.clear();
+        self.path.extend(path.iter().skip(1).rev());
+        self.arrival_heading = arrival_heading;
+    }
+
+    /// The lawnmower's next leg (see `policy` for the rule).
+    fn lawnmower_leg(&mut self, d: &mut Decision) {
+        let th = self.config.thresholds;
+        while self.next_waypoint < self.waypoints.len() {
+            let (wx, wy) = self.waypoints[self.next_waypoint];
+            let (x, y) = self.grid.xy(self.cell);
+            if (x, y) == (wx, wy) {
+                self.next_waypoint += 1;
+                continue;
+            }
+            d.target = Some([wx, wy]);
+            // Straight on, if the next cell of the lane is mapped free.
+            let next = bresenham((x as i64, y as i64), (wx as i64, wy as i64))
+                .nth(1)
+                .expect("distinct ends give at least two cells");
+            if self.free_step((x as i64, y as i64), next, &th) {
+                let j = self.grid.index(next.0 as usize, next.1 as usize);
+                self.adopt_path(&[self.cell, j], None);
+                d.path = self.path();
+                return;
+            }
+            // Not yet known to be free (rather than known to be a wall): hold
+            // and rescan facing the lane, for at most `max_stall` scans.
+            let ahead_unknown = self
+                .grid
+                .index_checked(next.0, next.1)
+                .is_some_and(|j| self.grid.classify(j, &th) == CellClass::Unknown);
+            if ahead_unknown && self.consecutive_stall < self.config.max_stall {
+                let heading = libm::atan2(wy as f64 - y as f64, wx as f64 - x as f64);
+                self.adopt_path(&[self.cell], Some(heading));
+                return;
+            }
+            // Blocked: plan round through the known map.
+            let nav = NavField::new(&self.grid, self.cell, &th, 0);
+            let d2 = |i: usize| {
+                let (cx, cy) = self.grid.xy(i);
+                let (dx, dy) = (cx as i64 - wx as i64, cy as i64 - wy as i64);
+                dx * dx + dy * dy
+            };
+            let here = d2(self.cell);
+            let mut best: Option<(i64, f64, usize)> = None;
+            for (i, &c) in nav.costs().iter().enumerate() {
+                if c.is_finite() {
+                    let key = (d2(i), c, i);
+                    if best.is_none_or(|b| key < b) {
+                        best = Some(key);
+                    }
+                }
+            }
+            match best {
+                Some((dist2, _, i)) if dist2 < here => {
+                    let path = nav.path_to(i);
+                    self.adopt_path(&path, None);
+                    d.path = self.path();
+                    return;
+                }
+                _ => {
+                    // Nothing reachable is nearer the waypoint: give it up.
+                    self.next_waypoint += 1;
+                }
+            }
+        }
+        d.target = None;
+        d.stop = Some(StopReason::SweepDone);
+    }
+
+    /// Whether the current target still has a frontier cell within
+    /// `target_radius + 1` cells. A target whose frontier has been cleared
+    /// on the way is not worth finishing the drive for.
+    fn target_still_open(&self) -> bool {
+        let Some(&goal) = self.path.first() else {
+            return false;
+        };
+        let th = &self.config.thresholds;
+        let (gx, gy) = self.grid.xy(goal);
+        let r = self.config.target_radius as i64 + 1;
+        let class = |x: i64, y: i64| {
+            self.grid
+                .index_checked(x, y)
+                .map(|i| self.grid.classify(i, th))
+        };
+        for y in gy as i64 - r..=gy as i64 + r {
+            for x in gx as i64 - r..=gx as i64 + r {
+                if class(x, y) != Some(CellClass::Free) {
+                    continue;
+                }
+                let unknown_next = [(1, 0), (-1, 0), (0, 1), (0, -1)]
+                    .iter()
+                    .any(|&(dx, dy)| class(x + dx, y + dy) == Some(CellClass::Unknown));
+                if unknown_next {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    fn free_step(&self, from: (i64, i64), to: (i64, i64), th: &Thresholds) -> bool {
+        let free = |x: i64, y: i64| {
+            self.grid
+                .index_checked(x, y)
+                .is_some_and(|i| self.grid.classify(i, th) == CellClass::Free)
+        };
+        if !free(to.0, to.1) {
+            return false;
+        }
+        if from.0 != to.0 && from.1 != to.1 {
+            return free(to.0, from.1) && free(from.0, to.1);
+        }
+        true
+    }
+
+    /// Execute: one move along the path (or an in-place rescan), then a scan.
+    /// Returns `false` once the run has stopped.
+    pub fn step(&mut self) -> bool {
+        if self.stop.is_some() {
+            return false;
+        }
+        if let Some(r) = self.limits_reached() {
+            self.stop = Some(r);
+            return false;
+        }
+        let replan = self.config.policy != Policy::Lawnmower
+            && self.since_decide >= self.config.replan_every.max(1)
+            && !self.target_still_open();
+        if self.path.is_empty() || replan {
+            self.decide();
+            if self.stop.is_some() {
+                return false;
+            }
+        }
+        let stalled = match self.path.pop() {
+            Some(next) => {
+                let (x0, y0) = self.grid.xy(self.cell);
+                let (x1, y1) = self.grid.xy(next);
+                let (dx, dy) = (x1 as f64 - x0 as f64, y1 as f64 - y0 as f64);
+                let res = self.grid.resolution();
+                self.distance += if dx != 0.0 && dy != 0.0 {
+                    res * core::f64::consts::SQRT_2
+                } else {
+                    res
+                };
+                self.heading = libm::atan2(dy, dx);
+                self.cell = next;
+                if self.path.is_empty() {
+                    if let Some(h) = self.arrival_heading {
+                        self.heading = h;
+                    }
+                }
+                self.consecutive_stall = 0;
+                false
+            }
+            None => {
+                // The target is the cell under the wheels: turn and rescan.
+                if let Some(h) = self.arrival_heading {
+                    self.heading = h;
+                }
+                self.stall_steps += 1;
+                self.consecutive_stall += 1;
+                true
+            }
+        };
+        self.steps += 1;
+        self.since_decide += 1;
+        self.scan();
+        self.record(stalled);
+        if stalled
+            && self.config.policy != Policy::Lawnmower
+            && self.consecutive_stall > self.config.max_stall
+        {
+            self.stop = Some(StopReason::Stalled);
+            return false;
+        }
+        true
+    }
+
+    /// Steps until a stop rule fires, then summarises.
+    pub fn run_to_end(&mut self) -> Summary {
+        while self.step() {}
+        self.summary()
+    }
+
+    fn scan(&mut self) {
+        // The footprint: the robot is standing on this cell, so it is free.
+        let clamp = self.grid.clamp();
+        self.grid.set_log_odds(self.cell, -clamp);
+        let pose = self.pose();
+        let scan = simulate_scan(&self.world, &self.grid, &pose, &self.config.sensor, &mut self.rng);
+        integrate_scan(&mut self.grid, &scan, &self.config.inverse, &mut self.scan_scratch);
+    }
+
+    fn record(&mut self, stalled: bool) {
+        let h = self.grid.entropy_bits();
+        let cleared = self.initial_entropy - h;
+        self.trace.push(TracePoint {
+            step: self.steps,
+            distance_m: self.distance,
+            entropy_bits: h,
+            cells_resolved: self.grid.resolved_fraction(&self.config.thresholds),
+            bits_per_metre: if self.distance > 0.0 {
+                cleared / self.distance
+            } else {
+                0.0
+            },
+            stalled,
+        });
+    }
+
+    /// Bits that count as "mapped": 5/6 of the initial entropy (4000 of 4800).
+    pub fn target_bits(&self) -> f64 {
+        self.initial_entropy * 5.0 / 6.0
+    }
+
+    /// The run's digest: policy, seed, w_C, every trace point, the final log
+    /// odds and the stop reason.
+    pub fn digest(&self) -> String {
+        let mut d = Digest::new();
+        d.str(self.config.policy.as_str())
+            .u64(self.seed)
+            .f64(self.config.weights.w_c)
+            .usize(self.trace.len());
+        for t in &self.trace {
+            d.usize(t.step)
+                .f64(t.distance_m)
+                .f64(t.entropy_bits)
+                .f64(t.cells_resolved)
+                .f64(t.bits_per_metre)
+                .bool(t.stalled);
+        }
+        d.f64s(self.grid.log_odds());
+        d.str(self.stop.map_or("running", |r| r.as_str()));
+        d.hex().unwrap_or_else(|e| format!("nan:{}", e.position))
+    }
+
+    /// The summary of the run so far (stop reason `step_cap` if still running).
+    pub fn summary(&self) -> Summary {
+        let last = self.trace.last().copied().expect("the first scan is traced");
+        let target = self.target_bits();
+        let first = |pred: &dyn Fn(&TracePoint) -> bool| {
+            self.trace.iter().find(|t| pred(t)).map(|t| t.distance_m)
+        };
+        let distance_to_target_m = first(&|t| self.initial_entropy - t.entropy_bits >= target);
+        Summary {
+            policy: self.config.policy,
+            seed: self.seed,
+            w_c: self.config.weights.w_c,
+            reached_target: distance_to_target_m.is_some(),
+            distance_to_target_m,
+            total_distance_m: self.distance,
+            final_entropy_bits: last.entropy_bits,
+            cells_resolved: last.cells_resolved,
+            bits_per_metre: last.bits_per_metre,
+            stop_reason: self.stop.unwrap_or(StopReason::StepCap),
+            digest: self.digest(),
+            distance_to_90_m: first(&|t| t.cells_resolved >= 0.90),
+            distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_weights_and_epsilon_are_refused() {
+        let world = World::apartment();
+        for (w_c, eps) in [(-0.1, 1.0), (f64::NAN, 1.0), (2.5, 1.0), (0.35, -1.0), (0.35, f64::NAN)] {
+            let cfg = Config::new(Policy::Utility).with_w_c(w_c).with_epsilon(eps);
+            let e = Explorer::new(world.clone(), cfg, 1).unwrap_err();
+            assert!(e.contains("w_C") || e.contains('ε'), "{e}");
+        }
+    }
+
+    #[test]
+    fn first_scan_is_traced_at_zero_distance() {
+        let e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
+        assert_eq!(e.trace().len(), 1);
+        assert_eq!(e.trace()[0].distance_m, 0.0);
+        assert!(e.trace()[0].entropy_bits < 4800.0);
+    }
+
+    #[test]
+    fn decide_returns_candidates_and_a_path_mid_run() {
+        let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 2).unwrap();
+        for _ in 0..20 {
+            e.step();
+        }
+        let d = e.decide().clone();
+        assert!(!d.candidates.is_empty());
+        assert_eq!(d.chosen, Some(0));
+        assert!(d.candidates.windows(2).all(|w| w[0].utility >= w[1].utility));
+        assert_eq!(d.path, e.path());
+    }
+}

@@ -1,1 +1,190 @@
-//! (to be written)
+//! Yamauchi's frontiers: where mapped free space meets the unknown.
+//!
+//! A frontier cell is a cell classified free with at least one 4-neighbour
+//! classified unknown. Frontier cells are grouped into 8-connected regions by
+//! a breadth-first flood started from each unvisited frontier cell in
+//! row-major order, so regions come out ordered by their first cell and the
+//! result never depends on anything but the grid. Regions smaller than
+//! `min_size` are dropped.
+//!
+//! Coordinates: cells are `[x, y]` grid indices (`x` column, `y` row, row 0
+//! first, see [`crate::grid`]); the centroid is the mean of the members'
+//! indices, in the same units. The representative is the member nearest the
+//! centroid (ties to the earliest member in row-major order): the centroid of
+//! a C-shaped region may fall inside a wall, a member never does.
+
+use serde::Serialize;
+
+use crate::grid::{CellClass, OccGrid, Thresholds};
+
+/// One frontier region.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Frontier {
+    pub size: usize,
+    /// Mean `[x, y]` of the members, in cell units.
+    pub centroid: [f64; 2],
+    /// The member cell nearest the centroid.
+    pub representative: [usize; 2],
+    /// Member cells `[x, y]`, row-major order.
+    pub cells: Vec<[usize; 2]>,
+}
+
+/// Marks frontier cells: free, with an unknown 4-neighbour.
+pub fn frontier_mask(grid: &OccGrid, th: &Thresholds) -> Vec<bool> {
+    let (w, h) = (grid.width(), grid.height());
+    let class: Vec<CellClass> = grid.probabilities().iter().map(|&p| th.classify(p)).collect();
+    let mut mark = vec![false; w * h];
+    for y in 0..h {
+        let row = y * w;
+        for x in 0..w {
+            let i = row + x;
+            if class[i] != CellClass::Free {
+                continue;
+            }
+            let unknown = |j: usize| class[j] == CellClass::Unknown;
+            mark[i] = (x + 1 < w && unknown(i + 1))
+                || (x > 0 && unknown(i - 1))
+                || (y + 1 < h && unknown(i + w))
+                || (y > 0 && unknown(i - w));
+        }
+    }
+    mark
+}
+
+/// All frontier regions of at least `min_size` cells, in deterministic order.
+pub fn detect_frontiers(grid: &OccGrid, th: &Thresholds, min_size: usize) -> Vec<Frontier> {
+    let mark = frontier_mask(grid, th);
+    let (w, h) = (grid.width() as i64, grid.height() as i64);
+    let mut seen = vec![false; mark.len()];
+    let mut out = Vec::new();
+    let mut queue = std::collections::VecDeque::new();
+    let mut members: Vec<usize> = Vec::new();
+    for s in 0..mark.len() {
+        if !mark[s] || seen[s] {
+            continue;
+        }
+        members.clear();
+        seen[s] = true;
+        queue.push_back(s);
+        while let Some(i) = queue.pop_front() {
+            members.push(i);
+            let (x, y) = ((i as i64) % w, (i as i64) / w);
+            for &(dx, dy) in &crate::grid::NEIGHBOURS8 {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx < 0 || ny < 0 || nx >= w || ny >= h {
+                    continue;
+                }
+                let j = (ny * w + nx) as usize;
+                if mark[j] && !seen[j] {
+                    seen[j] = true;
+                    queue.push_back(j);
+                }
+            }
+        }
+        if members.len() < min_size.max(1) {
+            continue;
+        }
+        members.sort_unstable();
+        out.push(region(grid, &members));
+    }
+    out
+}
+
+fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
+    let n = members.len() as f64;
+    let (mut sx, mut sy) = (0.0, 0.0);
+    let cells: Vec<[usize; 2]> = members
+        .iter()
+        .map(|&i| {
+            let (x, y) = grid.xy(i);
+            sx += x as f64;
+            sy += y as f64;
+            [x, y]
+        })
+        .collect();
+    let centroid = [sx / n, sy / n];
+    let mut best = cells[0];
+    let mut best_d = f64::INFINITY;
+    for &c in &cells {
+        let (dx, dy) = (c[0] as f64 - centroid[0], c[1] as f64 - centroid[1]);
+        let d = dx * dx + dy * dy;
+        if d < best_d {
+            best_d = d;
+            best = c;
+        }
+    }
+    Frontier {
+        size: cells.len(),
+        centroid,
+        representative: best,
+        cells,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid_from(rows: &[&str]) -> OccGrid {
+        // 'f' free, '#' occupied, '?' unknown.
+        let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
+        for (y, r) in rows.iter().enumerate() {
+            for (x, c) in r.chars().enumerate() {
+                let l = match c {
+                    'f' => -4.0,
+                    '#' => 4.0,
+                    _ => 0.0,
+                };
+                let i = g.index(x, y);
+                g.set_log_odds(i, l);
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn frontier_cells_are_free_with_an_unknown_4_neighbour() {
+        let g = grid_from(&["ffff", "ff??", "f#??"]);
+        let f = detect_frontiers(&g, &Thresholds::default(), 1);
+        assert_eq!(f.len(), 1);
+        assert_eq!(f[0].cells, vec![[2, 0], [3, 0], [1, 1]]);
+    }
+
+    #[test]
+    fn regions_are_8_connected_and_small_ones_dropped() {
+        let g = grid_from(&["f?fff", "?ffff", "fffff", "ffff?"]);
+        let all = detect_frontiers(&g, &Thresholds::default(), 1);
+        // (0,0),(1,1),(2,0),(0,2)... the top-left cluster is 8-connected; (4,2),(3,3) the other.
+        assert_eq!(all.len(), 2);
+        let big = detect_frontiers(&g, &Thresholds::default(), 3);
+        assert_eq!(big.len(), 1);
+        assert_eq!(big[0].size, 4);
+    }
+
+    #[test]
+    fn c_shaped_region_target_is_a_member_cell() {
+        // Frontier cells along the top, left and bottom of an unknown blob: a
+        // "C" whose centroid falls on a wall; the target must not.
+        let g = grid_from(&[
+            "fffff", "f????", "f?###", "f?#??", "f?###", "f????", "fffff",
+        ]);
+        let f = detect_frontiers(&g, &Thresholds::default(), 1);
+        for r in &f {
+            assert!(r.cells.contains(&r.representative));
+            let i = g.index(r.representative[0], r.representative[1]);
+            assert_eq!(g.classify(i, &Thresholds::default()), CellClass::Free);
+        }
+        let ring = f.iter().max_by_key(|r| r.size).unwrap();
+        let c = ring.centroid;
+        let inside = g.index(libm::round(c[0]) as usize, libm::round(c[1]) as usize);
+        assert_ne!(g.classify(inside, &Thresholds::default()), CellClass::Free);
+    }
+
+    #[test]
+    fn fully_mapped_and_virgin_maps_have_no_frontiers() {
+        let g = OccGrid::new(10, 10, 0.15);
+        assert!(detect_frontiers(&g, &Thresholds::default(), 1).is_empty());
+        let g = grid_from(&["ffff", "f##f", "ffff"]);
+        assert!(detect_frontiers(&g, &Thresholds::default(), 1).is_empty());
+    }
+}

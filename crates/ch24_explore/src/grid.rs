@@ -1,1 +1,417 @@
-//! (to be written)
+//! The occupancy grid the explorer believes in: one log-odds value per cell.
+//!
+//! Conventions used everywhere in the Frontier Chaser:
+//! * cells are addressed `(x, y)` with `x` the column and `y` the row, and the
+//!   flat index is `y * width + x` (row-major, row 0 first);
+//! * the centre of cell `(x, y)` lies at `origin + ((x + ½)·res, (y + ½)·res)`
+//!   metres, so world `y` grows with the row number (downwards on a screen
+//!   that draws row 0 at the top), and headings are measured from +x towards +y.
+//!
+//! Log odds are clamped to `±clamp` (default [`LOG_ODDS_CLAMP`] = 4.6, i.e.
+//! probabilities in [0.0100, 0.9900]). A clamped map stays revisable: no cell
+//! ever becomes certain, which is also why re-scanning mapped space keeps a
+//! small positive expected gain.
+//!
+//! Besides the log odds the grid caches each cell's probability and binary
+//! entropy. They are refreshed only when a cell's log odds actually change, so
+//! scanning a saturated region costs no transcendental calls, and `H(m)` is a
+//! plain sum over a vector.
+
+use serde::Serialize;
+
+/// Cell edge length of the chapter's apartment, metres.
+pub const RESOLUTION: f64 = 0.15;
+
+/// Default log-odds clamp: |ℓ| ≤ 4.6 keeps every probability in [0.01, 0.99].
+pub const LOG_ODDS_CLAMP: f64 = 4.6;
+
+/// How a cell reads under the two thresholds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CellClass {
+    Free,
+    Occupied,
+    Unknown,
+}
+
+/// Two thresholds rather than one: probabilities strictly between them are
+/// "unknown", which is the band a frontier borders.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Thresholds {
+    /// A cell is free when p < `free_below` (default 0.3).
+    pub free_below: f64,
+    /// A cell is occupied when p > `occupied_above` (default 0.7).
+    pub occupied_above: f64,
+}
+
+impl Default for Thresholds {
+    fn default() -> Self {
+        Self {
+            free_below: 0.3,
+            occupied_above: 0.7,
+        }
+    }
+}
+
+impl Thresholds {
+    /// Both inside (0, 1) and ordered.
+    pub fn validate(&self) -> Result<(), String> {
+        let ok = self.free_below > 0.0
+            && self.free_below <= self.occupied_above
+            && self.occupied_above < 1.0;
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "thresholds must satisfy 0 < free_below ≤ occupied_above < 1 (got {} and {})",
+                self.free_below, self.occupied_above
+            ))
+        }
+    }
+
+    pub fn classify(&self, p: f64) -> CellClass {
+        if p < self.free_below {
+            CellClass::Free
+        } else if p > self.occupied_above {
+            CellClass::Occupied
+        } else {
+            CellClass::Unknown
+        }
+    }
+}
+
+/// The logistic: probability of occupancy from log odds.
+pub fn probability(log_odds: f64) -> f64 {
+    1.0 - 1.0 / (1.0 + libm::exp(log_odds))
+}
+
+/// Log odds from a probability (p strictly inside (0, 1)).
+pub fn log_odds_of(p: f64) -> f64 {
+    libm::log(p / (1.0 - p))
+}
+
+/// H_b(p) in bits; 0 at p ∈ {0, 1} (and outside, where it has no meaning).
+pub fn binary_entropy(p: f64) -> f64 {
+    if p > 0.0 && p < 1.0 {
+        -p * libm::log2(p) - (1.0 - p) * libm::log2(1.0 - p)
+    } else {
+        0.0
+    }
+}
+
+/// An occupancy grid in log odds. See the module notes for the conventions.
+#[derive(Clone, Debug)]
+pub struct OccGrid {
+    width: usize,
+    height: usize,
+    resolution: f64,
+    origin: [f64; 2],
+    clamp: f64,
+    log_odds: Vec<f64>,
+    prob: Vec<f64>,
+    entropy: Vec<f64>,
+}
+
+impl OccGrid {
+    /// A virgin map: every cell at ℓ = 0 (p = ½, one bit of entropy).
+    pub fn new(width: usize, height: usize, resolution: f64) -> Self {
+        let n = width * height;
+        Self {
+            width,
+            height,
+            resolution,
+            origin: [0.0, 0.0],
+            clamp: LOG_ODDS_CLAMP,
+            log_odds: vec![0.0; n],
+            prob: vec![0.5; n],
+            entropy: vec![1.0; n],
+        }
+    }
+
+    pub fn with_origin(mut self, origin: [f64; 2]) -> Self {
+        self.origin = origin;
+        self
+    }
+
+    /// Sets the clamp (must be positive and finite) and re-clamps every cell.
+    pub fn with_clamp(mut self, clamp: f64) -> Self {
+        self.clamp = clamp;
+        for i in 0..self.log_odds.len() {
+            let l = self.log_odds[i];
+            self.set_log_odds(i, l);
+        }
+        self
+    }
+
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    pub fn height(&self) -> usize {
+        self.height
+    }
+    pub fn len(&self) -> usize {
+        self.log_odds.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.log_odds.is_empty()
+    }
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    pub fn origin(&self) -> [f64; 2] {
+        self.origin
+    }
+    pub fn clamp(&self) -> f64 {
+        self.clamp
+    }
+
+    /// The log odds, row-major (`y * width + x`), one contiguous slice: the
+    /// browser reads it as a `Float64Array` view.
+    pub fn log_odds(&self) -> &[f64] {
+        &self.log_odds
+    }
+
+    /// Cached probabilities, same layout as [`OccGrid::log_odds`].
+    pub fn probabilities(&self) -> &[f64] {
+        &self.prob
+    }
+
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        y * self.width + x
+    }
+
+    pub fn xy(&self, i: usize) -> (usize, usize) {
+        (i % self.width, i / self.width)
+    }
+
+    /// Flat index of signed cell coordinates, `None` outside the grid.
+    pub fn index_checked(&self, x: i64, y: i64) -> Option<usize> {
+        if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
+            Some(y as usize * self.width + x as usize)
+        } else {
+            None
+        }
+    }
+
+    /// World position (metres) of a cell centre.
+    pub fn cell_center(&self, x: usize, y: usize) -> [f64; 2] {
+        [
+            self.origin[0] + (x as f64 + 0.5) * self.resolution,
+            self.origin[1] + (y as f64 + 0.5) * self.resolution,
+        ]
+    }
+
+    /// Signed cell coordinates of a world point (may lie outside the grid).
+    pub fn world_to_cell(&self, p: [f64; 2]) -> (i64, i64) {
+        (
+            libm::floor((p[0] - self.origin[0]) / self.resolution) as i64,
+            libm::floor((p[1] - self.origin[1]) / self.resolution) as i64,
+        )
+    }
+
+    pub fn prob(&self, i: usize) -> f64 {
+        self.prob[i]
+    }
+
+    pub fn classify(&self, i: usize, th: &Thresholds) -> CellClass {
+        th.classify(self.prob[i])
+    }
+
+    /// Sets one cell's log odds (clamped). Returns whether the value changed.
+    pub fn set_log_odds(&mut self, i: usize, l: f64) -> bool {
+        let l = if l.is_nan() {
+            0.0
+        } else {
+            l.clamp(-self.clamp, self.clamp)
+        };
+        if l.to_bits() == self.log_odds[i].to_bits() {
+            return false;
+        }
+        self.log_odds[i] = l;
+        let p = probability(l);
+        self.prob[i] = p;
+        self.entropy[i] = binary_entropy(p);
+        true
+    }
+
+    /// Adds evidence to one cell (clamped). Returns whether the value changed.
+    pub fn update(&mut self, i: usize, delta: f64) -> bool {
+        let l = self.log_odds[i] + delta;
+        self.set_log_odds(i, l)
+    }
+
+    /// H(m) = Σᵢ H_b(pᵢ), bits. 4800 for the virgin 80 × 60 map.
+    pub fn entropy_bits(&self) -> f64 {
+        self.entropy.iter().sum()
+    }
+
+    /// Number of cells classified free or occupied.
+    pub fn resolved_count(&self, th: &Thresholds) -> usize {
+        self.prob
+            .iter()
+            .filter(|&&p| th.classify(p) != CellClass::Unknown)
+            .count()
+    }
+
+    /// Fraction of all cells classified free or occupied, in [0, 1].
+    pub fn resolved_fraction(&self, th: &Thresholds) -> f64 {
+        if self.is_empty() {
+            return 0.0;
+        }
+        self.resolved_count(th) as f64 / self.len() as f64
+    }
+
+    /// The in-grid 4-neighbours of cell `i` (right, left, down, up).
+    pub fn neighbours4(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        let (x, y) = self.xy(i);
+        const D4: [(i64, i64); 4] = [(1, 0), (-1, 0), (0, 1), (0, -1)];
+        D4.iter()
+            .filter_map(move |&(dx, dy)| self.index_checked(x as i64 + dx, y as i64 + dy))
+    }
+
+    /// The in-grid 8-neighbours of cell `i`, in a fixed order.
+    pub fn neighbours8(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        let (x, y) = self.xy(i);
+        NEIGHBOURS8
+            .iter()
+            .filter_map(move |&(dx, dy)| self.index_checked(x as i64 + dx, y as i64 + dy))
+    }
+}
+
+/// The eight neighbour offsets: the four axis moves first, then the diagonals.
+pub const NEIGHBOURS8: [(i64, i64); 8] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (-1, 1),
+    (1, -1),
+    (-1, -1),
+];
+
+/// Bresenham's line from `(x0, y0)` to `(x1, y1)`, both ends included.
+#[derive(Clone, Debug)]
+pub struct Bresenham {
+    x: i64,
+    y: i64,
+    x1: i64,
+    y1: i64,
+    dx: i64,
+    dy: i64,
+    sx: i64,
+    sy: i64,
+    err: i64,
+    done: bool,
+}
+
+impl Bresenham {
+    pub fn new(from: (i64, i64), to: (i64, i64)) -> Self {
+        let dx = (to.0 - from.0).abs();
+        let dy = -(to.1 - from.1).abs();
+        Self {
+            x: from.0,
+            y: from.1,
+            x1: to.0,
+            y1: to.1,
+            dx,
+            dy,
+            sx: if from.0 < to.0 { 1 } else { -1 },
+            sy: if from.1 < to.1 { 1 } else { -1 },
+            err: dx + dy,
+            done: false,
+        }
+    }
+}
+
+impl Iterator for Bresenham {
+    type Item = (i64, i64);
+    fn next(&mut self) -> Option<(i64, i64)> {
+        if self.done {
+            return None;
+        }
+        let out = (self.x, self.y);
+        if self.x == self.x1 && self.y == self.y1 {
+            self.done = true;
+            return Some(out);
+        }
+        let e2 = 2 * self.err;
+        if e2 >= self.dy {
+            self.err += self.dy;
+            self.x += self.sx;
+        }
+        if e2 <= self.dx {
+            self.err += self.dx;
+            self.y += self.sy;
+        }
+        Some(out)
+    }
+}
+
+/// Convenience wrapper around [`Bresenham`].
+pub fn bresenham(from: (i64, i64), to: (i64, i64)) -> Bresenham {
+    Bresenham::new(from, to)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn virgin_apartment_sized_map_holds_4800_bits() {
+        let g = OccGrid::new(80, 60, RESOLUTION);
+        assert_eq!(g.entropy_bits(), 4800.0);
+        assert_eq!(g.resolved_count(&Thresholds::default()), 0);
+    }
+
+    #[test]
+    fn clamp_keeps_cells_uncertain() {
+        let mut g = OccGrid::new(3, 1, RESOLUTION);
+        for _ in 0..100 {
+            g.update(0, -1.0);
+            g.update(1, 2.0);
+        }
+        assert_eq!(g.log_odds()[0], -LOG_ODDS_CLAMP);
+        assert_eq!(g.log_odds()[1], LOG_ODDS_CLAMP);
+        assert!(g.prob(0) > 0.0099 && g.prob(1) < 0.9901);
+        assert!(g.entropy_bits() > 2.0 * 0.08);
+        // Once saturated, more of the same evidence changes nothing.
+        assert!(!g.update(0, -1.0));
+    }
+
+    #[test]
+    fn two_thresholds_leave_an_unknown_band() {
+        let th = Thresholds::default();
+        assert_eq!(th.classify(0.29), CellClass::Free);
+        assert_eq!(th.classify(0.3), CellClass::Unknown);
+        assert_eq!(th.classify(0.5), CellClass::Unknown);
+        assert_eq!(th.classify(0.7), CellClass::Unknown);
+        assert_eq!(th.classify(0.71), CellClass::Occupied);
+    }
+
+    #[test]
+    fn logistic_and_logit_invert() {
+        for p in [0.01, 0.3, 0.5, 0.7, 0.99] {
+            assert!((probability(log_odds_of(p)) - p).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn neighbours_respect_the_border() {
+        let g = OccGrid::new(4, 3, RESOLUTION);
+        assert_eq!(g.neighbours4(0).count(), 2);
+        assert_eq!(g.neighbours8(0).count(), 3);
+        assert_eq!(g.neighbours8(g.index(1, 1)).count(), 8);
+    }
+
+    #[test]
+    fn bresenham_includes_both_ends_and_is_connected() {
+        let cells: Vec<_> = bresenham((0, 0), (5, -3)).collect();
+        assert_eq!(cells.first(), Some(&(0, 0)));
+        assert_eq!(cells.last(), Some(&(5, -3)));
+        for w in cells.windows(2) {
+            assert!((w[0].0 - w[1].0).abs() <= 1 && (w[0].1 - w[1].1).abs() <= 1);
+        }
+        assert_eq!(bresenham((2, 2), (2, 2)).count(), 1);
+    }
+}

@@ -1,1 +1,282 @@
-//! (to be written)
+//! Expected information gain: what a scan that has not been taken is worth.
+//!
+//! Each cell is read through a binary symmetric channel of reliability `q`;
+//! its gain is the mutual information between the cell and that reading. A
+//! beam reaches cell `k` only if every cell before it is empty, so cell `k`'s
+//! gain is discounted by the running product `R_k = Π_{j<k} (1 − p_j)`. A
+//! sensing pose is worth the sum over its beams, with two refinements:
+//! a visited set scores each cell once per pose (neighbouring beams share
+//! cells near the robot), and a cell that was already scored still blocks
+//! the beam — occlusion belongs to the map, not to the bookkeeping. The walk
+//! stops when the reach drops below `min_reach` (1e-3 by default).
+
+use serde::Serialize;
+
+pub use crate::grid::binary_entropy;
+use crate::grid::OccGrid;
+use crate::sensor::{beam_bearing, beam_end, PlannerSensor, Pose};
+
+/// Reach below which a beam's remaining cells are ignored.
+pub const MIN_REACH: f64 = 1e-3;
+
+/// What one reading of a cell with prior `p` through a channel of
+/// reliability `q` can do to it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Observation {
+    /// P(reading says occupied).
+    pub p_reads_occupied: f64,
+    /// Posterior after an "occupied" reading.
+    pub posterior_if_occupied: f64,
+    /// Posterior after a "free" reading.
+    pub posterior_if_free: f64,
+}
+
+/// Bayes' rule for one cell and one binary reading.
+pub fn observe(p: f64, q: f64) -> Observation {
+    let p_occ = p * q + (1.0 - p) * (1.0 - q);
+    let p_free = 1.0 - p_occ;
+    Observation {
+        p_reads_occupied: p_occ,
+        posterior_if_occupied: if p_occ > 0.0 { p * q / p_occ } else { 0.0 },
+        posterior_if_free: if p_free > 0.0 {
+            p * (1.0 - q) / p_free
+        } else {
+            0.0
+        },
+    }
+}
+
+/// I(mᵢ; zᵢ) in bits: prior entropy minus the expected posterior entropy.
+///
+/// Equals the channel capacity 1 − H_b(q) at p = ½ and 0 for a certain cell
+/// (p ∈ {0, 1}) or anything outside [0, 1]. Never negative.
+pub fn cell_mutual_information(p: f64, q: f64) -> f64 {
+    if !(p > 0.0 && p < 1.0) || !(0.0..=1.0).contains(&q) {
+        return 0.0;
+    }
+    let o = observe(p, q);
+    let expected = o.p_reads_occupied * binary_entropy(o.posterior_if_occupied)
+        + (1.0 - o.p_reads_occupied) * binary_entropy(o.posterior_if_free);
+    (binary_entropy(p) - expected).max(0.0)
+}
+
+/// One cell's share of a beam.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CellGain {
+    /// Probability the beam gets this far.
+    pub reach: f64,
+    /// The cell's own mutual information (before the reach discount).
+    pub mutual_info: f64,
+}
+
+/// A beam's expected gain, cell by cell.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RayGain {
+    /// Cells actually walked (the walk stops once reach < `min_reach`).
+    pub cells: Vec<CellGain>,
+    /// Σ reach · mutual_info, bits.
+    pub total: f64,
+}
+
+/// The gain of one beam through cells with occupancy probabilities `probs`.
+pub fn ray_info_gain(probs: &[f64], q: f64, min_reach: f64) -> RayGain {
+    let mut reach = 1.0;
+    let mut cells = Vec::with_capacity(probs.len());
+    let mut total = 0.0;
+    for &p in probs {
+        if reach < min_reach {
+            break;
+        }
+        let mi = cell_mutual_information(p, q);
+        cells.push(CellGain {
+            reach,
+            mutual_info: mi,
+        });
+        total += reach * mi;
+        reach *= 1.0 - p.clamp(0.0, 1.0);
+    }
+    RayGain { cells, total }
+}
+
+/// Reusable state for [`GainEstimator::expected_gain`]: the visited set as a
+/// stamp per cell, and a per-cell memo of I(p, q) keyed on the exact log-odds
+/// bits (so a memo hit returns exactly what a recomputation would).
+#[derive(Clone, Debug, Default)]
+pub struct GainEstimator {
+    stamp: Vec<u32>,
+    current: u32,
+    memo_l: Vec<u64>,
+    memo_mi: Vec<f64>,
+    memo_q: f64,
+}
+
+/// A bit pattern no log odds can have (a NaN), marking an empty memo slot.
+const EMPTY: u64 = 0x7ff8_dead_beef_0001;
+
+impl GainEstimator {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn prepare(&mut self, n: usize, q: f64) {
+        if self.stamp.len() != n {
+            self.stamp = vec![0; n];
+            self.current = 0;
+        }
+        if self.memo_l.len() != n || self.memo_q.to_bits() != q.to_bits() {
+            self.memo_l = vec![EMPTY; n];
+            self.memo_mi = vec![0.0; n];
+            self.memo_q = q;
+        }
+        self.current = self.current.wrapping_add(1);
+        if self.current == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.current = 1;
+        }
+    }
+
+    fn mi(&mut self, grid: &OccGrid, i: usize, q: f64) -> f64 {
+        let bits = grid.log_odds()[i].to_bits();
+        if self.memo_l[i] != bits {
+            self.memo_l[i] = bits;
+            self.memo_mi[i] = cell_mutual_information(grid.prob(i), q);
+        }
+        self.memo_mi[i]
+    }
+
+    /// Expected entropy reduction (bits) of one scan from `pose`.
+    pub fn expected_gain(&mut self, grid: &OccGrid, pose: &Pose, sensor: &PlannerSensor) -> f64 {
+        self.prepare(grid.len(), sensor.q);
+        let origin = grid.world_to_cell([pose.x, pose.y]);
+        let mut total = 0.0;
+        for k in 0..sensor.n_beams {
+            let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
+            let end = beam_end(grid, pose, bearing, sensor.max_range);
+            let mut reach = 1.0f64;
+            for c in crate::grid::bresenham(origin, end) {
+                if reach < MIN_REACH {
+                    break;
+                }
+                let Some(i) = grid.index_checked(c.0, c.1) else {
+                    break;
+                };
+                if self.stamp[i] != self.current {
+                    self.stamp[i] = self.current;
+                    total += reach * self.mi(grid, i, sensor.q);
+                }
+                // Scored or not, the cell still stands in the beam's way.
+                reach *= 1.0 - grid.prob(i);
+            }
+        }
+        total
+    }
+}
+
+/// One-off convenience over [`GainEstimator::expected_gain`].
+pub fn expected_gain(grid: &OccGrid, pose: &Pose, sensor: &PlannerSensor) -> f64 {
+    GainEstimator::new().expected_gain(grid, pose, sensor)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, eps: f64) -> bool {
+        (a - b).abs() <= eps
+    }
+
+    #[test]
+    fn binary_entropy_of_0_9_is_0_4690() {
+        assert!(close(binary_entropy(0.9), 0.4690, 5e-5));
+        assert_eq!(binary_entropy(0.5), 1.0);
+    }
+
+    #[test]
+    fn capacity_at_half_with_q_0_9_is_0_5310() {
+        let i = cell_mutual_information(0.5, 0.9);
+        assert!(close(i, 0.5310, 5e-5), "{i}");
+        assert!(close(i, 1.0 - binary_entropy(0.9), 1e-12));
+        // No cell is worth more than the capacity.
+        for k in 1..100 {
+            assert!(cell_mutual_information(k as f64 / 100.0, 0.9) <= i + 1e-12);
+        }
+    }
+
+    #[test]
+    fn counterexample_surprising_reading_raises_entropy_yet_gain_is_0_2111() {
+        let o = observe(0.9, 0.9);
+        let p_free = 1.0 - o.p_reads_occupied;
+        assert!(close(p_free, 0.18, 1e-12));
+        assert!(close(o.posterior_if_free, 0.5, 1e-12));
+        assert!(close(o.posterior_if_occupied, 0.9878, 5e-5));
+        // The free reading raises this cell's entropy from 0.469 to 1 bit...
+        assert!(binary_entropy(o.posterior_if_free) > binary_entropy(0.9));
+        // ...yet on average the reading is worth 0.2111 bits.
+        let i = cell_mutual_information(0.9, 0.9);
+        assert!(close(i, 0.2111, 5e-5), "{i}");
+    }
+
+    #[test]
+    fn five_cell_ray_into_the_unknown_is_1_0288_bits() {
+        let unknown = ray_info_gain(&[0.5; 5], 0.9, MIN_REACH);
+        assert!(close(unknown.cells[0].mutual_info, 1.0 - binary_entropy(0.9), 1e-12));
+        assert!(close(unknown.cells[3].reach, 0.125, 1e-12));
+        assert!(close(unknown.total, 1.0288, 1e-4), "{}", unknown.total);
+    }
+
+    #[test]
+    fn mapped_ray_is_0_12183_bits_and_eight_times_less() {
+        let unknown = ray_info_gain(&[0.5; 5], 0.9, MIN_REACH);
+        let mapped = ray_info_gain(&[0.01; 5], 0.9, MIN_REACH);
+        assert!(close(mapped.cells[0].mutual_info, 0.02486, 1e-5));
+        assert!(close(mapped.total, 0.12183, 1e-4), "{}", mapped.total);
+        assert!(unknown.total / mapped.total > 8.0);
+    }
+
+    #[test]
+    fn worse_sensor_q_0_7_gives_0_2300_bits() {
+        let r = ray_info_gain(&[0.5; 5], 0.7, MIN_REACH);
+        assert!(close(r.total, 0.2300, 1e-4), "{}", r.total);
+    }
+
+    #[test]
+    fn certain_cell_is_worth_nothing() {
+        assert_eq!(cell_mutual_information(0.0, 0.99), 0.0);
+        assert_eq!(cell_mutual_information(1.0, 0.99), 0.0);
+        assert_eq!(cell_mutual_information(f64::NAN, 0.9), 0.0);
+    }
+
+    #[test]
+    fn ray_truncates_once_reach_is_negligible() {
+        let r = ray_info_gain(&[0.5; 40], 0.9, MIN_REACH);
+        // 0.5^10 < 1e-3, so the eleventh cell is never walked.
+        assert_eq!(r.cells.len(), 11);
+    }
+
+    #[test]
+    fn gains_are_never_negative() {
+        for a in 0..=200 {
+            for b in 0..=20 {
+                let p = a as f64 / 200.0;
+                let q = 0.5 + b as f64 / 40.0;
+                assert!(cell_mutual_information(p, q) >= 0.0, "p {p} q {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn visited_set_scores_each_cell_once_but_occlusion_still_applies() {
+        let grid = OccGrid::new(30, 30, 0.15);
+        let c = grid.cell_center(15, 15);
+        let pose = Pose { x: c[0], y: c[1], heading: 0.0 };
+        let one = PlannerSensor { n_beams: 1, fov: 0.01, max_range: 2.0, q: 0.9 };
+        // Two identical beams: with the visited set the second adds nothing.
+        let two = PlannerSensor { n_beams: 2, fov: 1e-9, max_range: 2.0, q: 0.9 };
+        let g1 = expected_gain(&grid, &pose, &one);
+        let g2 = expected_gain(&grid, &pose, &two);
+        assert!(close(g1, g2, 1e-12), "{g1} vs {g2}");
+        // A virgin beam is the geometric sum, truncated at the tenth cell.
+        let ray = ray_info_gain(&[0.5; 14], 0.9, MIN_REACH);
+        assert!(close(g1, ray.total, 1e-12));
+    }
+}

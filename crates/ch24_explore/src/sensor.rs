@@ -1,1 +1,346 @@
-//! (to be written)
+//! The simulated range finder and the inverse sensor model that paints it
+//! into the log-odds grid.
+//!
+//! The simulator casts each beam through the *true* world with Bresenham and
+//! perturbs the range of a hit with seeded Gaussian noise. The inverse model
+//! then walks the beam again through the *belief*: every cell before the
+//! measured end gets free evidence, the end cell gets occupied evidence when
+//! the beam hit something, and a beam that flew to `max_range` marks nothing
+//! occupied. Within one scan each cell is updated at most once, endpoints
+//! first, so a wall cell grazed by one beam and hit by another reads as a hit.
+//!
+//! The planner does not use this model. It sees the sensor only through
+//! [`PlannerSensor`]: beam count, field of view, range and one reliability
+//! number `q`.
+
+use serde::Serialize;
+
+use crate::grid::{bresenham, OccGrid};
+use crate::rng::SeededRng;
+use crate::world::World;
+
+/// Where the robot is and which way it faces (metres, radians from +x to +y).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Pose {
+    pub x: f64,
+    pub y: f64,
+    pub heading: f64,
+}
+
+/// The simulated range finder.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RangeSensor {
+    pub n_beams: usize,
+    /// Field of view, radians, centred on the heading.
+    pub fov: f64,
+    /// Metres.
+    pub max_range: f64,
+    /// Standard deviation of the range noise on a hit, metres.
+    pub noise_sigma: f64,
+}
+
+impl Default for RangeSensor {
+    fn default() -> Self {
+        Self {
+            n_beams: 61,
+            fov: 240.0_f64.to_radians(),
+            max_range: 3.0,
+            noise_sigma: 0.03,
+        }
+    }
+}
+
+impl RangeSensor {
+    pub fn validate(&self) -> Result<(), String> {
+        if self.n_beams == 0 || self.n_beams > 4096 {
+            return Err(format!("n_beams must be in 1..=4096 (got {})", self.n_beams));
+        }
+        if !(self.fov.is_finite() && self.fov > 0.0 && self.fov <= 2.0 * core::f64::consts::PI) {
+            return Err(format!("fov must be in (0, 2π] radians (got {})", self.fov));
+        }
+        if !(self.max_range.is_finite() && self.max_range > 0.0) {
+            return Err(format!("max_range must be positive (got {})", self.max_range));
+        }
+        if !(self.noise_sigma.is_finite() && self.noise_sigma >= 0.0) {
+            return Err(format!("noise_sigma must be ≥ 0 (got {})", self.noise_sigma));
+        }
+        Ok(())
+    }
+}
+
+/// The sensor as the planner models it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PlannerSensor {
+    pub n_beams: usize,
+    pub fov: f64,
+    pub max_range: f64,
+    /// Probability the inverse model calls one cell correctly.
+    pub q: f64,
+}
+
+impl Default for PlannerSensor {
+    fn default() -> Self {
+        let s = RangeSensor::default();
+        Self {
+            n_beams: s.n_beams,
+            fov: s.fov,
+            max_range: s.max_range,
+            q: 0.9,
+        }
+    }
+}
+
+impl PlannerSensor {
+    pub fn validate(&self) -> Result<(), String> {
+        RangeSensor {
+            n_beams: self.n_beams,
+            fov: self.fov,
+            max_range: self.max_range,
+            noise_sigma: 0.0,
+        }
+        .validate()?;
+        if !(self.q > 0.5 && self.q <= 1.0) {
+            return Err(format!("q must be in (0.5, 1] (got {})", self.q));
+        }
+        Ok(())
+    }
+}
+
+/// Log-odds increments of the inverse sensor model.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct InverseModel {
+    /// Added to a cell a beam passed through (negative).
+    pub l_free: f64,
+    /// Added to the cell a beam ended on (positive).
+    pub l_occ: f64,
+}
+
+impl Default for InverseModel {
+    /// −1.0 takes a virgin cell to p = 0.27 (free after one look); +1.5 takes
+    /// it to p = 0.82 (occupied after one hit).
+    fn default() -> Self {
+        Self {
+            l_free: -1.0,
+            l_occ: 1.5,
+        }
+    }
+}
+
+impl InverseModel {
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.l_free.is_finite() && self.l_free < 0.0 && self.l_occ.is_finite() && self.l_occ > 0.0)
+        {
+            return Err(format!(
+                "inverse model needs l_free < 0 < l_occ (got {} and {})",
+                self.l_free, self.l_occ
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Beam bearings relative to the heading: `n` evenly over the field of view
+/// (a full circle is split into `n` equal sectors so no bearing repeats).
+pub fn beam_bearing(k: usize, n: usize, fov: f64) -> f64 {
+    if n <= 1 {
+        return 0.0;
+    }
+    let full = fov >= 2.0 * core::f64::consts::PI - 1e-9;
+    let step = if full {
+        fov / n as f64
+    } else {
+        fov / (n - 1) as f64
+    };
+    -fov / 2.0 + k as f64 * step
+}
+
+/// The cell a beam of length `range` from `pose` ends in (may be off-grid).
+pub fn beam_end(grid: &OccGrid, pose: &Pose, bearing: f64, range: f64) -> (i64, i64) {
+    let theta = pose.heading + bearing;
+    grid.world_to_cell([
+        pose.x + range * libm::cos(theta),
+        pose.y + range * libm::sin(theta),
+    ])
+}
+
+/// One simulated beam.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Beam {
+    pub bearing: f64,
+    /// Measured range, metres (noisy on a hit, `max_range` on a miss).
+    pub range: f64,
+    pub hit: bool,
+}
+
+/// One simulated scan.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Scan {
+    pub pose: Pose,
+    pub beams: Vec<Beam>,
+}
+
+/// Casts every beam through the true world. Randomness: one Gaussian draw
+/// per beam that hits, in beam order.
+pub fn simulate_scan(world: &World, grid: &OccGrid, pose: &Pose, sensor: &RangeSensor, rng: &mut SeededRng) -> Scan {
+    let origin = grid.world_to_cell([pose.x, pose.y]);
+    let mut beams = Vec::with_capacity(sensor.n_beams);
+    for k in 0..sensor.n_beams {
+        let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
+        let end = beam_end(grid, pose, bearing, sensor.max_range);
+        let mut hit = None;
+        for c in bresenham(origin, end).skip(1) {
+            if world.is_wall(c.0, c.1) {
+                hit = Some(c);
+                break;
+            }
+        }
+        let beam = match hit {
+            Some((hx, hy)) => {
+                let centre = [
+                    grid.origin()[0] + (hx as f64 + 0.5) * grid.resolution(),
+                    grid.origin()[1] + (hy as f64 + 0.5) * grid.resolution(),
+                ];
+                let (dx, dy) = (centre[0] - pose.x, centre[1] - pose.y);
+                let truth = libm::sqrt(dx * dx + dy * dy);
+                let noisy = if sensor.noise_sigma > 0.0 {
+                    truth + rng.normal(sensor.noise_sigma)
+                } else {
+                    truth
+                };
+                Beam {
+                    bearing,
+                    range: noisy.clamp(0.0, sensor.max_range),
+                    hit: true,
+                }
+            }
+            None => Beam {
+                bearing,
+                range: sensor.max_range,
+                hit: false,
+            },
+        };
+        beams.push(beam);
+    }
+    Scan { pose: *pose, beams }
+}
+
+/// Scratch space for [`integrate_scan`]: a per-cell stamp so that each cell
+/// is updated at most once per scan, without a hash set.
+#[derive(Clone, Debug, Default)]
+pub struct ScanScratch {
+    stamp: Vec<u32>,
+    current: u32,
+}
+
+impl ScanScratch {
+    fn begin(&mut self, n: usize) {
+        if self.stamp.len() != n {
+            self.stamp = vec![0; n];
+            self.current = 0;
+        }
+        self.current = self.current.wrapping_add(1);
+        if self.current == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.current = 1;
+        }
+    }
+    fn first_visit(&mut self, i: usize) -> bool {
+        if self.stamp[i] == self.current {
+            false
+        } else {
+            self.stamp[i] = self.current;
+            true
+        }
+    }
+}
+
+/// Paints a scan into the grid with the inverse model. Returns how many cells
+/// changed their log odds.
+pub fn integrate_scan(grid: &mut OccGrid, scan: &Scan, model: &InverseModel, scratch: &mut ScanScratch) -> usize {
+    scratch.begin(grid.len());
+    let origin = grid.world_to_cell([scan.pose.x, scan.pose.y]);
+    let mut changed = 0;
+    // Endpoints first: a hit outranks a pass-through within one scan.
+    let mut ends = Vec::with_capacity(scan.beams.len());
+    for b in &scan.beams {
+        let end = beam_end(grid, &scan.pose, b.bearing, b.range);
+        ends.push(end);
+        if b.hit && end != origin {
+            if let Some(i) = grid.index_checked(end.0, end.1) {
+                if scratch.first_visit(i) && grid.update(i, model.l_occ) {
+                    changed += 1;
+                }
+            }
+        }
+    }
+    for (b, &end) in scan.beams.iter().zip(&ends) {
+        for c in bresenham(origin, end) {
+            if b.hit && c == end {
+                break;
+            }
+            let Some(i) = grid.index_checked(c.0, c.1) else {
+                break;
+            };
+            if scratch.first_visit(i) && grid.update(i, model.l_free) {
+                changed += 1;
+            }
+        }
+    }
+    changed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::{CellClass, Thresholds, RESOLUTION};
+
+    fn corridor() -> World {
+        World::from_ascii("##########\n#R.......#\n##########", RESOLUTION).unwrap()
+    }
+
+    #[test]
+    fn beam_down_a_corridor_marks_free_then_wall() {
+        let world = corridor();
+        let mut grid = world.blank_grid();
+        let c = grid.cell_center(1, 1);
+        let pose = Pose { x: c[0], y: c[1], heading: 0.0 };
+        let sensor = RangeSensor { n_beams: 1, fov: 0.1, max_range: 3.0, noise_sigma: 0.0 };
+        let mut rng = SeededRng::new(1);
+        let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
+        assert!(scan.beams[0].hit);
+        assert!((scan.beams[0].range - 8.0 * RESOLUTION).abs() < 1e-12);
+        integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut ScanScratch::default());
+        let th = Thresholds::default();
+        for x in 1..9 {
+            assert_eq!(grid.classify(grid.index(x, 1), &th), CellClass::Free, "x = {x}");
+        }
+        assert_eq!(grid.classify(grid.index(9, 1), &th), CellClass::Occupied);
+        assert_eq!(grid.classify(grid.index(5, 0), &th), CellClass::Unknown);
+    }
+
+    #[test]
+    fn a_miss_at_max_range_marks_nothing_occupied() {
+        let world = World::from_ascii(&format!("{}\n#R{}#\n{}", "#".repeat(40), ".".repeat(37), "#".repeat(40)), RESOLUTION).unwrap();
+        let mut grid = world.blank_grid();
+        let c = grid.cell_center(1, 1);
+        let pose = Pose { x: c[0], y: c[1], heading: 0.0 };
+        let sensor = RangeSensor { n_beams: 1, fov: 0.1, max_range: 1.5, noise_sigma: 0.0 };
+        let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(3));
+        assert!(!scan.beams[0].hit);
+        integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut ScanScratch::default());
+        assert!(grid.log_odds().iter().all(|&l| l <= 0.0));
+    }
+
+    #[test]
+    fn same_seed_same_scan() {
+        let world = World::apartment();
+        let grid = world.blank_grid();
+        let s = world.start();
+        let c = grid.cell_center(s.0, s.1);
+        let pose = Pose { x: c[0], y: c[1], heading: 0.3 };
+        let sensor = RangeSensor::default();
+        let a = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));
+        let b = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));
+        assert_eq!(a, b);
+    }
+}

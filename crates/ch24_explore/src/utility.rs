@@ -1,1 +1,197 @@
-//! (to be written)
+//! Utility: pricing bits against metres.
+//!
+//! Each reachable frontier region yields one candidate action: drive to the
+//! reachable cell nearest the region's representative and scan from there,
+//! facing the region's centroid. The candidate carries
+//! * `I` — expected information gain of that scan, bits;
+//! * `C` — navigation-field path cost to the target, metres;
+//! * `Δ` — the graph-information term (kept for the pose-graph chapter; the
+//!   grid explorer has no pose graph, so it is 0 here and `w_G` multiplies 0);
+//! * `U = w_I·I + w_G·Δ − w_C·C`.
+//!
+//! Candidates are sorted by `U` descending; equal utilities go to the cheaper
+//! candidate, then to the lower frontier index, so the order is a pure
+//! function of the map. Frontiers whose neighbourhood is unreachable are
+//! skipped, never an error.
+
+use serde::Serialize;
+
+use crate::frontier::Frontier;
+use crate::grid::OccGrid;
+use crate::info_gain::GainEstimator;
+use crate::nav_field::NavField;
+use crate::sensor::{PlannerSensor, Pose};
+
+/// The three weights of the utility. Units: `w_I` per bit, `w_C` per metre,
+/// `w_G` per nat of graph information.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Weights {
+    pub w_i: f64,
+    pub w_g: f64,
+    pub w_c: f64,
+}
+
+impl Default for Weights {
+    fn default() -> Self {
+        Self {
+            w_i: 1.0,
+            w_g: 0.0,
+            w_c: 0.35,
+        }
+    }
+}
+
+/// One scored sensing action.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Candidate {
+    /// Index into the frontier list the candidate was built from.
+    pub frontier: usize,
+    /// Target cell `[x, y]`.
+    pub target: [usize; 2],
+    /// Heading of the sensing pose, radians (towards the region's centroid).
+    pub heading: f64,
+    /// `I(a)`, bits.
+    pub info_bits: f64,
+    /// `C(a)`, metres of path.
+    pub cost_m: f64,
+    /// `Δ_a` (0 for the grid explorer).
+    pub graph_gain: f64,
+    /// `U(a)`.
+    pub utility: f64,
+}
+
+/// Scores one candidate per reachable frontier region.
+///
+/// `radius` is how far (cells) from the representative the target may move
+/// when the representative itself cannot be reached (inflation, say).
+pub fn score_candidates(
+    grid: &OccGrid,
+    frontiers: &[Frontier],
+    nav: &NavField,
+    sensor: &PlannerSensor,
+    weights: &Weights,
+    radius: usize,
+    gain: &mut GainEstimator,
+) -> Vec<Candidate> {
+    let mut out = Vec::with_capacity(frontiers.len());
+    for (k, f) in frontiers.iter().enumerate() {
+        let rep = (f.representative[0], f.representative[1]);
+        let Some((target, cost)) = nav.nearest_reachable(rep, radius) else {
+            continue;
+        };
+        let (tx, ty) = grid.xy(target);
+        let centre = grid.cell_center(tx, ty);
+        let (dx, dy) = (f.centroid[0] - tx as f64, f.centroid[1] - ty as f64);
+        let heading = if dx == 0.0 && dy == 0.0 {
+            0.0
+        } else {
+            libm::atan2(dy, dx)
+        };
+        let pose = Pose {
+            x: centre[0],
+            y: centre[1],
+            heading,
+        };
+        let info = gain.expected_gain(grid, &pose, sensor);
+        let graph_gain = 0.0;
+        let utility = weights.w_i * info + weights.w_g * graph_gain - weights.w_c * cost;
+        out.push(Candidate {
+            frontier: k,
+            target: [tx, ty],
+            heading,
+            info_bits: info,
+            cost_m: cost,
+            graph_gain,
+            utility,
+        });
+    }
+    sort_candidates(&mut out);
+    out
+}
+
+/// Best first: utility descending, then cost ascending, then frontier index.
+pub fn sort_candidates(c: &mut [Candidate]) {
+    c.sort_by(|a, b| {
+        b.utility
+            .total_cmp(&a.utility)
+            .then_with(|| a.cost_m.total_cmp(&b.cost_m))
+            .then_with(|| a.frontier.cmp(&b.frontier))
+    });
+}
+
+/// The gain-per-cost rate of a candidate, with the cost floored at `min_cost`
+/// metres so that a frontier under the wheels (C ≈ 0) reads as "I bits for
+/// one cell of travel" rather than an infinite rate.
+pub fn gain_rate(c: &Candidate, min_cost: f64) -> f64 {
+    c.info_bits / c.cost_m.max(min_cost)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frontier::detect_frontiers;
+    use crate::grid::Thresholds;
+
+    fn grid_from(rows: &[&str]) -> OccGrid {
+        let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
+        for (y, r) in rows.iter().enumerate() {
+            for (x, c) in r.chars().enumerate() {
+                let l = match c {
+                    'f' => -4.0,
+                    '#' => 4.0,
+                    _ => 0.0,
+                };
+                let i = g.index(x, y);
+                g.set_log_odds(i, l);
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn unreachable_frontiers_are_skipped_not_fatal() {
+        // Two free pockets split by a wall; the robot is in the left one.
+        let g = grid_from(&["ff?#ff?", "ff?#ff?", "ff?#ff?"]);
+        let th = Thresholds::default();
+        let fr = detect_frontiers(&g, &th, 1);
+        assert_eq!(fr.len(), 2);
+        let nav = crate::nav_field::NavField::new(&g, 0, &th, 0);
+        let c = score_candidates(&g, &fr, &nav, &PlannerSensor::default(), &Weights::default(), 1, &mut GainEstimator::new());
+        assert_eq!(c.len(), 1);
+        assert_eq!(c[0].frontier, 0);
+        assert!(c[0].info_bits > 0.0);
+    }
+
+    #[test]
+    fn sorted_best_first_with_deterministic_ties() {
+        let mk = |frontier, utility, cost_m| Candidate {
+            frontier,
+            target: [0, 0],
+            heading: 0.0,
+            info_bits: 0.0,
+            cost_m,
+            graph_gain: 0.0,
+            utility,
+        };
+        let mut c = vec![mk(0, 1.0, 2.0), mk(1, 3.0, 1.0), mk(2, 1.0, 1.0), mk(3, 1.0, 1.0)];
+        sort_candidates(&mut c);
+        let order: Vec<usize> = c.iter().map(|c| c.frontier).collect();
+        assert_eq!(order, vec![1, 2, 3, 0]);
+    }
+
+    #[test]
+    fn candidate_serializes_for_javascript() {
+        let c = Candidate {
+            frontier: 2,
+            target: [3, 4],
+            heading: 0.5,
+            info_bits: 12.0,
+            cost_m: 1.5,
+            graph_gain: 0.0,
+            utility: 11.475,
+        };
+        let v = serde_json::to_value(&c).unwrap();
+        assert_eq!(v["target"], serde_json::json!([3, 4]));
+        assert_eq!(v["cost_m"], 1.5);
+    }
+}

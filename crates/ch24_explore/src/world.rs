@@ -1,1 +1,541 @@
-//! (to be written)
+//! The true world the simulated robot drives in, and the map files it reads.
+//!
+//! Floorplans are data. The chapter's apartment ships as an ASCII drawing
+//! (`assets/apartment.txt`, 80 columns × 60 rows at 0.15 m): `#` is a wall,
+//! `.` free floor and `R` the free cell the robot starts on. Seven rooms open
+//! off one corridor through 6-cell (0.9 m) doorways, and the robot starts at
+//! the corridor's midpoint.
+//!
+//! Axis convention (the same as [`crate::grid`]): line `y` of an ASCII file,
+//! or row `y` of an image counted from its top, is grid row `y`; character or
+//! pixel `x` within it is grid column `x`. Nothing is flipped (unlike ROS,
+//! whose map origin is the image's bottom-left corner).
+//!
+//! Readers never panic: malformed input comes back as a [`MapError`] that
+//! names the line and column (ASCII) or the header field (PGM) at fault.
+
+use std::fmt;
+
+use crate::grid::{OccGrid, RESOLUTION};
+
+/// The chapter's apartment floorplan.
+pub const APARTMENT: &str = include_str!("../assets/apartment.txt");
+
+/// Largest side a map may have, so that a corrupt header cannot ask for
+/// gigabytes.
+pub const MAX_SIDE: usize = 4096;
+
+/// Why a floorplan or map image was refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MapError {
+    /// 1-based line (ASCII) when the problem has one.
+    pub line: Option<usize>,
+    /// 1-based column (ASCII) when the problem has one.
+    pub column: Option<usize>,
+    pub message: String,
+}
+
+impl MapError {
+    fn new(message: impl Into<String>) -> Self {
+        Self {
+            line: None,
+            column: None,
+            message: message.into(),
+        }
+    }
+    fn at(line: usize, column: Option<usize>, message: impl Into<String>) -> Self {
+        Self {
+            line: Some(line),
+            column,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for MapError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.line, self.column) {
+            (Some(l), Some(c)) => write!(f, "line {l}, column {c}: {}", self.message),
+            (Some(l), None) => write!(f, "line {l}: {}", self.message),
+            _ => write!(f, "{}", self.message),
+        }
+    }
+}
+
+impl std::error::Error for MapError {}
+
+/// Ground truth: which cells are walls, and where the robot starts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct World {
+    width: usize,
+    height: usize,
+    resolution: f64,
+    wall: Vec<bool>,
+    start: (usize, usize),
+}
+
+impl World {
+    /// The chapter's apartment (80 × 60 cells at 0.15 m).
+    pub fn apartment() -> Self {
+        Self::from_ascii(APARTMENT, RESOLUTION).expect("the shipped apartment parses")
+    }
+
+    /// Builds a world directly (used by tests and generators). Errors if the
+    /// sizes disagree or the start is outside the map or inside a wall.
+    pub fn from_cells(
+        width: usize,
+        height: usize,
+        resolution: f64,
+        wall: Vec<bool>,
+        start: (usize, usize),
+    ) -> Result<Self, MapError> {
+        check_resolution(resolution)?;
+        if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
+            return Err(MapError::new(format!(
+                "map size {width} × {height} is outside 1..={MAX_SIDE}"
+            )));
+        }
+        if wall.len() != width * height {
+            return Err(MapError::new(format!(
+                "{} cells given for a {width} × {height} map",
+                wall.len()
+            )));
+        }
+        let mut w = Self {
+            width,
+            height,
+            resolution,
+            wall,
+            start: (0, 0),
+        };
+        w.set_start(start.0, start.1)?;
+        Ok(w)
+    }
+
+    /// Parses an ASCII floorplan: `#` wall, `.` free, exactly one `R` (free,
+    /// the start). Every line must have the same length; a trailing `\r` and
+    /// trailing blank lines are ignored.
+    pub fn from_ascii(text: &str, resolution: f64) -> Result<Self, MapError> {
+        check_resolution(resolution)?;
+        let mut lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+        while lines.last().is_some_and(|l| l.trim().is_empty()) {
+            lines.pop();
+        }
+        if lines.is_empty() {
+            return Err(MapError::new("the floorplan is empty"));
+        }
+        let width = lines[0].chars().count();
+        if width == 0 {
+            return Err(MapError::at(1, None, "the first line is empty"));
+        }
+        if width > MAX_SIDE || lines.len() > MAX_SIDE {
+            return Err(MapError::new(format!(
+                "floorplan {width} × {} exceeds {MAX_SIDE} cells a side",
+                lines.len()
+            )));
+        }
+        let mut wall = Vec::with_capacity(width * lines.len());
+        let mut start = None;
+        for (y, line) in lines.iter().enumerate() {
+            let n = line.chars().count();
+            if n != width {
+                return Err(MapError::at(
+                    y + 1,
+                    None,
+                    format!("has {n} characters where line 1 has {width}"),
+                ));
+            }
+            for (x, c) in line.chars().enumerate() {
+                match c {
+                    '#' => wall.push(true),
+                    '.' => wall.push(false),
+                    'R' => {
+                        if let Some((sx, sy)) = start {
+                            return Err(MapError::at(
+                                y + 1,
+                                Some(x + 1),
+                                format!(
+                                    "a second start marker 'R' (the first is at line {}, column {})",
+                                    sy + 1,
+                                    sx + 1
+                                ),
+                            ));
+                        }
+                        start = Some((x, y));
+                        wall.push(false);
+                    }
+                    other => {
+                        return Err(MapError::at(
+                            y + 1,
+                            Some(x + 1),
+                            format!("unexpected character {other:?} (use '#', '.' or 'R')"),
+                        ))
+                    }
+                }
+            }
+        }
+        let Some(start) = start else {
+            return Err(MapError::new("no start marker 'R' in the floorplan"));
+        };
+        Self::from_cells(width, lines.len(), resolution, wall, start)
+    }
+
+    /// Reads a trinary PGM as ground truth: occupied pixels are walls and so
+    /// are unknown ones (the robot cannot drive or see through them).
+    pub fn from_pgm(bytes: &[u8], resolution: f64, start: (usize, usize)) -> Result<Self, MapError> {
+        let img = parse_pgm(bytes)?;
+        let wall = img
+            .pixels
+            .iter()
+            .map(|&v| trinary(v) != Trinary::Free)
+            .collect();
+        Self::from_cells(img.width, img.height, resolution, wall, start)
+    }
+
+    /// Moves the start; refuses cells outside the map or inside a wall.
+    pub fn set_start(&mut self, x: usize, y: usize) -> Result<(), MapError> {
+        if x >= self.width || y >= self.height {
+            return Err(MapError::new(format!(
+                "start ({x}, {y}) is outside the {} × {} map",
+                self.width, self.height
+            )));
+        }
+        if self.wall[y * self.width + x] {
+            return Err(MapError::at(
+                y + 1,
+                Some(x + 1),
+                format!("the start ({x}, {y}) is inside a wall"),
+            ));
+        }
+        self.start = (x, y);
+        Ok(())
+    }
+
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    pub fn height(&self) -> usize {
+        self.height
+    }
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    pub fn start(&self) -> (usize, usize) {
+        self.start
+    }
+    /// Row-major wall flags.
+    pub fn walls(&self) -> &[bool] {
+        &self.wall
+    }
+
+    /// True for walls and for everything outside the map.
+    pub fn is_wall(&self, x: i64, y: i64) -> bool {
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
+            return true;
+        }
+        self.wall[y as usize * self.width + x as usize]
+    }
+
+    /// A virgin belief of the same shape.
+    pub fn blank_grid(&self) -> OccGrid {
+        OccGrid::new(self.width, self.height, self.resolution)
+    }
+
+    /// Cells 4-connected to the start through free floor (the set the
+    /// completeness argument promises to classify).
+    pub fn reachable_from_start(&self) -> Vec<bool> {
+        let n = self.width * self.height;
+        let mut seen = vec![false; n];
+        let s = self.start.1 * self.width + self.start.0;
+        let mut queue = std::collections::VecDeque::from([s]);
+        seen[s] = true;
+        while let Some(i) = queue.pop_front() {
+            let (x, y) = ((i % self.width) as i64, (i / self.width) as i64);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+                let (nx, ny) = (x + dx, y + dy);
+                if !self.is_wall(nx, ny) {
+                    let j = ny as usize * self.width + nx as usize;
+                    if !seen[j] {
+                        seen[j] = true;
+                        queue.push_back(j);
+                    }
+                }
+            }
+        }
+        seen
+    }
+}
+
+fn check_resolution(resolution: f64) -> Result<(), MapError> {
+    if resolution.is_finite() && resolution > 0.0 {
+        Ok(())
+    } else {
+        Err(MapError::new(format!(
+            "resolution must be a positive number of metres (got {resolution})"
+        )))
+    }
+}
+
+/// A decoded greyscale image, values scaled to 0..=255.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Pgm {
+    pub width: usize,
+    pub height: usize,
+    pub pixels: Vec<u8>,
+}
+
+/// ROS map_server's trinary reading of a pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Trinary {
+    Occupied,
+    Free,
+    Unknown,
+}
+
+/// map_server's defaults (negate = 0): occupancy = (255 − v) / 255, occupied
+/// above 0.65, free below 0.196, unknown between. So 0 is occupied, 254 free
+/// and 205 unknown, the three values `map_saver` writes.
+pub fn trinary(v: u8) -> Trinary {
+    let occ = f64::from(255 - v) / 255.0;
+    if occ > 0.65 {
+        Trinary::Occupied
+    } else if occ < 0.196 {
+        Trinary::Free
+    } else {
+        Trinary::Unknown
+    }
+}
+
+/// Parses a PGM image, P2 (plain) or P5 (binary, 8- or 16-bit).
+pub fn parse_pgm(bytes: &[u8]) -> Result<Pgm, MapError> {
+    if bytes.is_empty() {
+        return Err(MapError::new("the PGM file is empty"));
+    }
+    let mut pos = 0usize;
+    let magic = next_token(bytes, &mut pos).ok_or_else(|| MapError::new("missing PGM magic"))?;
+    let plain = match magic {
+        b"P2" => true,
+        b"P5" => false,
+        other => {
+            return Err(MapError::new(format!(
+                "not a PGM: magic {:?}, expected \"P2\" or \"P5\"",
+                String::from_utf8_lossy(other)
+            )))
+        }
+    };
+    let mut header = |name: &str| -> Result<usize, MapError> {
+        let tok = next_token(bytes, &mut pos)
+            .ok_or_else(|| MapError::new(format!("PGM header ends before the {name}")))?;
+        std::str::from_utf8(tok)
+            .ok()
+            .and_then(|s| s.parse::<usize>().ok())
+            .ok_or_else(|| {
+                MapError::new(format!(
+                    "PGM {name} {:?} is not a whole number",
+                    String::from_utf8_lossy(tok)
+                ))
+            })
+    };
+    let width = header("width")?;
+    let height = header("height")?;
+    let maxval = header("maxval")?;
+    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
+        return Err(MapError::new(format!(
+            "PGM size {width} × {height} is outside 1..={MAX_SIDE}"
+        )));
+    }
+    if maxval == 0 || maxval > 65535 {
+        return Err(MapError::new(format!(
+            "PGM maxval {maxval} is outside 1..=65535"
+        )));
+    }
+    let n = width * height;
+    let scale = |v: usize| -> u8 { ((v * 255 + maxval / 2) / maxval) as u8 };
+    let mut pixels = Vec::with_capacity(n);
+    if plain {
+        for k in 0..n {
+            let tok = next_token(bytes, &mut pos).ok_or_else(|| {
+                MapError::new(format!("P2 data ends after {k} of {n} pixels"))
+            })?;
+            let v = std::str::from_utf8(tok)
+                .ok()
+                .and_then(|s| s.parse::<usize>().ok())
+                .filter(|&v| v <= maxval)
+                .ok_or_else(|| {
+                    MapError::new(format!(
+                        "P2 pixel #{k} {:?} is not a number in 0..={maxval}",
+                        String::from_utf8_lossy(tok)
+                    ))
+                })?;
+            pixels.push(scale(v));
+        }
+    } else {
+        // Exactly one whitespace byte separates the header from the raster.
+        pos += 1;
+        let bpp = if maxval > 255 { 2 } else { 1 };
+        let data = bytes.get(pos..).unwrap_or(&[]);
+        if data.len() < n * bpp {
+            return Err(MapError::new(format!(
+                "P5 raster has {} bytes, {} needed for {width} × {height}",
+                data.len(),
+                n * bpp
+            )));
+        }
+        for k in 0..n {
+            let v = if bpp == 1 {
+                usize::from(data[k])
+            } else {
+                usize::from(data[2 * k]) << 8 | usize::from(data[2 * k + 1])
+            };
+            if v > maxval {
+                return Err(MapError::new(format!(
+                    "P5 pixel #{k} value {v} exceeds maxval {maxval}"
+                )));
+            }
+            pixels.push(scale(v));
+        }
+    }
+    Ok(Pgm {
+        width,
+        height,
+        pixels,
+    })
+}
+
+/// Reads a trinary PGM as a *belief*: occupied pixels at the log-odds clamp,
+/// free ones at minus the clamp, unknown ones at 0.
+pub fn belief_from_pgm(bytes: &[u8], resolution: f64) -> Result<OccGrid, MapError> {
+    check_resolution(resolution)?;
+    let img = parse_pgm(bytes)?;
+    let mut grid = OccGrid::new(img.width, img.height, resolution);
+    let clamp = grid.clamp();
+    for (i, &v) in img.pixels.iter().enumerate() {
+        let l = match trinary(v) {
+            Trinary::Occupied => clamp,
+            Trinary::Free => -clamp,
+            Trinary::Unknown => 0.0,
+        };
+        grid.set_log_odds(i, l);
+    }
+    Ok(grid)
+}
+
+/// The next whitespace-separated token, skipping `#` comments to end of line.
+fn next_token<'a>(bytes: &'a [u8], pos: &mut usize) -> Option<&'a [u8]> {
+    loop {
+        while *pos < bytes.len() && bytes[*pos].is_ascii_whitespace() {
+            *pos += 1;
+        }
+        if *pos < bytes.len() && bytes[*pos] == b'#' {
+            while *pos < bytes.len() && bytes[*pos] != b'\n' {
+                *pos += 1;
+            }
+            continue;
+        }
+        break;
+    }
+    if *pos >= bytes.len() {
+        return None;
+    }
+    let start = *pos;
+    while *pos < bytes.len() && !bytes[*pos].is_ascii_whitespace() {
+        *pos += 1;
+    }
+    Some(&bytes[start..*pos])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn apartment_is_80_by_60_and_starts_in_the_corridor() {
+        let w = World::apartment();
+        assert_eq!((w.width(), w.height()), (80, 60));
+        assert_eq!(w.start(), (39, 29));
+        assert!(!w.is_wall(39, 29));
+        // Corridor midpoint: walls above row 26 and below row 33 at that column.
+        assert!(w.is_wall(39, 25) && w.is_wall(39, 34));
+    }
+
+    #[test]
+    fn apartment_doorways_are_six_cells_wide() {
+        let w = World::apartment();
+        let row = 25i64;
+        let mut runs = Vec::new();
+        let mut run = 0;
+        for x in 0..80 {
+            if w.is_wall(x, row) {
+                if run > 0 {
+                    runs.push(run);
+                }
+                run = 0;
+            } else {
+                run += 1;
+            }
+        }
+        assert_eq!(runs, vec![6, 6, 6, 6]);
+    }
+
+    #[test]
+    fn ascii_errors_name_line_and_column() {
+        let e = World::from_ascii("", RESOLUTION).unwrap_err();
+        assert!(e.to_string().contains("empty"), "{e}");
+        let e = World::from_ascii("###\n#R#\n##", RESOLUTION).unwrap_err();
+        assert_eq!(e.line, Some(3), "{e}");
+        let e = World::from_ascii("###\n#Rx\n###", RESOLUTION).unwrap_err();
+        assert_eq!((e.line, e.column), (Some(2), Some(3)), "{e}");
+        assert!(e.to_string().starts_with("line 2, column 3"), "{e}");
+        let e = World::from_ascii("###\n#.#\n###", RESOLUTION).unwrap_err();
+        assert!(e.to_string().contains("no start"), "{e}");
+        let e = World::from_ascii("####\n#RR#\n####", RESOLUTION).unwrap_err();
+        assert!(e.to_string().contains("second start"), "{e}");
+        let e = World::from_ascii("#R#", -1.0).unwrap_err();
+        assert!(e.to_string().contains("resolution"), "{e}");
+    }
+
+    #[test]
+    fn start_inside_a_wall_is_refused() {
+        let mut w = World::from_ascii("####\n#R.#\n####", RESOLUTION).unwrap();
+        let e = w.set_start(0, 0).unwrap_err();
+        assert!(e.to_string().contains("inside a wall"), "{e}");
+        assert!(w.set_start(9, 9).is_err());
+        assert!(w.set_start(2, 1).is_ok());
+        let e = World::from_pgm(b"P2 2 1 255 0 254", 0.05, (0, 0)).unwrap_err();
+        assert!(e.to_string().contains("inside a wall"), "{e}");
+    }
+
+    #[test]
+    fn pgm_plain_and_binary_agree() {
+        let p2 = b"P2\n# a comment\n3 2\n255\n0 254 205\n254 254 0\n";
+        let mut p5 = b"P5 3 2 255\n".to_vec();
+        p5.extend_from_slice(&[0, 254, 205, 254, 254, 0]);
+        let a = parse_pgm(p2).unwrap();
+        let b = parse_pgm(&p5).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(trinary(0), Trinary::Occupied);
+        assert_eq!(trinary(254), Trinary::Free);
+        assert_eq!(trinary(205), Trinary::Unknown);
+        let g = belief_from_pgm(p2, 0.05).unwrap();
+        assert!(g.log_odds()[0] > 0.0 && g.log_odds()[1] < 0.0 && g.log_odds()[2] == 0.0);
+    }
+
+    #[test]
+    fn malformed_pgms_are_errors_not_panics() {
+        for bad in [
+            &b""[..],
+            b"P6 1 1 255 x",
+            b"P2",
+            b"P2 3",
+            b"P2 3 x 255",
+            b"P2 0 0 255",
+            b"P2 2 2 255 0 1 2",
+            b"P2 1 1 255 300",
+            b"P2 1 1 0 0",
+            b"P5 4 4 255\n\x00\x01",
+            b"P2 99999 99999 255",
+        ] {
+            assert!(parse_pgm(bad).is_err(), "{:?}", String::from_utf8_lossy(bad));
+        }
+    }
+}
