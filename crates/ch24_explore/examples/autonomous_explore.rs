@@ -1,25 +1,223 @@
-use ch24_explore::explorer::{Config, Explorer};
+//! The Frontier Chaser ablation: every policy over seeded runs in the apartment.
+//!
+//! ```text
+//! cargo run --release -p ch24_explore --example autonomous_explore            # the table
+//! cargo run --release -p ch24_explore --example autonomous_explore -- --json  # one Summary per line
+//! cargo run --release -p ch24_explore --example autonomous_explore -- --golden > tests/golden/explore.txt
+//! ```
+//!
+//! Flags: `--seeds N` (runs per policy, seeds 1..=N, default 10), `--w-c X`
+//! (cost weight of the utility and nearest policies, default 0.35), `--json`,
+//! `--golden` (digests for seeds 1–3 at w_C = 0.35, golden-file format).
+
+use ch24_explore::explorer::{Config, Explorer, Summary};
 use ch24_explore::policy::Policy;
 use ch24_explore::world::World;
-fn env(k: &str, d: f64) -> f64 { std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d) }
-fn main() {
-    for p in Policy::ALL {
-        let t = std::time::Instant::now();
-        let mut reach = vec![]; let (mut tot, mut h, mut res, mut bpm, mut st, mut n) = (0.0,0.0,0.0,0.0,0,0);
-        for seed in 1..=10u64 {
-            let mut c = Config::new(p);
-            c.inverse.l_free = env("LF", -1.0); c.inverse.l_occ = env("LO", 1.5); c.clamp = env("CL", 4.6);
-            c.weights.w_c = env("WC", 0.35); c.epsilon = env("EPS", 0.5); c.max_stall = env("MS", 30.0) as usize;
-            c.replan_every = env("RE", 8.0) as usize; c.lane_spacing = env("LS", 8.0) as usize;
-            let mut e = Explorer::new(World::apartment(), c, seed).unwrap();
-            let s = e.run_to_end();
-            if let Some(d) = s.distance_to_target_m { reach.push(d) }
-            tot += s.total_distance_m; h += s.final_entropy_bits; res += s.cells_resolved; bpm += s.bits_per_metre; st += e.stall_steps(); n+=1;
-            if std::env::var("V").is_ok() { println!("  {} {} {:?} tot={:.1} {:?} stalls={} steps={}", p, seed, s.distance_to_target_m.map(|d| d.round()), s.total_distance_m, s.stop_reason, e.stall_steps(), e.steps()); }
+
+struct Args {
+    seeds: u64,
+    w_c: f64,
+    json: bool,
+    golden: bool,
+}
+
+fn parse_args() -> Result<Args, String> {
+    let mut a = Args {
+        seeds: 10,
+        w_c: 0.35,
+        json: false,
+        golden: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        match flag.as_str() {
+            "--seeds" => {
+                let v = it.next().ok_or("--seeds needs a number")?;
+                a.seeds = v.parse().map_err(|_| format!("--seeds {v:?} is not a whole number"))?;
+                if a.seeds == 0 {
+                    return Err("--seeds must be at least 1".into());
+                }
+            }
+            "--w-c" => {
+                let v = it.next().ok_or("--w-c needs a number")?;
+                a.w_c = v.parse().map_err(|_| format!("--w-c {v:?} is not a number"))?;
+            }
+            "--json" => a.json = true,
+            "--golden" => a.golden = true,
+            other => return Err(format!("unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden)")),
         }
-        reach.sort_by(f64::total_cmp);
-        let med = if reach.is_empty() { f64::NAN } else { reach[reach.len()/2] };
-        let nf = n as f64;
-        println!("{:10} {}/10 med={:.1} tot={:.1} H={:.0} res={:.3} bpm={:.1} stalls={} {:?}", p, reach.len(), med, tot/nf, h/nf, res/nf, bpm/nf, st, t.elapsed());
     }
+    Ok(a)
+}
+
+fn run(policy: Policy, seed: u64, w_c: f64) -> Result<(Summary, Explorer), String> {
+    let mut e = Explorer::new(World::apartment(), Config::new(policy).with_w_c(w_c), seed)?;
+    let s = e.run_to_end();
+    Ok((s, e))
+}
+
+fn median(mut v: Vec<f64>) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+fn metres(x: Option<f64>) -> String {
+    x.map_or("—".to_string(), |d| format!("{d:.1} m"))
+}
+
+fn main() {
+    let args = match parse_args() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("autonomous_explore: {e}");
+            std::process::exit(2);
+        }
+    };
+    if args.golden {
+        println!("# Frontier Chaser run digests (explorer::Explorer::digest: trace + final log odds).");
+        println!("# Regenerate: cargo run --release -p ch24_explore --example autonomous_explore -- --golden > tests/golden/explore.txt");
+        for p in Policy::ALL {
+            for seed in 1..=3 {
+                match run(p, seed, 0.35) {
+                    Ok((s, _)) => println!("explore/policy={p}/seed={seed}/w_c=0.35 {}", s.digest),
+                    Err(e) => {
+                        eprintln!("{p} seed {seed}: {e}");
+                        std::process::exit(1);
+                    }
+                }
+            }
+        }
+        return;
+    }
+    let started = std::time::Instant::now();
+    let mut rows = Vec::new();
+    for p in Policy::ALL {
+        let mut runs = Vec::new();
+        for seed in 1..=args.seeds {
+            match run(p, seed, args.w_c) {
+                Ok((s, e)) => {
+                    if args.json {
+                        println!("{}", serde_json::to_string(&s).expect("a summary serialises"));
+                    }
+                    runs.push((s, e.stall_steps(), e.steps()));
+                }
+                Err(e) => {
+                    eprintln!("autonomous_explore: {e}");
+                    std::process::exit(2);
+                }
+            }
+        }
+        rows.push((p, runs));
+    }
+    let elapsed = started.elapsed();
+    if args.json {
+        return;
+    }
+    let n = args.seeds;
+    println!(
+        "Frontier Chaser ablation: apartment 80 × 60 at 0.15 m, seeds 1–{n}, w_C = {}",
+        args.w_c
+    );
+    println!(
+        "{:<11} {:>9} {:>10} {:>9} {:>8} {:>7} {:>6} {:>9} {:>9} {:>11}",
+        "policy", "≥4000 b", "median d", "total", "H(m)", "cells", "b/m", "d 90 %", "d 99 %", "stall steps"
+    );
+    for (p, runs) in &rows {
+        let reached: Vec<f64> = runs.iter().filter_map(|r| r.0.distance_to_target_m).collect();
+        let col = |f: &dyn Fn(&Summary) -> f64| mean(&runs.iter().map(|r| f(&r.0)).collect::<Vec<_>>());
+        let d90 = median(runs.iter().filter_map(|r| r.0.distance_to_90_m).collect());
+        let d99 = median(runs.iter().filter_map(|r| r.0.distance_to_99_m).collect());
+        let stalls: usize = runs.iter().map(|r| r.1).sum();
+        let steps: usize = runs.iter().map(|r| r.2).sum();
+        println!(
+            "{:<11} {:>9} {:>10} {:>7.1} m {:>6.0} b {:>6.1}% {:>6.1} {:>9} {:>9} {:>5}/{:<5}",
+            p.as_str(),
+            format!("{}/{}", reached.len(), n),
+            metres(median(reached.clone())),
+            col(&|s| s.total_distance_m),
+            col(&|s| s.final_entropy_bits),
+            100.0 * col(&|s| s.cells_resolved),
+            col(&|s| s.bits_per_metre),
+            metres(d90),
+            metres(d99),
+            stalls,
+            steps,
+        );
+    }
+    println!("(median d: median distance to 4000 bits cleared over the runs that got there; total, H(m), cells, b/m: means; d 90 %/99 %: median distance to that share of cells resolved)");
+    println!("chapter:    lawnmower 10/10 46.0 m 92.6 m 586 b 96.0% 45.5 | nearest 2/10 75.2 m 42.5 m 1722 b 72.7% 83.2 | utility 9/10 33.6 m 71.3 m 370 b 94.9% 76.8");
+    println!("{} runs in {:.3} s", rows.iter().map(|r| r.1.len()).sum::<usize>(), elapsed.as_secs_f64());
+
+    // How often the utility policy picks what nearest-frontier would pick.
+    println!();
+    println!("w_C sweep (utility, seeds 1–{n}): share of decisions that chose the cheapest candidate");
+    for w_c in [0.0, 0.35, 0.6, 0.9, 1.2, 2.0] {
+        let (mut agree, mut total, mut reach) = (0usize, 0usize, Vec::new());
+        for seed in 1..=n {
+            let (a, t, s) = nearest_agreement(seed, w_c);
+            agree += a;
+            total += t;
+            if let Some(d) = s.distance_to_target_m {
+                reach.push(d);
+            }
+        }
+        println!(
+            "  w_C = {w_c:<4}  {:>5.1} % of {total:>4} decisions   reached {}/{n}, median {}",
+            100.0 * agree as f64 / total.max(1) as f64,
+            reach.len(),
+            metres(median(reach.clone()))
+        );
+    }
+
+    // Diminishing returns: where the gain-per-cost floor stops one run.
+    println!();
+    println!("Stopping by gain-per-cost floor (utility, seed 1): distance and share of the bits the full run clears");
+    let full = run(Policy::Utility, 1, args.w_c).expect("valid config").0;
+    let full_cleared = 4800.0 - full.final_entropy_bits;
+    for eps in [8.0, 6.0, 4.0, 2.0, 1.0, 0.5] {
+        let cfg = Config::new(Policy::Utility).with_w_c(args.w_c).with_epsilon(eps);
+        let mut e = Explorer::new(World::apartment(), cfg, 1).expect("valid config");
+        let s = e.run_to_end();
+        println!(
+            "  ε = {eps:>4} b/m: stops after {:>5.1} m ({:?}) holding {:>5.1} % of the information",
+            s.total_distance_m,
+            s.stop_reason,
+            100.0 * (4800.0 - s.final_entropy_bits) / full_cleared
+        );
+    }
+}
+
+/// Runs the utility policy and counts decisions whose choice is also the
+/// minimum-cost candidate (what nearest-frontier would have chosen).
+fn nearest_agreement(seed: u64, w_c: f64) -> (usize, usize, Summary) {
+    let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility).with_w_c(w_c), seed)
+        .expect("valid config");
+    let (mut agree, mut total, mut seen) = (0, 0, 0);
+    while e.step() {
+        if e.decisions() != seen {
+            seen = e.decisions();
+            if let Some(d) = e.last_decision() {
+                if d.candidates.len() > 1 && d.chosen.is_some() {
+                    total += 1;
+                    let cheapest = d
+                        .candidates
+                        .iter()
+                        .min_by(|a, b| a.cost_m.total_cmp(&b.cost_m))
+                        .expect("non-empty");
+                    if cheapest.target == d.candidates[0].target {
+                        agree += 1;
+                    }
+                }
+            }
+        }
+    }
+    (agree, total, e.summary())
 }

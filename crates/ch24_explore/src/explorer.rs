@@ -113,7 +113,7 @@ impl Config {
             inflation: 1,
             target_radius: 3,
             replan_every: 8,
-            lane_spacing: 8,
+            lane_spacing: 12,
             lane_margin: 3,
             clamp: crate::grid::LOG_ODDS_CLAMP,
         }

@@ -7,8 +7,8 @@
 //!   metres, so world `y` grows with the row number (downwards on a screen
 //!   that draws row 0 at the top), and headings are measured from +x towards +y.
 //!
-//! Log odds are clamped to `±clamp` (default [`LOG_ODDS_CLAMP`] = 4.6, i.e.
-//! probabilities in [0.0100, 0.9900]). A clamped map stays revisable: no cell
+//! Log odds are clamped to `±clamp` (default [`LOG_ODDS_CLAMP`] = 6.9, i.e.
+//! probabilities in [0.0010, 0.9990]). A clamped map stays revisable: no cell
 //! ever becomes certain, which is also why re-scanning mapped space keeps a
 //! small positive expected gain.
 //!
@@ -22,8 +22,8 @@ use serde::Serialize;
 /// Cell edge length of the chapter's apartment, metres.
 pub const RESOLUTION: f64 = 0.15;
 
-/// Default log-odds clamp: |ℓ| ≤ 4.6 keeps every probability in [0.01, 0.99].
-pub const LOG_ODDS_CLAMP: f64 = 4.6;
+/// Default log-odds clamp: |ℓ| ≤ 6.9 keeps every probability in [0.001, 0.999].
+pub const LOG_ODDS_CLAMP: f64 = 6.9;
 
 /// How a cell reads under the two thresholds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -110,7 +110,15 @@ pub struct OccGrid {
     log_odds: Vec<f64>,
     prob: Vec<f64>,
     entropy: Vec<f64>,
+    /// Direct-mapped memo of (log-odds bits, p, H_b(p)). Evidence arrives in
+    /// fixed increments, so a map holds only a few dozen distinct values and
+    /// almost every update is a memo hit. A hit returns exactly what the
+    /// computation would, so results do not depend on the memo.
+    memo: Vec<(u64, f64, f64)>,
 }
+
+const MEMO_SIZE: usize = 256;
+const MEMO_EMPTY: u64 = 0x7ff8_0000_dead_0001;
 
 impl OccGrid {
     /// A virgin map: every cell at ℓ = 0 (p = ½, one bit of entropy).
@@ -125,6 +133,7 @@ impl OccGrid {
             log_odds: vec![0.0; n],
             prob: vec![0.5; n],
             entropy: vec![1.0; n],
+            memo: vec![(MEMO_EMPTY, 0.0, 0.0); MEMO_SIZE],
         }
     }
 
@@ -228,9 +237,18 @@ impl OccGrid {
             return false;
         }
         self.log_odds[i] = l;
-        let p = probability(l);
+        let bits = l.to_bits();
+        let slot = ((bits ^ (bits >> 23) ^ (bits >> 41)) as usize) & (MEMO_SIZE - 1);
+        let (p, h) = if self.memo[slot].0 == bits {
+            (self.memo[slot].1, self.memo[slot].2)
+        } else {
+            let p = probability(l);
+            let h = binary_entropy(p);
+            self.memo[slot] = (bits, p, h);
+            (p, h)
+        };
         self.prob[i] = p;
-        self.entropy[i] = binary_entropy(p);
+        self.entropy[i] = h;
         true
     }
 
@@ -373,8 +391,8 @@ mod tests {
         }
         assert_eq!(g.log_odds()[0], -LOG_ODDS_CLAMP);
         assert_eq!(g.log_odds()[1], LOG_ODDS_CLAMP);
-        assert!(g.prob(0) > 0.0099 && g.prob(1) < 0.9901);
-        assert!(g.entropy_bits() > 2.0 * 0.08);
+        assert!(g.prob(0) > 0.00099 && g.prob(1) < 0.99901);
+        assert!(g.entropy_bits() > 2.0 * 0.011);
         // Once saturated, more of the same evidence changes nothing.
         assert!(!g.update(0, -1.0));
     }

@@ -44,7 +44,7 @@ impl Default for RangeSensor {
         Self {
             n_beams: 61,
             fov: 240.0_f64.to_radians(),
-            max_range: 3.0,
+            max_range: 4.5,
             noise_sigma: 0.03,
         }
     }
@@ -79,10 +79,12 @@ pub struct PlannerSensor {
 }
 
 impl Default for PlannerSensor {
+    /// The simulated sensor's geometry with only 12 beams: the planner's model
+    /// is deliberately coarser than the estimator it feeds (and cheaper).
     fn default() -> Self {
         let s = RangeSensor::default();
         Self {
-            n_beams: s.n_beams,
+            n_beams: 12,
             fov: s.fov,
             max_range: s.max_range,
             q: 0.9,
@@ -116,12 +118,14 @@ pub struct InverseModel {
 }
 
 impl Default for InverseModel {
-    /// −1.0 takes a virgin cell to p = 0.27 (free after one look); +1.5 takes
-    /// it to p = 0.82 (occupied after one hit).
+    /// A deliberately timid model: −0.5 per pass leaves a virgin cell at
+    /// p = 0.38 (still unknown), two passes make it free (p = 0.27); +1.0
+    /// per hit makes it occupied (p = 0.73) at once. Multiples of 0.5 add
+    /// exactly in binary, so a map holds few distinct log-odds values.
     fn default() -> Self {
         Self {
-            l_free: -1.0,
-            l_occ: 1.5,
+            l_free: -0.5,
+            l_occ: 1.0,
         }
     }
 }
