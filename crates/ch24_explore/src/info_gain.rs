@@ -249,8 +249,8 @@ mod tests {
     #[test]
     fn ray_truncates_once_reach_is_negligible() {
         let r = ray_info_gain(&[0.5; 40], 0.9, MIN_REACH);
-        // 0.5^10 < 1e-3, so the eleventh cell is never walked.
-        assert_eq!(r.cells.len(), 11);
+        // Cell k is reached with 0.5^k; 0.5^10 < 1e-3, so ten cells are walked.
+        assert_eq!(r.cells.len(), 10);
     }
 
     #[test]

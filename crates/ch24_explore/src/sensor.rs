@@ -180,6 +180,8 @@ pub struct Beam {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Scan {
     pub pose: Pose,
+    /// The sensor's max range, metres (where a beam's line ends).
+    pub max_range: f64,
     pub beams: Vec<Beam>,
 }
 
@@ -225,7 +227,11 @@ pub fn simulate_scan(world: &World, grid: &OccGrid, pose: &Pose, sensor: &RangeS
         };
         beams.push(beam);
     }
-    Scan { pose: *pose, beams }
+    Scan {
+        pose: *pose,
+        max_range: sensor.max_range,
+        beams,
+    }
 }
 
 /// Scratch space for [`integrate_scan`]: a per-cell stamp so that each cell
@@ -260,31 +266,60 @@ impl ScanScratch {
 
 /// Paints a scan into the grid with the inverse model. Returns how many cells
 /// changed their log odds.
+///
+/// Each beam is walked along the same Bresenham line the simulator cast (to
+/// the max-range end); on a hit the walk ends at the first cell whose centre
+/// lies within half a cell of the measured range, which is marked occupied.
+/// With zero noise that is exactly the wall the simulator hit.
 pub fn integrate_scan(grid: &mut OccGrid, scan: &Scan, model: &InverseModel, scratch: &mut ScanScratch) -> usize {
     scratch.begin(grid.len());
     let origin = grid.world_to_cell([scan.pose.x, scan.pose.y]);
+    let half = 0.5 * grid.resolution();
+    let (px, py) = (scan.pose.x, scan.pose.y);
+    let dist = |g: &OccGrid, c: (i64, i64)| {
+        let dx = g.origin()[0] + (c.0 as f64 + 0.5) * g.resolution() - px;
+        let dy = g.origin()[1] + (c.1 as f64 + 0.5) * g.resolution() - py;
+        libm::sqrt(dx * dx + dy * dy)
+    };
     let mut changed = 0;
-    // Endpoints first: a hit outranks a pass-through within one scan.
-    let mut ends = Vec::with_capacity(scan.beams.len());
+    // Pass 1: find each beam's end; hits are painted first, so that within
+    // one scan a hit outranks another beam's pass-through.
+    let mut ends: Vec<Option<(i64, i64)>> = Vec::with_capacity(scan.beams.len());
     for b in &scan.beams {
-        let end = beam_end(grid, &scan.pose, b.bearing, b.range);
-        ends.push(end);
-        if b.hit && end != origin {
-            if let Some(i) = grid.index_checked(end.0, end.1) {
-                if scratch.first_visit(i) && grid.update(i, model.l_occ) {
-                    changed += 1;
+        let far = beam_end(grid, &scan.pose, b.bearing, scan.max_range);
+        let mut end = None;
+        if b.hit {
+            for c in bresenham(origin, far).skip(1) {
+                if grid.index_checked(c.0, c.1).is_none() {
+                    break;
+                }
+                if dist(grid, c) >= b.range - half {
+                    end = Some(c);
+                    break;
                 }
             }
         }
+        if let Some(c) = end {
+            let i = grid.index_checked(c.0, c.1).expect("checked above");
+            if scratch.first_visit(i) && grid.update(i, model.l_occ) {
+                changed += 1;
+            }
+        }
+        ends.push(end);
     }
-    for (b, &end) in scan.beams.iter().zip(&ends) {
-        for c in bresenham(origin, end) {
-            if b.hit && c == end {
+    // Pass 2: free evidence up to (not including) the end.
+    for (b, end) in scan.beams.iter().zip(&ends) {
+        let far = beam_end(grid, &scan.pose, b.bearing, scan.max_range);
+        for c in bresenham(origin, far) {
+            if Some(c) == *end {
                 break;
             }
             let Some(i) = grid.index_checked(c.0, c.1) else {
                 break;
             };
+            if b.hit && end.is_none() && dist(grid, c) >= b.range - half {
+                break;
+            }
             if scratch.first_visit(i) && grid.update(i, model.l_free) {
                 changed += 1;
             }
@@ -313,8 +348,12 @@ mod tests {
         let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
         assert!(scan.beams[0].hit);
         assert!((scan.beams[0].range - 8.0 * RESOLUTION).abs() < 1e-12);
-        integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut ScanScratch::default());
+        let mut scratch = ScanScratch::default();
         let th = Thresholds::default();
+        // The default model is timid: one pass leaves a cell unknown, two make it free.
+        integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut scratch);
+        assert_eq!(grid.classify(grid.index(4, 1), &th), CellClass::Unknown);
+        integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut scratch);
         for x in 1..9 {
             assert_eq!(grid.classify(grid.index(x, 1), &th), CellClass::Free, "x = {x}");
         }

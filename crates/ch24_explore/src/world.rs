@@ -454,8 +454,9 @@ mod tests {
         assert_eq!((w.width(), w.height()), (80, 60));
         assert_eq!(w.start(), (39, 29));
         assert!(!w.is_wall(39, 29));
-        // Corridor midpoint: walls above row 26 and below row 33 at that column.
-        assert!(w.is_wall(39, 25) && w.is_wall(39, 34));
+        // The corridor runs along rows 26–33, walled at rows 25 and 34.
+        assert!(!w.is_wall(39, 26) && !w.is_wall(39, 33));
+        assert!(w.is_wall(44, 25) && w.is_wall(44, 34));
     }
 
     #[test]

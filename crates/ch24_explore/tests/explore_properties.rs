@@ -1,0 +1,151 @@
+//! Property tests on random floorplans, and the completeness argument with an
+//! ideal sensor.
+
+use ch24_explore::explorer::{Config, Explorer, StopReason};
+use ch24_explore::frontier::detect_frontiers;
+use ch24_explore::grid::{CellClass, Thresholds};
+use ch24_explore::nav_field::NavField;
+use ch24_explore::policy::Policy;
+use ch24_explore::rng::SeededRng;
+use ch24_explore::sensor::{InverseModel, PlannerSensor, RangeSensor};
+use ch24_explore::world::World;
+use proptest::prelude::*;
+
+/// A bordered random floorplan: rectangles of wall dropped on open floor.
+fn random_world(w: usize, h: usize, seed: u64, blocks: usize) -> Option<World> {
+    let mut rng = SeededRng::new(seed);
+    let mut wall = vec![false; w * h];
+    for y in 0..h {
+        for x in 0..w {
+            wall[y * w + x] = x == 0 || y == 0 || x == w - 1 || y == h - 1;
+        }
+    }
+    for _ in 0..blocks {
+        let (bx, by) = (rng.below(w as u64) as usize, rng.below(h as u64) as usize);
+        let (bw, bh) = (1 + rng.below(4) as usize, 1 + rng.below(4) as usize);
+        for y in by..(by + bh).min(h) {
+            for x in bx..(bx + bw).min(w) {
+                wall[y * w + x] = true;
+            }
+        }
+    }
+    let first = rng.below((w * h) as u64) as usize;
+    let start = (0..w * h).map(|k| (first + k) % (w * h)).find(|&i| !wall[i])?;
+    World::from_cells(w, h, 0.15, wall, (start % w, start / w)).ok()
+}
+
+fn ideal(policy: Policy) -> Config {
+    let mut c = Config::new(policy);
+    c.sensor = RangeSensor {
+        n_beams: 360,
+        fov: 2.0 * core::f64::consts::PI,
+        max_range: 4.0,
+        noise_sigma: 0.0,
+    };
+    c.planner = PlannerSensor {
+        n_beams: 24,
+        fov: 2.0 * core::f64::consts::PI,
+        max_range: 4.0,
+        q: 0.9,
+    };
+    c.inverse = InverseModel { l_free: -2.0, l_occ: 2.0 };
+    c.epsilon = 0.0;
+    c.inflation = 0;
+    c.min_frontier_size = 1;
+    c.budget_m = 1e9;
+    c.max_steps = 20_000;
+    c.max_stall = 100;
+    c
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_floorplans_never_panic_and_frontiers_are_frontiers(
+        w in 5usize..24, h in 5usize..18, seed in any::<u64>(), blocks in 0usize..12,
+        policy in 0usize..3, steps in 0usize..80,
+    ) {
+        let Some(world) = random_world(w, h, seed, blocks) else { return Ok(()); };
+        let mut e = Explorer::new(world, Config::new(Policy::ALL[policy]), seed).unwrap();
+        for _ in 0..steps {
+            if !e.step() { break; }
+        }
+        let s = e.summary();
+        prop_assert!(s.final_entropy_bits.is_finite());
+        prop_assert!(!s.digest.starts_with("nan"));
+        let th = Thresholds::default();
+        let g = e.grid();
+        let mut in_region = vec![false; g.len()];
+        for f in detect_frontiers(g, &th, 1) {
+            prop_assert!(f.cells.contains(&f.representative));
+            for [x, y] in f.cells {
+                let i = g.index(x, y);
+                in_region[i] = true;
+                prop_assert_eq!(g.classify(i, &th), CellClass::Free);
+                prop_assert!(g.neighbours4(i).any(|j| g.classify(j, &th) == CellClass::Unknown));
+            }
+        }
+        // Conversely every free cell with an unknown 4-neighbour is in a region.
+        for i in 0..g.len() {
+            let frontier = g.classify(i, &th) == CellClass::Free
+                && g.neighbours4(i).any(|j| g.classify(j, &th) == CellClass::Unknown);
+            prop_assert_eq!(frontier, in_region[i]);
+        }
+    }
+
+    #[test]
+    fn nav_costs_are_path_lengths(
+        w in 5usize..24, h in 5usize..18, seed in any::<u64>(), blocks in 0usize..12, steps in 0usize..60,
+        inflate in 0usize..2,
+    ) {
+        let Some(world) = random_world(w, h, seed, blocks) else { return Ok(()); };
+        let mut e = Explorer::new(world, Config::new(Policy::Utility), seed).unwrap();
+        for _ in 0..steps {
+            if !e.step() { break; }
+        }
+        let g = e.grid();
+        let th = Thresholds::default();
+        let [rx, ry] = e.robot_cell();
+        let nav = NavField::new(g, g.index(rx, ry), &th, inflate);
+        for i in 0..g.len() {
+            let path = nav.path_to(i);
+            if !nav.is_reachable(i) {
+                prop_assert!(path.is_empty());
+                continue;
+            }
+            prop_assert_eq!(path[0], nav.source());
+            prop_assert_eq!(*path.last().unwrap(), i);
+            let mut len = 0.0;
+            for pair in path.windows(2) {
+                let ((x0, y0), (x1, y1)) = (g.xy(pair[0]), g.xy(pair[1]));
+                let (dx, dy) = (x0.abs_diff(x1), y0.abs_diff(y1));
+                prop_assert!(dx <= 1 && dy <= 1 && dx + dy > 0);
+                prop_assert_eq!(g.classify(pair[1], &th), CellClass::Free);
+                len += if dx + dy == 2 { 0.15 * core::f64::consts::SQRT_2 } else { 0.15 };
+            }
+            prop_assert!((len - nav.cost(i)).abs() < 1e-9, "cost {} path {}", nav.cost(i), len);
+            // Never shorter than the straight line.
+            let (x, y) = g.xy(i);
+            let straight = 0.15 * (((x as f64 - rx as f64).powi(2) + (y as f64 - ry as f64).powi(2)).sqrt());
+            prop_assert!(nav.cost(i) + 1e-9 >= straight);
+        }
+    }
+
+    #[test]
+    fn ideal_sensor_exploration_terminates_with_every_reachable_cell_classified(
+        w in 5usize..16, h in 5usize..12, seed in any::<u64>(), blocks in 0usize..8, policy in 1usize..3,
+    ) {
+        let Some(world) = random_world(w, h, seed, blocks) else { return Ok(()); };
+        let reachable = world.reachable_from_start();
+        let mut e = Explorer::new(world, ideal(Policy::ALL[policy]), seed).unwrap();
+        let s = e.run_to_end();
+        prop_assert_eq!(s.stop_reason, StopReason::NoFrontiers);
+        let th = Thresholds::default();
+        for (i, &r) in reachable.iter().enumerate() {
+            if r {
+                prop_assert_ne!(e.grid().classify(i, &th), CellClass::Unknown, "cell {:?}", e.grid().xy(i));
+            }
+        }
+    }
+}

@@ -1,0 +1,40 @@
+//! The Frontier Chaser's seeded runs reproduce the digests in
+//! `tests/golden/explore.txt` (the wasm build checks the same file).
+
+use ch24_explore::digest::parse_golden;
+use ch24_explore::explorer::{Config, Explorer};
+use ch24_explore::policy::Policy;
+use ch24_explore::world::World;
+
+fn field<'a>(name: &'a str, key: &str) -> &'a str {
+    name.split('/')
+        .find_map(|p| p.strip_prefix(key))
+        .unwrap_or_else(|| panic!("{name}: no {key}"))
+}
+
+#[test]
+fn explore_runs_match_golden_digests() {
+    let path = format!("{}/../../tests/golden/explore.txt", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let entries = parse_golden(&text);
+    assert_eq!(entries.len(), 9, "three policies × seeds 1–3");
+    for (name, expected) in entries {
+        let policy = Policy::parse(field(&name, "policy=")).unwrap();
+        let seed: u64 = field(&name, "seed=").parse().unwrap();
+        let w_c: f64 = field(&name, "w_c=").parse().unwrap();
+        let mut e = Explorer::new(World::apartment(), Config::new(policy).with_w_c(w_c), seed).unwrap();
+        let s = e.run_to_end();
+        assert_eq!(s.digest, expected, "{name}");
+    }
+}
+
+#[test]
+fn same_seed_same_run_different_seed_different_run() {
+    let run = |seed| {
+        Explorer::new(World::apartment(), Config::new(Policy::Utility), seed)
+            .unwrap()
+            .run_to_end()
+    };
+    assert_eq!(run(4), run(4));
+    assert_ne!(run(4).digest, run(5).digest);
+}
