@@ -33,18 +33,26 @@ fn parse_args() -> Result<Args, String> {
         match flag.as_str() {
             "--seeds" => {
                 let v = it.next().ok_or("--seeds needs a number")?;
-                a.seeds = v.parse().map_err(|_| format!("--seeds {v:?} is not a whole number"))?;
+                a.seeds = v
+                    .parse()
+                    .map_err(|_| format!("--seeds {v:?} is not a whole number"))?;
                 if a.seeds == 0 {
                     return Err("--seeds must be at least 1".into());
                 }
             }
             "--w-c" => {
                 let v = it.next().ok_or("--w-c needs a number")?;
-                a.w_c = v.parse().map_err(|_| format!("--w-c {v:?} is not a number"))?;
+                a.w_c = v
+                    .parse()
+                    .map_err(|_| format!("--w-c {v:?} is not a number"))?;
             }
             "--json" => a.json = true,
             "--golden" => a.golden = true,
-            other => return Err(format!("unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden)")),
+            other => {
+                return Err(format!(
+                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden)"
+                ))
+            }
         }
     }
     Ok(a)
@@ -62,7 +70,11 @@ fn median(mut v: Vec<f64>) -> Option<f64> {
     }
     v.sort_by(f64::total_cmp);
     let n = v.len();
-    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+    Some(if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    })
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -82,7 +94,9 @@ fn main() {
         }
     };
     if args.golden {
-        println!("# Frontier Chaser run digests (explorer::Explorer::digest: trace + final log odds).");
+        println!(
+            "# Frontier Chaser run digests (explorer::Explorer::digest: trace + final log odds)."
+        );
         println!("# Regenerate: cargo run --release -p ch24_explore --example autonomous_explore -- --golden > tests/golden/explore.txt");
         for p in Policy::ALL {
             for seed in 1..=3 {
@@ -105,7 +119,10 @@ fn main() {
             match run(p, seed, args.w_c) {
                 Ok((s, e)) => {
                     if args.json {
-                        println!("{}", serde_json::to_string(&s).expect("a summary serialises"));
+                        println!(
+                            "{}",
+                            serde_json::to_string(&s).expect("a summary serialises")
+                        );
                     }
                     runs.push((s, e.stall_steps(), e.steps()));
                 }
@@ -128,11 +145,24 @@ fn main() {
     );
     println!(
         "{:<11} {:>9} {:>10} {:>9} {:>8} {:>7} {:>6} {:>9} {:>9} {:>11}",
-        "policy", "≥4000 b", "median d", "total", "H(m)", "cells", "b/m", "d 90 %", "d 99 %", "stall steps"
+        "policy",
+        "≥4000 b",
+        "median d",
+        "total",
+        "H(m)",
+        "cells",
+        "b/m",
+        "d 90 %",
+        "d 99 %",
+        "stall steps"
     );
     for (p, runs) in &rows {
-        let reached: Vec<f64> = runs.iter().filter_map(|r| r.0.distance_to_target_m).collect();
-        let col = |f: &dyn Fn(&Summary) -> f64| mean(&runs.iter().map(|r| f(&r.0)).collect::<Vec<_>>());
+        let reached: Vec<f64> = runs
+            .iter()
+            .filter_map(|r| r.0.distance_to_target_m)
+            .collect();
+        let col =
+            |f: &dyn Fn(&Summary) -> f64| mean(&runs.iter().map(|r| f(&r.0)).collect::<Vec<_>>());
         let d90 = median(runs.iter().filter_map(|r| r.0.distance_to_90_m).collect());
         let d99 = median(runs.iter().filter_map(|r| r.0.distance_to_99_m).collect());
         let stalls: usize = runs.iter().map(|r| r.1).sum();
@@ -154,11 +184,17 @@ fn main() {
     }
     println!("(median d: median distance to 4000 bits cleared over the runs that got there; total, H(m), cells, b/m: means; d 90 %/99 %: median distance to that share of cells resolved)");
     println!("chapter:    lawnmower 10/10 46.0 m 92.6 m 586 b 96.0% 45.5 | nearest 2/10 75.2 m 42.5 m 1722 b 72.7% 83.2 | utility 9/10 33.6 m 71.3 m 370 b 94.9% 76.8");
-    println!("{} runs in {:.3} s", rows.iter().map(|r| r.1.len()).sum::<usize>(), elapsed.as_secs_f64());
+    println!(
+        "{} runs in {:.3} s",
+        rows.iter().map(|r| r.1.len()).sum::<usize>(),
+        elapsed.as_secs_f64()
+    );
 
     // How often the utility policy picks what nearest-frontier would pick.
     println!();
-    println!("w_C sweep (utility, seeds 1–{n}): share of decisions that chose the cheapest candidate");
+    println!(
+        "w_C sweep (utility, seeds 1–{n}): share of decisions that chose the cheapest candidate"
+    );
     for w_c in [0.0, 0.35, 0.6, 0.9, 1.2, 2.0] {
         let (mut agree, mut total, mut reach) = (0usize, 0usize, Vec::new());
         for seed in 1..=n {
@@ -183,7 +219,9 @@ fn main() {
     let full = run(Policy::Utility, 1, args.w_c).expect("valid config").0;
     let full_cleared = 4800.0 - full.final_entropy_bits;
     for eps in [8.0, 6.0, 4.0, 2.0, 1.0, 0.5] {
-        let cfg = Config::new(Policy::Utility).with_w_c(args.w_c).with_epsilon(eps);
+        let cfg = Config::new(Policy::Utility)
+            .with_w_c(args.w_c)
+            .with_epsilon(eps);
         let mut e = Explorer::new(World::apartment(), cfg, 1).expect("valid config");
         let s = e.run_to_end();
         println!(
@@ -198,8 +236,12 @@ fn main() {
 /// Runs the utility policy and counts decisions whose choice is also the
 /// minimum-cost candidate (what nearest-frontier would have chosen).
 fn nearest_agreement(seed: u64, w_c: f64) -> (usize, usize, Summary) {
-    let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility).with_w_c(w_c), seed)
-        .expect("valid config");
+    let mut e = Explorer::new(
+        World::apartment(),
+        Config::new(Policy::Utility).with_w_c(w_c),
+        seed,
+    )
+    .expect("valid config");
     let (mut agree, mut total, mut seen) = (0, 0, 0);
     while e.step() {
         if e.decisions() != seen {

@@ -33,7 +33,9 @@ use crate::info_gain::GainEstimator;
 use crate::nav_field::NavField;
 use crate::policy::{boustrophedon, Policy};
 use crate::rng::SeededRng;
-use crate::sensor::{integrate_scan, simulate_scan, InverseModel, PlannerSensor, Pose, RangeSensor, ScanScratch};
+use crate::sensor::{
+    integrate_scan, simulate_scan, InverseModel, PlannerSensor, Pose, RangeSensor, ScanScratch,
+};
 use crate::utility::{gain_rate, score_candidates, Candidate, Weights};
 use crate::world::World;
 
@@ -147,14 +149,20 @@ impl Config {
                 self.epsilon
             ));
         }
-        if !(self.budget_m > 0.0) {
-            return Err(format!("budget must be positive metres (got {})", self.budget_m));
+        if self.budget_m.is_nan() || self.budget_m <= 0.0 {
+            return Err(format!(
+                "budget must be positive metres (got {})",
+                self.budget_m
+            ));
         }
         if self.max_steps == 0 {
             return Err("max_steps must be at least 1".into());
         }
         if !(self.clamp.is_finite() && self.clamp > 0.0) {
-            return Err(format!("log-odds clamp must be positive (got {})", self.clamp));
+            return Err(format!(
+                "log-odds clamp must be positive (got {})",
+                self.clamp
+            ));
         }
         self.sensor.validate()?;
         self.planner.validate()?;
@@ -336,7 +344,11 @@ impl Explorer {
     }
     /// Frontier regions of the current map, computed now (any policy).
     pub fn current_frontiers(&self) -> Vec<Frontier> {
-        detect_frontiers(&self.grid, &self.config.thresholds, self.config.min_frontier_size)
+        detect_frontiers(
+            &self.grid,
+            &self.config.thresholds,
+            self.config.min_frontier_size,
+        )
     }
     /// Candidates of the last decision, best first.
     pub fn candidates(&self) -> &[Candidate] {
@@ -654,8 +666,19 @@ impl Explorer {
         let clamp = self.grid.clamp();
         self.grid.set_log_odds(self.cell, -clamp);
         let pose = self.pose();
-        let scan = simulate_scan(&self.world, &self.grid, &pose, &self.config.sensor, &mut self.rng);
-        integrate_scan(&mut self.grid, &scan, &self.config.inverse, &mut self.scan_scratch);
+        let scan = simulate_scan(
+            &self.world,
+            &self.grid,
+            &pose,
+            &self.config.sensor,
+            &mut self.rng,
+        );
+        integrate_scan(
+            &mut self.grid,
+            &scan,
+            &self.config.inverse,
+            &mut self.scan_scratch,
+        );
     }
 
     fn record(&mut self, stalled: bool) {
@@ -703,7 +726,11 @@ impl Explorer {
 
     /// The summary of the run so far (stop reason `step_cap` if still running).
     pub fn summary(&self) -> Summary {
-        let last = self.trace.last().copied().expect("the first scan is traced");
+        let last = self
+            .trace
+            .last()
+            .copied()
+            .expect("the first scan is traced");
         let target = self.target_bits();
         let first = |pred: &dyn Fn(&TracePoint) -> bool| {
             self.trace.iter().find(|t| pred(t)).map(|t| t.distance_m)
@@ -734,7 +761,13 @@ mod tests {
     #[test]
     fn bad_weights_and_epsilon_are_refused() {
         let world = World::apartment();
-        for (w_c, eps) in [(-0.1, 1.0), (f64::NAN, 1.0), (2.5, 1.0), (0.35, -1.0), (0.35, f64::NAN)] {
+        for (w_c, eps) in [
+            (-0.1, 1.0),
+            (f64::NAN, 1.0),
+            (2.5, 1.0),
+            (0.35, -1.0),
+            (0.35, f64::NAN),
+        ] {
             let cfg = Config::new(Policy::Utility).with_w_c(w_c).with_epsilon(eps);
             let e = Explorer::new(world.clone(), cfg, 1).unwrap_err();
             assert!(e.contains("w_C") || e.contains('ε'), "{e}");
@@ -758,7 +791,10 @@ mod tests {
         let d = e.decide().clone();
         assert!(!d.candidates.is_empty());
         assert_eq!(d.chosen, Some(0));
-        assert!(d.candidates.windows(2).all(|w| w[0].utility >= w[1].utility));
+        assert!(d
+            .candidates
+            .windows(2)
+            .all(|w| w[0].utility >= w[1].utility));
         assert_eq!(d.path, e.path());
     }
 }

@@ -32,7 +32,11 @@ pub struct Frontier {
 /// Marks frontier cells: free, with an unknown 4-neighbour.
 pub fn frontier_mask(grid: &OccGrid, th: &Thresholds) -> Vec<bool> {
     let (w, h) = (grid.width(), grid.height());
-    let class: Vec<CellClass> = grid.probabilities().iter().map(|&p| th.classify(p)).collect();
+    let class: Vec<CellClass> = grid
+        .probabilities()
+        .iter()
+        .map(|&p| th.classify(p))
+        .collect();
     let mut mark = vec![false; w * h];
     for y in 0..h {
         let row = y * w;

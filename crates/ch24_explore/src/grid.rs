@@ -260,15 +260,28 @@ impl OccGrid {
 
     /// H(m) = Σᵢ H_b(pᵢ), bits. 4800 for the virgin 80 × 60 map.
     pub fn entropy_bits(&self) -> f64 {
-        self.entropy.iter().sum()
+        // Eight running sums in a fixed order, then combined pairwise: the
+        // same bits on every target, and no long dependency chain.
+        let mut acc = [0.0f64; 8];
+        let chunks = self.entropy.chunks_exact(8);
+        let rest = chunks.remainder();
+        for c in chunks {
+            for k in 0..8 {
+                acc[k] += c[k];
+            }
+        }
+        for (k, &v) in rest.iter().enumerate() {
+            acc[k] += v;
+        }
+        ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
     }
 
     /// Number of cells classified free or occupied.
     pub fn resolved_count(&self, th: &Thresholds) -> usize {
         self.prob
             .iter()
-            .filter(|&&p| th.classify(p) != CellClass::Unknown)
-            .count()
+            .map(|&p| usize::from(p < th.free_below || p > th.occupied_above))
+            .sum()
     }
 
     /// Fraction of all cells classified free or occupied, in [0, 1].

@@ -51,7 +51,7 @@ pub fn observe(p: f64, q: f64) -> Observation {
 /// Equals the channel capacity 1 − H_b(q) at p = ½ and 0 for a certain cell
 /// (p ∈ {0, 1}) or anything outside [0, 1]. Never negative.
 pub fn cell_mutual_information(p: f64, q: f64) -> f64 {
-    if !(p > 0.0 && p < 1.0) || !(0.0..=1.0).contains(&q) {
+    if !(p > 0.0 && p < 1.0 && (0.0..=1.0).contains(&q)) {
         return 0.0;
     }
     let o = observe(p, q);
@@ -219,7 +219,11 @@ mod tests {
     #[test]
     fn five_cell_ray_into_the_unknown_is_1_0288_bits() {
         let unknown = ray_info_gain(&[0.5; 5], 0.9, MIN_REACH);
-        assert!(close(unknown.cells[0].mutual_info, 1.0 - binary_entropy(0.9), 1e-12));
+        assert!(close(
+            unknown.cells[0].mutual_info,
+            1.0 - binary_entropy(0.9),
+            1e-12
+        ));
         assert!(close(unknown.cells[3].reach, 0.125, 1e-12));
         assert!(close(unknown.total, 1.0288, 1e-4), "{}", unknown.total);
     }
@@ -268,10 +272,24 @@ mod tests {
     fn visited_set_scores_each_cell_once_but_occlusion_still_applies() {
         let grid = OccGrid::new(30, 30, 0.15);
         let c = grid.cell_center(15, 15);
-        let pose = Pose { x: c[0], y: c[1], heading: 0.0 };
-        let one = PlannerSensor { n_beams: 1, fov: 0.01, max_range: 2.0, q: 0.9 };
+        let pose = Pose {
+            x: c[0],
+            y: c[1],
+            heading: 0.0,
+        };
+        let one = PlannerSensor {
+            n_beams: 1,
+            fov: 0.01,
+            max_range: 2.0,
+            q: 0.9,
+        };
         // Two identical beams: with the visited set the second adds nothing.
-        let two = PlannerSensor { n_beams: 2, fov: 1e-9, max_range: 2.0, q: 0.9 };
+        let two = PlannerSensor {
+            n_beams: 2,
+            fov: 1e-9,
+            max_range: 2.0,
+            q: 0.9,
+        };
         let g1 = expected_gain(&grid, &pose, &one);
         let g2 = expected_gain(&grid, &pose, &two);
         assert!(close(g1, g2, 1e-12), "{g1} vs {g2}");

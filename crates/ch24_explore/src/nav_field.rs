@@ -12,39 +12,12 @@
 //!   cell are avoided. Inflation must never strand the robot, so the source
 //!   is seeded whatever its own status, and inflated cells may be crossed on
 //!   the way *out* of the inflated zone around the source.
-//! * The heap orders by cost and then by cell index, so equal-cost ties are
-//!   broken the same way on every platform.
+//! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
+//!   the choice among equal-cost parents, is fixed by the grid alone.
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
-use crate::grid::{CellClass, OccGrid, Thresholds, NEIGHBOURS8};
+use crate::grid::{CellClass, OccGrid, Thresholds};
 
 const NONE: u32 = u32::MAX;
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Entry {
-    cost: f64,
-    idx: usize,
-}
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // Reversed: BinaryHeap is a max-heap and we want the cheapest first.
-        other
-            .cost
-            .total_cmp(&self.cost)
-            .then_with(|| other.idx.cmp(&self.idx))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
 
 /// Dijkstra costs and parents from one source cell.
 #[derive(Clone, Debug)]
@@ -61,52 +34,109 @@ impl NavField {
     pub fn new(grid: &OccGrid, source: usize, th: &Thresholds, inflate: usize) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let n = w * h;
-        let free: Vec<bool> = grid
-            .probabilities()
-            .iter()
-            .map(|&p| th.classify(p) == CellClass::Free)
-            .collect();
         let blocked = inflated(grid, th, inflate);
+        // Work on a copy padded with one ring of non-free cells, so that the
+        // inner loop needs no bounds checks. State bits: 1 free, 2 inflated.
+        let pw = w + 2;
+        let pn = pw * (h + 2);
+        let mut state = vec![0u8; pn];
+        let probs = grid.probabilities();
+        for y in 0..h {
+            for x in 0..w {
+                let i = y * w + x;
+                if th.classify(probs[i]) == CellClass::Free {
+                    state[(y + 1) * pw + x + 1] = 1 | (u8::from(blocked[i]) << 1);
+                }
+            }
+        }
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
-        let mut cost = vec![f64::INFINITY; n];
-        let mut parent = vec![NONE; n];
-        let mut heap = BinaryHeap::new();
+        let pwi = pw as isize;
+        // (offset, step, the two cells a diagonal squeezes between).
+        let moves: [(isize, f64, isize, isize); 8] = [
+            (1, res, 0, 0),
+            (-1, res, 0, 0),
+            (pwi, res, 0, 0),
+            (-pwi, res, 0, 0),
+            (pwi + 1, diag, 1, pwi),
+            (pwi - 1, diag, -1, pwi),
+            (-pwi + 1, diag, 1, -pwi),
+            (-pwi - 1, diag, -1, -pwi),
+        ];
+        let mut pcost = vec![f64::INFINITY; pn];
+        let mut pparent = vec![NONE; pn];
+        let mut done = vec![false; pn];
+        // Dial's bucket queue with buckets one resolution wide. No edge is
+        // shorter than a bucket, so every cell in the lowest non-empty bucket
+        // already has its final cost, and an edge (≤ √2 buckets) lands at most
+        // two buckets ahead: a ring of three buckets suffices. Within a bucket
+        // cells are taken last-in first-out, which fixes the tie-breaking.
+        let bucket_of = |c: f64| (c / res) as usize;
+        let mut ring: [Vec<usize>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        let mut pending = 0usize;
+        let psource = if source < n {
+            (source / w + 1) * pw + source % w + 1
+        } else {
+            usize::MAX
+        };
         if source < n {
-            cost[source] = 0.0;
-            heap.push(Entry { cost: 0.0, idx: source });
+            pcost[psource] = 0.0;
+            ring[0].push(psource);
+            pending = 1;
         }
-        while let Some(Entry { cost: c, idx: i }) = heap.pop() {
-            if c > cost[i] {
+        let mut b = 0usize;
+        while pending > 0 {
+            let Some(i) = ring[b % 3].pop() else {
+                b += 1;
+                continue;
+            };
+            pending -= 1;
+            if done[i] || bucket_of(pcost[i]) != b {
                 continue;
             }
-            let (x, y) = ((i % w) as i64, (i / w) as i64);
+            done[i] = true;
+            let c = pcost[i];
             // Inflated cells may only be entered while escaping the source's zone.
-            let escaping = i == source || blocked[i];
-            for &(dx, dy) in &NEIGHBOURS8 {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+            let escaping = i == psource || state[i] & 2 != 0;
+            for &(off, step, sa, sb) in &moves {
+                let j = (i as isize + off) as usize;
+                let sj = state[j];
+                if sj & 1 == 0 || done[j] || (sj & 2 != 0 && !escaping) {
                     continue;
                 }
-                let j = ny as usize * w + nx as usize;
-                if !free[j] || (blocked[j] && !escaping) {
+                if sa != 0
+                    && (state[(i as isize + sa) as usize] & 1 == 0
+                        || state[(i as isize + sb) as usize] & 1 == 0)
+                {
                     continue;
                 }
-                let step = if dx != 0 && dy != 0 {
-                    let a = y as usize * w + nx as usize;
-                    let b = ny as usize * w + x as usize;
-                    if !free[a] || !free[b] {
-                        continue;
-                    }
-                    diag
-                } else {
-                    res
-                };
                 let next = c + step;
-                if next < cost[j] {
-                    cost[j] = next;
-                    parent[j] = i as u32;
-                    heap.push(Entry { cost: next, idx: j });
+                if next < pcost[j] {
+                    pcost[j] = next;
+                    pparent[j] = i as u32;
+                    ring[bucket_of(next) % 3].push(j);
+                    pending += 1;
+                }
+            }
+        }
+        let mut cost = vec![f64::INFINITY; n];
+        let mut parent = vec![NONE; n];
+        for y in 0..h {
+            for x in 0..w {
+                let p = (y + 1) * pw + x + 1;
+                cost[y * w + x] = pcost[p];
+                let q = pparent[p];
+                if q != NONE {
+                    // Parents are neighbours: undo the padding by offset.
+                    let d = q as isize - p as isize;
+                    let (dy, dx) = if d > pwi / 2 {
+                        (1, d - pwi)
+                    } else if d < -pwi / 2 {
+                        (-1, d + pwi)
+                    } else {
+                        (0, d)
+                    };
+                    parent[y * w + x] = ((y as isize + dy) * w as isize + x as isize + dx) as u32;
                 }
             }
         }

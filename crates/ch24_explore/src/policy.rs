@@ -75,7 +75,13 @@ impl fmt::Display for Policy {
 /// The lawnmower's waypoints: horizontal lanes `spacing` rows apart across
 /// the bounding box `[x0, x1] × [y0, y1]` (cells), alternating direction,
 /// starting at the top-left corner.
-pub fn boustrophedon(x0: usize, y0: usize, x1: usize, y1: usize, spacing: usize) -> Vec<(usize, usize)> {
+pub fn boustrophedon(
+    x0: usize,
+    y0: usize,
+    x1: usize,
+    y1: usize,
+    spacing: usize,
+) -> Vec<(usize, usize)> {
     let spacing = spacing.max(1);
     let mut out = Vec::new();
     let mut y = y0;

@@ -53,16 +53,25 @@ impl Default for RangeSensor {
 impl RangeSensor {
     pub fn validate(&self) -> Result<(), String> {
         if self.n_beams == 0 || self.n_beams > 4096 {
-            return Err(format!("n_beams must be in 1..=4096 (got {})", self.n_beams));
+            return Err(format!(
+                "n_beams must be in 1..=4096 (got {})",
+                self.n_beams
+            ));
         }
         if !(self.fov.is_finite() && self.fov > 0.0 && self.fov <= 2.0 * core::f64::consts::PI) {
             return Err(format!("fov must be in (0, 2π] radians (got {})", self.fov));
         }
         if !(self.max_range.is_finite() && self.max_range > 0.0) {
-            return Err(format!("max_range must be positive (got {})", self.max_range));
+            return Err(format!(
+                "max_range must be positive (got {})",
+                self.max_range
+            ));
         }
         if !(self.noise_sigma.is_finite() && self.noise_sigma >= 0.0) {
-            return Err(format!("noise_sigma must be ≥ 0 (got {})", self.noise_sigma));
+            return Err(format!(
+                "noise_sigma must be ≥ 0 (got {})",
+                self.noise_sigma
+            ));
         }
         Ok(())
     }
@@ -132,7 +141,10 @@ impl Default for InverseModel {
 
 impl InverseModel {
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.l_free.is_finite() && self.l_free < 0.0 && self.l_occ.is_finite() && self.l_occ > 0.0)
+        if !(self.l_free.is_finite()
+            && self.l_free < 0.0
+            && self.l_occ.is_finite()
+            && self.l_occ > 0.0)
         {
             return Err(format!(
                 "inverse model needs l_free < 0 < l_occ (got {} and {})",
@@ -187,7 +199,13 @@ pub struct Scan {
 
 /// Casts every beam through the true world. Randomness: one Gaussian draw
 /// per beam that hits, in beam order.
-pub fn simulate_scan(world: &World, grid: &OccGrid, pose: &Pose, sensor: &RangeSensor, rng: &mut SeededRng) -> Scan {
+pub fn simulate_scan(
+    world: &World,
+    grid: &OccGrid,
+    pose: &Pose,
+    sensor: &RangeSensor,
+    rng: &mut SeededRng,
+) -> Scan {
     let origin = grid.world_to_cell([pose.x, pose.y]);
     let mut beams = Vec::with_capacity(sensor.n_beams);
     for k in 0..sensor.n_beams {
@@ -271,53 +289,63 @@ impl ScanScratch {
 /// the max-range end); on a hit the walk ends at the first cell whose centre
 /// lies within half a cell of the measured range, which is marked occupied.
 /// With zero noise that is exactly the wall the simulator hit.
-pub fn integrate_scan(grid: &mut OccGrid, scan: &Scan, model: &InverseModel, scratch: &mut ScanScratch) -> usize {
+pub fn integrate_scan(
+    grid: &mut OccGrid,
+    scan: &Scan,
+    model: &InverseModel,
+    scratch: &mut ScanScratch,
+) -> usize {
     scratch.begin(grid.len());
     let origin = grid.world_to_cell([scan.pose.x, scan.pose.y]);
     let half = 0.5 * grid.resolution();
     let (px, py) = (scan.pose.x, scan.pose.y);
-    let dist = |g: &OccGrid, c: (i64, i64)| {
+    // Squared distance from the pose to a cell centre.
+    let dist2 = |g: &OccGrid, c: (i64, i64)| {
         let dx = g.origin()[0] + (c.0 as f64 + 0.5) * g.resolution() - px;
         let dy = g.origin()[1] + (c.1 as f64 + 0.5) * g.resolution() - py;
-        libm::sqrt(dx * dx + dy * dy)
+        dx * dx + dy * dy
+    };
+    let reach2 = |range: f64| {
+        let r = (range - half).max(0.0);
+        r * r
     };
     let mut changed = 0;
     // Pass 1: find each beam's end; hits are painted first, so that within
     // one scan a hit outranks another beam's pass-through.
-    let mut ends: Vec<Option<(i64, i64)>> = Vec::with_capacity(scan.beams.len());
+    type Cell = (i64, i64);
+    let mut ends: Vec<(Cell, Option<Cell>)> = Vec::with_capacity(scan.beams.len());
     for b in &scan.beams {
         let far = beam_end(grid, &scan.pose, b.bearing, scan.max_range);
         let mut end = None;
         if b.hit {
+            let r2 = reach2(b.range);
             for c in bresenham(origin, far).skip(1) {
-                if grid.index_checked(c.0, c.1).is_none() {
+                let Some(i) = grid.index_checked(c.0, c.1) else {
                     break;
-                }
-                if dist(grid, c) >= b.range - half {
+                };
+                if dist2(grid, c) >= r2 {
                     end = Some(c);
+                    if scratch.first_visit(i) && grid.update(i, model.l_occ) {
+                        changed += 1;
+                    }
                     break;
                 }
             }
         }
-        if let Some(c) = end {
-            let i = grid.index_checked(c.0, c.1).expect("checked above");
-            if scratch.first_visit(i) && grid.update(i, model.l_occ) {
-                changed += 1;
-            }
-        }
-        ends.push(end);
+        ends.push((far, end));
     }
     // Pass 2: free evidence up to (not including) the end.
-    for (b, end) in scan.beams.iter().zip(&ends) {
-        let far = beam_end(grid, &scan.pose, b.bearing, scan.max_range);
+    for (b, &(far, end)) in scan.beams.iter().zip(&ends) {
+        let stop_short = b.hit && end.is_none();
+        let r2 = reach2(b.range);
         for c in bresenham(origin, far) {
-            if Some(c) == *end {
+            if Some(c) == end {
                 break;
             }
             let Some(i) = grid.index_checked(c.0, c.1) else {
                 break;
             };
-            if b.hit && end.is_none() && dist(grid, c) >= b.range - half {
+            if stop_short && dist2(grid, c) >= r2 {
                 break;
             }
             if scratch.first_visit(i) && grid.update(i, model.l_free) {
@@ -342,8 +370,17 @@ mod tests {
         let world = corridor();
         let mut grid = world.blank_grid();
         let c = grid.cell_center(1, 1);
-        let pose = Pose { x: c[0], y: c[1], heading: 0.0 };
-        let sensor = RangeSensor { n_beams: 1, fov: 0.1, max_range: 3.0, noise_sigma: 0.0 };
+        let pose = Pose {
+            x: c[0],
+            y: c[1],
+            heading: 0.0,
+        };
+        let sensor = RangeSensor {
+            n_beams: 1,
+            fov: 0.1,
+            max_range: 3.0,
+            noise_sigma: 0.0,
+        };
         let mut rng = SeededRng::new(1);
         let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
         assert!(scan.beams[0].hit);
@@ -355,7 +392,11 @@ mod tests {
         assert_eq!(grid.classify(grid.index(4, 1), &th), CellClass::Unknown);
         integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut scratch);
         for x in 1..9 {
-            assert_eq!(grid.classify(grid.index(x, 1), &th), CellClass::Free, "x = {x}");
+            assert_eq!(
+                grid.classify(grid.index(x, 1), &th),
+                CellClass::Free,
+                "x = {x}"
+            );
         }
         assert_eq!(grid.classify(grid.index(9, 1), &th), CellClass::Occupied);
         assert_eq!(grid.classify(grid.index(5, 0), &th), CellClass::Unknown);
@@ -363,14 +404,37 @@ mod tests {
 
     #[test]
     fn a_miss_at_max_range_marks_nothing_occupied() {
-        let world = World::from_ascii(&format!("{}\n#R{}#\n{}", "#".repeat(40), ".".repeat(37), "#".repeat(40)), RESOLUTION).unwrap();
+        let world = World::from_ascii(
+            &format!(
+                "{}\n#R{}#\n{}",
+                "#".repeat(40),
+                ".".repeat(37),
+                "#".repeat(40)
+            ),
+            RESOLUTION,
+        )
+        .unwrap();
         let mut grid = world.blank_grid();
         let c = grid.cell_center(1, 1);
-        let pose = Pose { x: c[0], y: c[1], heading: 0.0 };
-        let sensor = RangeSensor { n_beams: 1, fov: 0.1, max_range: 1.5, noise_sigma: 0.0 };
+        let pose = Pose {
+            x: c[0],
+            y: c[1],
+            heading: 0.0,
+        };
+        let sensor = RangeSensor {
+            n_beams: 1,
+            fov: 0.1,
+            max_range: 1.5,
+            noise_sigma: 0.0,
+        };
         let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(3));
         assert!(!scan.beams[0].hit);
-        integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut ScanScratch::default());
+        integrate_scan(
+            &mut grid,
+            &scan,
+            &InverseModel::default(),
+            &mut ScanScratch::default(),
+        );
         assert!(grid.log_odds().iter().all(|&l| l <= 0.0));
     }
 
@@ -380,7 +444,11 @@ mod tests {
         let grid = world.blank_grid();
         let s = world.start();
         let c = grid.cell_center(s.0, s.1);
-        let pose = Pose { x: c[0], y: c[1], heading: 0.3 };
+        let pose = Pose {
+            x: c[0],
+            y: c[1],
+            heading: 0.3,
+        };
         let sensor = RangeSensor::default();
         let a = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));
         let b = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));

@@ -156,7 +156,15 @@ mod tests {
         let fr = detect_frontiers(&g, &th, 1);
         assert_eq!(fr.len(), 2);
         let nav = crate::nav_field::NavField::new(&g, 0, &th, 0);
-        let c = score_candidates(&g, &fr, &nav, &PlannerSensor::default(), &Weights::default(), 1, &mut GainEstimator::new());
+        let c = score_candidates(
+            &g,
+            &fr,
+            &nav,
+            &PlannerSensor::default(),
+            &Weights::default(),
+            1,
+            &mut GainEstimator::new(),
+        );
         assert_eq!(c.len(), 1);
         assert_eq!(c[0].frontier, 0);
         assert!(c[0].info_bits > 0.0);
@@ -173,7 +181,12 @@ mod tests {
             graph_gain: 0.0,
             utility,
         };
-        let mut c = vec![mk(0, 1.0, 2.0), mk(1, 3.0, 1.0), mk(2, 1.0, 1.0), mk(3, 1.0, 1.0)];
+        let mut c = vec![
+            mk(0, 1.0, 2.0),
+            mk(1, 3.0, 1.0),
+            mk(2, 1.0, 1.0),
+            mk(3, 1.0, 1.0),
+        ];
         sort_candidates(&mut c);
         let order: Vec<usize> = c.iter().map(|c| c.frontier).collect();
         assert_eq!(order, vec![1, 2, 3, 0]);

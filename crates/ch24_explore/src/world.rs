@@ -182,7 +182,11 @@ impl World {
 
     /// Reads a trinary PGM as ground truth: occupied pixels are walls and so
     /// are unknown ones (the robot cannot drive or see through them).
-    pub fn from_pgm(bytes: &[u8], resolution: f64, start: (usize, usize)) -> Result<Self, MapError> {
+    pub fn from_pgm(
+        bytes: &[u8],
+        resolution: f64,
+        start: (usize, usize),
+    ) -> Result<Self, MapError> {
         let img = parse_pgm(bytes)?;
         let wall = img
             .pixels
@@ -354,9 +358,8 @@ pub fn parse_pgm(bytes: &[u8]) -> Result<Pgm, MapError> {
     let mut pixels = Vec::with_capacity(n);
     if plain {
         for k in 0..n {
-            let tok = next_token(bytes, &mut pos).ok_or_else(|| {
-                MapError::new(format!("P2 data ends after {k} of {n} pixels"))
-            })?;
+            let tok = next_token(bytes, &mut pos)
+                .ok_or_else(|| MapError::new(format!("P2 data ends after {k} of {n} pixels")))?;
             let v = std::str::from_utf8(tok)
                 .ok()
                 .and_then(|s| s.parse::<usize>().ok())
@@ -536,7 +539,11 @@ mod tests {
             b"P5 4 4 255\n\x00\x01",
             b"P2 99999 99999 255",
         ] {
-            assert!(parse_pgm(bad).is_err(), "{:?}", String::from_utf8_lossy(bad));
+            assert!(
+                parse_pgm(bad).is_err(),
+                "{:?}",
+                String::from_utf8_lossy(bad)
+            );
         }
     }
 }

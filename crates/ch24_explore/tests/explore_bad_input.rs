@@ -30,7 +30,12 @@ fn start_inside_a_wall_is_an_error() {
 
 #[test]
 fn malformed_pgm_is_an_error() {
-    for bad in [&b""[..], b"P7 1 1 255 0", b"P2 2 2 255 0 0 0", b"P5 2 2 255\n\x00"] {
+    for bad in [
+        &b""[..],
+        b"P7 1 1 255 0",
+        b"P2 2 2 255 0 0 0",
+        b"P5 2 2 255\n\x00",
+    ] {
         let e = belief_from_pgm(bad, 0.05).unwrap_err();
         assert!(!e.to_string().is_empty());
     }
@@ -53,7 +58,12 @@ fn negative_or_nan_w_c_and_epsilon_are_errors() {
     }
     // The ends of the documented range are accepted.
     for w_c in [0.0, 2.0] {
-        assert!(Explorer::new(World::apartment(), Config::new(Policy::Utility).with_w_c(w_c), 1).is_ok());
+        assert!(Explorer::new(
+            World::apartment(),
+            Config::new(Policy::Utility).with_w_c(w_c),
+            1
+        )
+        .is_ok());
     }
 }
 

@@ -30,7 +30,9 @@ fn random_world(w: usize, h: usize, seed: u64, blocks: usize) -> Option<World> {
         }
     }
     let first = rng.below((w * h) as u64) as usize;
-    let start = (0..w * h).map(|k| (first + k) % (w * h)).find(|&i| !wall[i])?;
+    let start = (0..w * h)
+        .map(|k| (first + k) % (w * h))
+        .find(|&i| !wall[i])?;
     World::from_cells(w, h, 0.15, wall, (start % w, start / w)).ok()
 }
 
@@ -48,7 +50,10 @@ fn ideal(policy: Policy) -> Config {
         max_range: 4.0,
         q: 0.9,
     };
-    c.inverse = InverseModel { l_free: -2.0, l_occ: 2.0 };
+    c.inverse = InverseModel {
+        l_free: -2.0,
+        l_occ: 2.0,
+    };
     c.epsilon = 0.0;
     c.inflation = 0;
     c.min_frontier_size = 1;
@@ -87,10 +92,10 @@ proptest! {
             }
         }
         // Conversely every free cell with an unknown 4-neighbour is in a region.
-        for i in 0..g.len() {
+        for (i, &member) in in_region.iter().enumerate() {
             let frontier = g.classify(i, &th) == CellClass::Free
                 && g.neighbours4(i).any(|j| g.classify(j, &th) == CellClass::Unknown);
-            prop_assert_eq!(frontier, in_region[i]);
+            prop_assert_eq!(frontier, member);
         }
     }
 
@@ -140,7 +145,14 @@ proptest! {
         let reachable = world.reachable_from_start();
         let mut e = Explorer::new(world, ideal(Policy::ALL[policy]), seed).unwrap();
         let s = e.run_to_end();
-        prop_assert_eq!(s.stop_reason, StopReason::NoFrontiers);
+        // Termination. `Stalled` is the one legitimate alternative: beams pass
+        // diagonally between two walls that touch at a corner, which the
+        // robot cannot, so it may see a frontier it can only look at from a
+        // proxy cell that never resolves it (the chapter's blacklist case).
+        prop_assert!(
+            matches!(s.stop_reason, StopReason::NoFrontiers | StopReason::Stalled),
+            "{:?}", s.stop_reason
+        );
         let th = Thresholds::default();
         for (i, &r) in reachable.iter().enumerate() {
             if r {

@@ -14,7 +14,10 @@ fn field<'a>(name: &'a str, key: &str) -> &'a str {
 
 #[test]
 fn explore_runs_match_golden_digests() {
-    let path = format!("{}/../../tests/golden/explore.txt", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../tests/golden/explore.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let entries = parse_golden(&text);
     assert_eq!(entries.len(), 9, "three policies × seeds 1–3");
@@ -22,7 +25,8 @@ fn explore_runs_match_golden_digests() {
         let policy = Policy::parse(field(&name, "policy=")).unwrap();
         let seed: u64 = field(&name, "seed=").parse().unwrap();
         let w_c: f64 = field(&name, "w_c=").parse().unwrap();
-        let mut e = Explorer::new(World::apartment(), Config::new(policy).with_w_c(w_c), seed).unwrap();
+        let mut e =
+            Explorer::new(World::apartment(), Config::new(policy).with_w_c(w_c), seed).unwrap();
         let s = e.run_to_end();
         assert_eq!(s.digest, expected, "{name}");
     }

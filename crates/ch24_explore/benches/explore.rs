@@ -1,0 +1,81 @@
+//! Speed of the Frontier Chaser's hot paths.
+//!
+//! ```text
+//! cargo bench -p ch24_explore --bench explore -- --warm-up-time 1 --measurement-time 3
+//! ```
+//! Targets: one mid-run decision on the apartment ≤ 0.2 ms; the 3 × 10
+//! ablation ≤ 0.5 s; a frontier pass over a 1000 × 1000 grid ≤ 10 ms.
+
+use std::hint::black_box;
+
+use ch24_explore::explorer::{Config, Explorer};
+use ch24_explore::frontier::detect_frontiers;
+use ch24_explore::grid::{OccGrid, Thresholds};
+use ch24_explore::policy::Policy;
+use ch24_explore::rng::SeededRng;
+use ch24_explore::world::World;
+use criterion::{criterion_group, criterion_main, Criterion};
+
+fn mid_run_decision(c: &mut Criterion) {
+    let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
+    for _ in 0..150 {
+        e.step();
+    }
+    assert!(!e.is_done());
+    let n = e.decide().candidates.len();
+    c.bench_function(
+        &format!("decision mid-run (apartment, {n} candidates)"),
+        |b| b.iter(|| black_box(e.decide().candidates.len())),
+    );
+}
+
+fn ablation(c: &mut Criterion) {
+    let mut g = c.benchmark_group("ablation");
+    g.sample_size(10);
+    g.bench_function("3 policies x 10 seeds", |b| {
+        b.iter(|| {
+            let mut total = 0.0;
+            for p in Policy::ALL {
+                for seed in 1..=10 {
+                    let mut e = Explorer::new(World::apartment(), Config::new(p), seed).unwrap();
+                    total += e.run_to_end().total_distance_m;
+                }
+            }
+            black_box(total)
+        })
+    });
+    g.finish();
+}
+
+fn big_frontier_pass(c: &mut Criterion) {
+    // A 1000 × 1000 belief: free blobs, walls and unknown space in 20-cell tiles.
+    let (w, h) = (1000, 1000);
+    let mut grid = OccGrid::new(w, h, 0.05);
+    let mut rng = SeededRng::new(7);
+    for ty in 0..h / 20 {
+        for tx in 0..w / 20 {
+            let l = match rng.below(3) {
+                0 => -5.0,
+                1 => 5.0,
+                _ => 0.0,
+            };
+            for y in ty * 20..ty * 20 + 20 {
+                for x in tx * 20..tx * 20 + 20 {
+                    let i = grid.index(x, y);
+                    grid.set_log_odds(i, l);
+                }
+            }
+        }
+    }
+    let th = Thresholds::default();
+    let n = detect_frontiers(&grid, &th, 1).len();
+    let mut g = c.benchmark_group("frontiers");
+    g.sample_size(20);
+    g.bench_function(format!("1000 x 1000 grid ({n} regions)"), |b| {
+        b.iter(|| black_box(detect_frontiers(&grid, &th, 1).len()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, mid_run_decision, ablation, big_frontier_pass);
+criterion_main!(benches);
