@@ -33,13 +33,22 @@ pub struct Observation {
 
 /// Bayes' rule for one cell and one binary reading.
 pub fn observe(p: f64, q: f64) -> Observation {
-    let p_occ = p * q + (1.0 - p) * (1.0 - q);
-    let p_free = 1.0 - p_occ;
+    // The channel reports "occupied" when it is right about an occupied cell
+    // or wrong about a free one.
+    let right_occ = q * p;
+    let wrong_free = (1.0 - q) * (1.0 - p);
+    let says_occupied = right_occ + wrong_free;
+    let says_free = 1.0 - says_occupied;
+    let wrong_occ = (1.0 - q) * p;
     Observation {
-        p_reads_occupied: p_occ,
-        posterior_if_occupied: if p_occ > 0.0 { p * q / p_occ } else { 0.0 },
-        posterior_if_free: if p_free > 0.0 {
-            p * (1.0 - q) / p_free
+        p_reads_occupied: says_occupied,
+        posterior_if_occupied: if says_occupied > 0.0 {
+            right_occ / says_occupied
+        } else {
+            0.0
+        },
+        posterior_if_free: if says_free > 0.0 {
+            wrong_occ / says_free
         } else {
             0.0
         },
@@ -266,6 +275,22 @@ mod tests {
                 assert!(cell_mutual_information(p, q) >= 0.0, "p {p} q {q}");
             }
         }
+    }
+
+    #[test]
+    fn rescanning_fully_mapped_space_scores_above_zero_because_of_the_clamp() {
+        let mut grid = OccGrid::new(30, 30, 0.15);
+        for i in 0..grid.len() {
+            grid.set_log_odds(i, -1e9); // clamped to −6.9: p = 0.001, not 0
+        }
+        let c = grid.cell_center(15, 15);
+        let pose = Pose {
+            x: c[0],
+            y: c[1],
+            heading: 0.0,
+        };
+        let g = expected_gain(&grid, &pose, &PlannerSensor::default());
+        assert!(g > 0.0 && g < 1.0, "{g}");
     }
 
     #[test]

@@ -26,8 +26,11 @@ use crate::sensor::{PlannerSensor, Pose};
 /// `w_G` per nat of graph information.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Weights {
+    /// Price of one expected bit (1 for the utility policy, 0 for nearest).
     pub w_i: f64,
+    /// Price of one nat of graph information (unused by the grid explorer).
     pub w_g: f64,
+    /// Price of one metre of path (0.35 by default, 0–2 accepted).
     pub w_c: f64,
 }
 
