@@ -218,7 +218,7 @@ fn main() {
     println!("Stopping by gain-per-cost floor (utility, seed 1): distance and share of the bits the full run clears");
     let full = run(Policy::Utility, 1, args.w_c).expect("valid config").0;
     let full_cleared = 4800.0 - full.final_entropy_bits;
-    for eps in [8.0, 6.0, 4.0, 2.0, 1.0, 0.5] {
+    for eps in [15.0, 8.0, 4.0, 2.0, 1.0, 0.5] {
         let cfg = Config::new(Policy::Utility)
             .with_w_c(args.w_c)
             .with_epsilon(eps);
