@@ -9,7 +9,14 @@
 //! Decisions (frontier policies): find the frontier regions, expand the
 //! navigation field from the robot, score one candidate per reachable region,
 //! then either stop or adopt the best candidate's path. A fresh decision is
-//! made when the path runs out and every `replan_every` steps.
+//! made when the path runs out, and also after `replan_every` steps if the
+//! target no longer has a frontier cell near it (it was cleared on the way).
+//! When every region is smaller than `min_frontier_size`, the small ones are
+//! used rather than declaring the map finished.
+//!
+//! The cell under the robot is set free (to the clamp) before each scan: the
+//! robot is standing on it. With the timid default inverse model the very
+//! first decision is therefore "rescan here" (C = 0), the stall in miniature.
 //!
 //! Stop rules, checked at each decision (and the first two before each move):
 //! * `Budget` — distance travelled reached `budget_m`;

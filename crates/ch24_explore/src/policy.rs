@@ -4,10 +4,12 @@
 //!   written before the robot sees anything. The script never reads the map;
 //!   only its *execution* does, because a robot cannot drive through a wall.
 //!   Execution rule (see `explorer`): head for the next waypoint in a
-//!   straight line while the next cell on that line is mapped free; when it
-//!   is not, plan through the known-free map to the reachable cell nearest
-//!   the waypoint and drive there; if no reachable cell is strictly nearer
-//!   than where the robot stands, give the waypoint up and take the next one.
+//!   straight line while the next cell on that line is mapped free; if that
+//!   cell is still unknown, hold and rescan facing the lane (at most
+//!   `max_stall` scans); if it is a wall (or the hold ran out), plan through
+//!   the known-free map to the reachable cell nearest the waypoint and drive
+//!   there; if no reachable cell is strictly nearer than where the robot
+//!   stands, give the waypoint up and take the next one.
 //!   Distance to the waypoint strictly falls on every leg, so each waypoint
 //!   is finished or skipped in finitely many steps.
 //! * `Nearest` — Yamauchi's explorer: the utility with `w_I = 0`, so the
