@@ -183,6 +183,8 @@ pub fn beam_end(grid: &OccGrid, pose: &Pose, bearing: f64, range: f64) -> (i64, 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Beam {
     pub bearing: f64,
+    /// The cell at max range along the beam, where its Bresenham line ends.
+    pub far: (i64, i64),
     /// Measured range, metres (noisy on a hit, `max_range` on a miss).
     pub range: f64,
     pub hit: bool,
@@ -233,12 +235,14 @@ pub fn simulate_scan(
                 };
                 Beam {
                     bearing,
+                    far: end,
                     range: noisy.clamp(0.0, sensor.max_range),
                     hit: true,
                 }
             }
             None => Beam {
                 bearing,
+                far: end,
                 range: sensor.max_range,
                 hit: false,
             },
@@ -315,7 +319,7 @@ pub fn integrate_scan(
     type Cell = (i64, i64);
     let mut ends: Vec<(Cell, Option<Cell>)> = Vec::with_capacity(scan.beams.len());
     for b in &scan.beams {
-        let far = beam_end(grid, &scan.pose, b.bearing, scan.max_range);
+        let far = b.far;
         let mut end = None;
         if b.hit {
             let r2 = reach2(b.range);
