@@ -1,1 +1,299 @@
-//! (to be written)
+//! The navigation field: Dijkstra from the robot over known-free cells.
+//!
+//! Costs are metres of 8-connected path (an axis step is one resolution, a
+//! diagonal √2 resolutions), never straight-line distance: a frontier behind a
+//! wall is as far as the way round. An infinite cost means "not reachable
+//! through what has been mapped so far", which is the reachability test the
+//! completeness argument needs.
+//!
+//! * Only cells classified free are entered; a diagonal step also needs both
+//!   cells it squeezes between to be free, so paths never cut a wall corner.
+//! * Inflation: free cells within `inflate` cells (Chebyshev) of an occupied
+//!   cell are avoided. Inflation must never strand the robot, so the source
+//!   is seeded whatever its own status, and inflated cells may be crossed on
+//!   the way *out* of the inflated zone around the source.
+//! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
+//!   the choice among equal-cost parents, is fixed by the grid alone.
+
+use crate::grid::{CellClass, OccGrid, Thresholds};
+
+const NONE: u32 = u32::MAX;
+
+/// Dijkstra costs and parents from one source cell.
+#[derive(Clone, Debug)]
+pub struct NavField {
+    width: usize,
+    height: usize,
+    source: usize,
+    cost: Vec<f64>,
+    parent: Vec<u32>,
+}
+
+impl NavField {
+    /// Expands from `source` (a flat index) over the known-free cells of `grid`.
+    pub fn new(grid: &OccGrid, source: usize, th: &Thresholds, inflate: usize) -> Self {
+        let (w, h) = (grid.width(), grid.height());
+        let n = w * h;
+        let blocked = inflated(grid, th, inflate);
+        // Work on a copy padded with one ring of non-free cells, so that the
+        // inner loop needs no bounds checks. State bits: 1 free, 2 inflated.
+        let pw = w + 2;
+        let pn = pw * (h + 2);
+        let mut state = vec![0u8; pn];
+        let probs = grid.probabilities();
+        for y in 0..h {
+            for x in 0..w {
+                let i = y * w + x;
+                if th.classify(probs[i]) == CellClass::Free {
+                    state[(y + 1) * pw + x + 1] = 1 | (u8::from(blocked[i]) << 1);
+                }
+            }
+        }
+        let res = grid.resolution();
+        let diag = res * core::f64::consts::SQRT_2;
+        let pwi = pw as isize;
+        // (offset, step, the two cells a diagonal squeezes between).
+        let moves: [(isize, f64, isize, isize); 8] = [
+            (1, res, 0, 0),
+            (-1, res, 0, 0),
+            (pwi, res, 0, 0),
+            (-pwi, res, 0, 0),
+            (pwi + 1, diag, 1, pwi),
+            (pwi - 1, diag, -1, pwi),
+            (-pwi + 1, diag, 1, -pwi),
+            (-pwi - 1, diag, -1, -pwi),
+        ];
+        let mut pcost = vec![f64::INFINITY; pn];
+        let mut pparent = vec![NONE; pn];
+        let mut done = vec![false; pn];
+        // Dial's bucket queue with buckets one resolution wide. No edge is
+        // shorter than a bucket, so every cell in the lowest non-empty bucket
+        // already has its final cost, and an edge (≤ √2 buckets) lands at most
+        // two buckets ahead: a ring of three buckets suffices. Within a bucket
+        // cells are taken last-in first-out, which fixes the tie-breaking.
+        let bucket_of = |c: f64| (c / res) as usize;
+        let mut ring: [Vec<usize>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        let mut pending = 0usize;
+        let psource = if source < n {
+            (source / w + 1) * pw + source % w + 1
+        } else {
+            usize::MAX
+        };
+        if source < n {
+            pcost[psource] = 0.0;
+            ring[0].push(psource);
+            pending = 1;
+        }
+        let mut b = 0usize;
+        while pending > 0 {
+            let Some(i) = ring[b % 3].pop() else {
+                b += 1;
+                continue;
+            };
+            pending -= 1;
+            if done[i] || bucket_of(pcost[i]) != b {
+                continue;
+            }
+            done[i] = true;
+            let c = pcost[i];
+            // Inflated cells may only be entered while escaping the source's zone.
+            let escaping = i == psource || state[i] & 2 != 0;
+            for &(off, step, sa, sb) in &moves {
+                let j = (i as isize + off) as usize;
+                let sj = state[j];
+                if sj & 1 == 0 || done[j] || (sj & 2 != 0 && !escaping) {
+                    continue;
+                }
+                if sa != 0
+                    && (state[(i as isize + sa) as usize] & 1 == 0
+                        || state[(i as isize + sb) as usize] & 1 == 0)
+                {
+                    continue;
+                }
+                let next = c + step;
+                if next < pcost[j] {
+                    pcost[j] = next;
+                    pparent[j] = i as u32;
+                    ring[bucket_of(next) % 3].push(j);
+                    pending += 1;
+                }
+            }
+        }
+        let mut cost = vec![f64::INFINITY; n];
+        let mut parent = vec![NONE; n];
+        for y in 0..h {
+            for x in 0..w {
+                let p = (y + 1) * pw + x + 1;
+                cost[y * w + x] = pcost[p];
+                let q = pparent[p];
+                if q != NONE {
+                    // Parents are neighbours: undo the padding by offset.
+                    let d = q as isize - p as isize;
+                    let (dy, dx) = if d > pwi / 2 {
+                        (1, d - pwi)
+                    } else if d < -pwi / 2 {
+                        (-1, d + pwi)
+                    } else {
+                        (0, d)
+                    };
+                    parent[y * w + x] = ((y as isize + dy) * w as isize + x as isize + dx) as u32;
+                }
+            }
+        }
+        Self {
+            width: w,
+            height: h,
+            source,
+            cost,
+            parent,
+        }
+    }
+
+    pub fn source(&self) -> usize {
+        self.source
+    }
+
+    /// Path cost in metres to cell `i`; infinite when unreachable.
+    pub fn cost(&self, i: usize) -> f64 {
+        self.cost.get(i).copied().unwrap_or(f64::INFINITY)
+    }
+
+    pub fn costs(&self) -> &[f64] {
+        &self.cost
+    }
+
+    pub fn is_reachable(&self, i: usize) -> bool {
+        self.cost(i).is_finite()
+    }
+
+    /// The reachable cell nearest to `goal` (squared cell distance), within
+    /// `radius` cells of it; ties go to the cheaper cell, then the lower index.
+    /// Returns the cell and its path cost.
+    pub fn nearest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
+        let r = radius as i64;
+        let (gx, gy) = (goal.0 as i64, goal.1 as i64);
+        let mut best: Option<(i64, f64, usize)> = None;
+        for y in (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1) {
+            for x in (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1) {
+                let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
+                if d2 > r * r {
+                    continue;
+                }
+                let i = y as usize * self.width + x as usize;
+                let c = self.cost[i];
+                if !c.is_finite() {
+                    continue;
+                }
+                let better = match best {
+                    None => true,
+                    Some((bd, bc, bi)) => (d2, c, i) < (bd, bc, bi),
+                };
+                if better {
+                    best = Some((d2, c, i));
+                }
+            }
+        }
+        best.map(|(_, c, i)| (i, c))
+    }
+
+    /// Cells from the source to `goal`, both included; empty when unreachable.
+    pub fn path_to(&self, goal: usize) -> Vec<usize> {
+        if !self.is_reachable(goal) {
+            return Vec::new();
+        }
+        let mut path = vec![goal];
+        let mut i = goal;
+        while i != self.source {
+            i = self.parent[i] as usize;
+            path.push(i);
+        }
+        path.reverse();
+        path
+    }
+}
+
+/// Cells within `r` (Chebyshev) of an occupied cell.
+pub fn inflated(grid: &OccGrid, th: &Thresholds, r: usize) -> Vec<bool> {
+    let (w, h) = (grid.width(), grid.height());
+    let mut out = vec![false; w * h];
+    if r == 0 {
+        return out;
+    }
+    let r = r as i64;
+    for (i, &p) in grid.probabilities().iter().enumerate() {
+        if th.classify(p) != CellClass::Occupied {
+            continue;
+        }
+        let (x, y) = ((i % w) as i64, (i / w) as i64);
+        for ny in (y - r).max(0)..=(y + r).min(h as i64 - 1) {
+            for nx in (x - r).max(0)..=(x + r).min(w as i64 - 1) {
+                out[ny as usize * w + nx as usize] = true;
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid_from(rows: &[&str]) -> OccGrid {
+        let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
+        for (y, r) in rows.iter().enumerate() {
+            for (x, c) in r.chars().enumerate() {
+                let l = match c {
+                    'f' => -4.0,
+                    '#' => 4.0,
+                    _ => 0.0,
+                };
+                let i = g.index(x, y);
+                g.set_log_odds(i, l);
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn cost_goes_round_the_wall_not_through_it() {
+        let g = grid_from(&["fffff", "f###f", "fffff"]);
+        let th = Thresholds::default();
+        let nav = NavField::new(&g, g.index(2, 0), &th, 0);
+        let c = nav.cost(g.index(2, 2));
+        // Straight line would be 2 cells (0.30 m). The way round is six axis
+        // steps: diagonals would clip the wall's corners.
+        let expected = 0.15 * 6.0;
+        assert!((c - expected).abs() < 1e-12, "{c}");
+        let path = nav.path_to(g.index(2, 2));
+        assert_eq!(path.first(), Some(&g.index(2, 0)));
+        assert_eq!(path.last(), Some(&g.index(2, 2)));
+    }
+
+    #[test]
+    fn unknown_cells_are_not_entered() {
+        let g = grid_from(&["ff?ff"]);
+        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        assert!(!nav.is_reachable(4));
+        assert!(nav.path_to(4).is_empty());
+        assert_eq!(nav.nearest_reachable((4, 0), 3), Some((1, 0.15)));
+        assert_eq!(nav.nearest_reachable((4, 0), 2), None);
+    }
+
+    #[test]
+    fn inflation_never_strands_the_robot() {
+        // The robot stands right against a wall: every neighbour is inflated.
+        let g = grid_from(&["#######", "fffffff", "fffffff", "fffffff", "fffffff"]);
+        let th = Thresholds::default();
+        let nav = NavField::new(&g, g.index(3, 1), &th, 1);
+        assert!(nav.is_reachable(g.index(3, 4)));
+        // Without escape the field would be a single cell.
+        assert!(nav.costs().iter().filter(|c| c.is_finite()).count() > 10);
+    }
+
+    #[test]
+    fn no_corner_cutting() {
+        let g = grid_from(&["f#", "#f"]);
+        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        assert!(!nav.is_reachable(3));
+    }
+}
