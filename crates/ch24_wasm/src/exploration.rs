@@ -1,1 +1,295 @@
-//! (bindings to be written)
+//! `ExplorationRun`: one Frontier Chaser run in the apartment, for
+//! `<frontier-chaser>`.
+//!
+//! A thin handle over [`ch24_explore::explorer::Explorer`]: it parses the
+//! widget's inputs, forwards calls and converts results. The map crosses
+//! without copying: JS builds a `Float64Array` over wasm memory at
+//! [`ExplorationRun::log_odds_ptr`] (and rebuilds it when memory grows).
+//! Decisions, traces and summaries cross as plain objects.
+
+use ch24_explore::explorer::{Config, Explorer, Summary};
+use ch24_explore::policy::Policy;
+use ch24_explore::utility::Candidate;
+use ch24_explore::world::World;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::{seed_from_js, to_js, to_js_error};
+
+/// The wasm module's memory, so that JS can view the map in place.
+#[wasm_bindgen(js_name = wasmMemory)]
+pub fn wasm_memory() -> JsValue {
+    wasm_bindgen::memory()
+}
+
+/// Like [`to_js`], but `None` becomes `null` as in the native `--json` rows
+/// (serde-wasm-bindgen would otherwise drop it to `undefined`).
+fn to_js_nullable<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+    let serializer = serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true);
+    value.serialize(&serializer).map_err(to_js_error)
+}
+
+/// A candidate as the widget lists it: the core's fields plus whether it won.
+#[derive(Serialize)]
+struct CandidateView<'a> {
+    #[serde(flatten)]
+    candidate: &'a Candidate,
+    chosen: bool,
+}
+
+#[derive(Serialize)]
+struct DecisionView<'a> {
+    candidates: Vec<CandidateView<'a>>,
+    chosen: Option<usize>,
+    target: Option<[usize; 2]>,
+    path: &'a [[usize; 2]],
+    best_rate: Option<f64>,
+    stop: Option<&'static str>,
+    /// How many decisions the run has made, this one included.
+    number: usize,
+}
+
+fn build(seed: f64, policy: &str, w_c: f64) -> Result<Explorer, JsError> {
+    let seed = seed_from_js(seed)?;
+    let policy = Policy::parse(policy).map_err(to_js_error)?;
+    let config = Config::new(policy).with_w_c(w_c);
+    Explorer::new(World::apartment(), config, seed).map_err(to_js_error)
+}
+
+/// Cells `[x, y]` as a flat `[x0, y0, x1, y1, …]` array.
+fn flat_cells(cells: &[[usize; 2]]) -> Vec<u32> {
+    cells
+        .iter()
+        .flat_map(|c| [c[0] as u32, c[1] as u32])
+        .collect()
+}
+
+#[wasm_bindgen]
+pub struct ExplorationRun {
+    explorer: Explorer,
+}
+
+#[wasm_bindgen]
+impl ExplorationRun {
+    /// A fresh run: the robot at the corridor midpoint after its first scan.
+    /// Bad seed, policy or `w_C` → an `Error` with the core's message.
+    #[wasm_bindgen(constructor)]
+    pub fn new(seed: f64, policy: &str, w_c: f64) -> Result<ExplorationRun, JsError> {
+        Ok(Self {
+            explorer: build(seed, policy, w_c)?,
+        })
+    }
+
+    /// Starts over; on bad input the current run is kept.
+    pub fn reset(&mut self, seed: f64, policy: &str, w_c: f64) -> Result<(), JsError> {
+        self.explorer = build(seed, policy, w_c)?;
+        Ok(())
+    }
+
+    /// One move (or in-place rescan) and a scan; `false` once stopped.
+    pub fn step(&mut self) -> bool {
+        self.explorer.step()
+    }
+
+    /// Up to `n` steps; returns how many were taken (the widget's fast speeds).
+    #[wasm_bindgen(js_name = stepMany)]
+    pub fn step_many(&mut self, n: u32) -> u32 {
+        let mut taken = 0;
+        while taken < n && self.explorer.step() {
+            taken += 1;
+        }
+        taken
+    }
+
+    /// Makes a decision from the current map now (and adopts its path).
+    pub fn decide(&mut self) -> Result<JsValue, JsError> {
+        self.explorer.decide();
+        self.last_decision()
+    }
+
+    /// The last decision, or `null` before the first one.
+    #[wasm_bindgen(js_name = lastDecision)]
+    pub fn last_decision(&self) -> Result<JsValue, JsError> {
+        let Some(d) = self.explorer.last_decision() else {
+            return Ok(JsValue::NULL);
+        };
+        let view = DecisionView {
+            candidates: d
+                .candidates
+                .iter()
+                .enumerate()
+                .map(|(k, candidate)| CandidateView {
+                    candidate,
+                    chosen: d.chosen == Some(k),
+                })
+                .collect(),
+            chosen: d.chosen,
+            target: d.target,
+            path: &d.path,
+            best_rate: d.best_rate,
+            stop: d.stop.map(|r| r.as_str()),
+            number: self.explorer.decisions(),
+        };
+        to_js_nullable(&view)
+    }
+
+    /// Steps to a stop rule; the summary is the native `--json` row.
+    #[wasm_bindgen(js_name = runToEnd)]
+    pub fn run_to_end(&mut self) -> Result<JsValue, JsError> {
+        let summary: Summary = self.explorer.run_to_end();
+        to_js_nullable(&summary)
+    }
+
+    /// The summary of the run so far.
+    pub fn summary(&self) -> Result<JsValue, JsError> {
+        to_js_nullable(&self.explorer.summary())
+    }
+
+    pub fn digest(&self) -> String {
+        self.explorer.digest()
+    }
+
+    // ---- the map ---------------------------------------------------------
+
+    /// Address of the log odds (`f64`, row-major `y * width + x`) in wasm memory.
+    #[wasm_bindgen(js_name = logOddsPtr)]
+    pub fn log_odds_ptr(&self) -> *const f64 {
+        self.explorer.grid().log_odds().as_ptr()
+    }
+
+    #[wasm_bindgen(js_name = cellCount)]
+    pub fn cell_count(&self) -> usize {
+        self.explorer.grid().len()
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn width(&self) -> usize {
+        self.explorer.grid().width()
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn height(&self) -> usize {
+        self.explorer.grid().height()
+    }
+
+    /// Cell edge, metres.
+    #[wasm_bindgen(getter)]
+    pub fn resolution(&self) -> f64 {
+        self.explorer.grid().resolution()
+    }
+
+    /// The classification thresholds `[free_below, occupied_above]` on p.
+    pub fn thresholds(&self) -> Vec<f64> {
+        let th = self.explorer.config().thresholds;
+        vec![th.free_below, th.occupied_above]
+    }
+
+    // ---- the robot -------------------------------------------------------
+
+    /// `{ x, y, heading }` in metres and radians.
+    pub fn pose(&self) -> Result<JsValue, JsError> {
+        to_js(&self.explorer.pose())
+    }
+
+    /// `[x, y]` of the robot's cell.
+    #[wasm_bindgen(js_name = robotCell)]
+    pub fn robot_cell(&self) -> Vec<u32> {
+        flat_cells(&[self.explorer.robot_cell()])
+    }
+
+    /// Remaining path, next cell first, flat `[x0, y0, x1, y1, …]`.
+    pub fn path(&self) -> Vec<u32> {
+        flat_cells(&self.explorer.path())
+    }
+
+    // ---- frontiers ---------------------------------------------------------
+
+    /// Cell indices (`y * width + x`) of the last decision's frontier regions.
+    #[wasm_bindgen(js_name = frontierCells)]
+    pub fn frontier_cells(&self) -> Vec<u32> {
+        let w = self.width();
+        self.explorer
+            .frontiers()
+            .iter()
+            .flat_map(|f| f.cells.iter().map(move |c| (c[1] * w + c[0]) as u32))
+            .collect()
+    }
+
+    /// Region of each entry of [`Self::frontier_cells`] (the candidates'
+    /// `frontier` field refers to the same numbering).
+    #[wasm_bindgen(js_name = frontierRegions)]
+    pub fn frontier_regions(&self) -> Vec<u32> {
+        self.explorer
+            .frontiers()
+            .iter()
+            .enumerate()
+            .flat_map(|(k, f)| std::iter::repeat_n(k as u32, f.cells.len()))
+            .collect()
+    }
+
+    // ---- trace and state -------------------------------------------------
+
+    /// Trace points from index `start` on (the sparkline appends).
+    #[wasm_bindgen(js_name = traceFrom)]
+    pub fn trace_from(&self, start: usize) -> Result<JsValue, JsError> {
+        let t = self.explorer.trace();
+        to_js(&&t[start.min(t.len())..])
+    }
+
+    #[wasm_bindgen(js_name = traceLength)]
+    pub fn trace_length(&self) -> usize {
+        self.explorer.trace().len()
+    }
+
+    /// `null` while running.
+    #[wasm_bindgen(js_name = stopReason)]
+    pub fn stop_reason(&self) -> Option<String> {
+        self.explorer.stop_reason().map(|r| r.as_str().to_string())
+    }
+
+    #[wasm_bindgen(js_name = isDone)]
+    pub fn is_done(&self) -> bool {
+        self.explorer.is_done()
+    }
+
+    #[wasm_bindgen(js_name = distanceM)]
+    pub fn distance_m(&self) -> f64 {
+        self.explorer.distance_m()
+    }
+
+    pub fn steps(&self) -> usize {
+        self.explorer.steps()
+    }
+
+    pub fn decisions(&self) -> usize {
+        self.explorer.decisions()
+    }
+
+    #[wasm_bindgen(js_name = stallSteps)]
+    pub fn stall_steps(&self) -> usize {
+        self.explorer.stall_steps()
+    }
+
+    #[wasm_bindgen(js_name = initialEntropyBits)]
+    pub fn initial_entropy_bits(&self) -> f64 {
+        self.explorer.initial_entropy_bits()
+    }
+
+    /// The seed as a JS number (seeds are below 2^53).
+    #[wasm_bindgen(getter)]
+    pub fn seed(&self) -> f64 {
+        self.explorer.seed() as f64
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn policy(&self) -> String {
+        self.explorer.config().policy.as_str().to_string()
+    }
+
+    #[wasm_bindgen(getter, js_name = wC)]
+    pub fn w_c(&self) -> f64 {
+        self.explorer.config().weights.w_c
+    }
+}
