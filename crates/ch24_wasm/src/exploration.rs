@@ -109,6 +109,13 @@ impl ExplorationRun {
         self.last_decision()
     }
 
+    /// Like [`Self::decide`] without building the JS object; returns the
+    /// number of candidates (for timing one decision against native).
+    #[wasm_bindgen(js_name = decideCount)]
+    pub fn decide_count(&mut self) -> usize {
+        self.explorer.decide().candidates.len()
+    }
+
     /// The last decision, or `null` before the first one.
     #[wasm_bindgen(js_name = lastDecision)]
     pub fn last_decision(&self) -> Result<JsValue, JsError> {

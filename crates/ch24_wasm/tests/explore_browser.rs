@@ -1,0 +1,137 @@
+//! The Frontier Chaser's golden digests, recomputed through `ExplorationRun`
+//! in wasm32 inside headless Chromium.
+//!
+//! Run with `wasm-pack test --headless --chrome --mode no-install crates/ch24_wasm`.
+//! `tests/golden/explore.txt` is the file `cargo test` checks natively, so a
+//! pass means the widget's handle reproduces the native runs bit for bit.
+
+use ch24_wasm::ExplorationRun;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn field<'a>(name: &'a str, key: &str) -> &'a str {
+    name.split('/')
+        .find_map(|p| p.strip_prefix(key).and_then(|r| r.strip_prefix('=')))
+        .unwrap_or_else(|| panic!("{name} has no {key}="))
+}
+
+fn golden() -> Vec<(String, String)> {
+    let entries =
+        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/explore.txt"));
+    assert_eq!(entries.len(), 9, "three policies × seeds 1–3");
+    entries
+}
+
+fn get(obj: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(obj, &JsValue::from_str(key)).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn run_to_end_reproduces_every_native_golden_digest() {
+    for (name, expected) in golden() {
+        let seed: f64 = field(&name, "seed").parse().unwrap();
+        let w_c: f64 = field(&name, "w_c").parse().unwrap();
+        let mut run = ExplorationRun::new(seed, field(&name, "policy"), w_c).unwrap();
+        let summary = run.run_to_end().unwrap();
+        assert_eq!(
+            get(&summary, "digest").as_string().unwrap(),
+            expected,
+            "{name}"
+        );
+        assert_eq!(run.digest(), expected, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn deciding_before_the_first_step_leaves_the_run_unchanged() {
+    // The widget shows the first decision before it moves; that must not
+    // make its run differ from the native one.
+    for (name, expected) in golden() {
+        let seed: f64 = field(&name, "seed").parse().unwrap();
+        let mut run = ExplorationRun::new(seed, field(&name, "policy"), 0.35).unwrap();
+        run.decide().unwrap();
+        run.run_to_end().unwrap();
+        assert_eq!(run.digest(), expected, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn summary_has_the_fields_of_the_native_json_row() {
+    let mut run = ExplorationRun::new(1.0, "nearest", 0.35).unwrap();
+    let s = run.run_to_end().unwrap();
+    for key in [
+        "policy",
+        "seed",
+        "w_c",
+        "reached_target",
+        "distance_to_target_m",
+        "total_distance_m",
+        "final_entropy_bits",
+        "cells_resolved",
+        "bits_per_metre",
+        "stop_reason",
+        "digest",
+        "distance_to_90_m",
+        "distance_to_99_m",
+    ] {
+        assert!(
+            js_sys::Reflect::has(&s, &JsValue::from_str(key)).unwrap(),
+            "{key}"
+        );
+    }
+    assert_eq!(get(&s, "policy").as_string().unwrap(), "nearest");
+    assert_eq!(get(&s, "seed").as_f64(), Some(1.0));
+    // Missing distances are null, as serde_json writes them, not undefined.
+    let d = get(&s, "distance_to_target_m");
+    assert!(d.is_null() || d.as_f64().is_some());
+}
+
+#[wasm_bindgen_test]
+fn the_map_view_covers_every_cell_and_decisions_carry_candidates() {
+    let mut run = ExplorationRun::new(2.0, "utility", 0.35).unwrap();
+    assert_eq!(run.cell_count(), run.width() * run.height());
+    assert_eq!((run.width(), run.height()), (80, 60));
+    assert!(!run.log_odds_ptr().is_null());
+    let d = run.decide().unwrap();
+    let candidates: js_sys::Array = get(&d, "candidates").into();
+    assert!(candidates.length() > 0);
+    let first = candidates.get(0);
+    for key in [
+        "target",
+        "heading",
+        "info_bits",
+        "cost_m",
+        "utility",
+        "chosen",
+    ] {
+        assert!(
+            js_sys::Reflect::has(&first, &JsValue::from_str(key)).unwrap(),
+            "{key}"
+        );
+    }
+    assert_eq!(get(&first, "chosen").as_bool(), Some(true));
+    assert_eq!(run.frontier_cells().len(), run.frontier_regions().len());
+    assert!(run.step());
+    assert_eq!(run.trace_length(), 2);
+    assert_eq!(run.robot_cell().len(), 2);
+}
+
+#[wasm_bindgen_test]
+fn bad_seed_policy_and_w_c_are_refused_with_the_cores_message() {
+    let message = |r: Result<ExplorationRun, wasm_bindgen::JsError>| -> String {
+        let e: JsValue = r.err().expect("refused").into();
+        get(&e, "message").as_string().unwrap()
+    };
+    assert!(message(ExplorationRun::new(1.0, "random", 0.35)).contains("unknown policy"));
+    assert!(message(ExplorationRun::new(1.0, "utility", -3.0)).contains("w_C"));
+    assert!(message(ExplorationRun::new(1.0, "utility", f64::NAN)).contains("w_C"));
+    assert!(message(ExplorationRun::new(1.0, "utility", 2.5)).contains("w_C"));
+    assert!(message(ExplorationRun::new(1e99, "utility", 0.35)).contains("seed"));
+    assert!(message(ExplorationRun::new(1.5, "utility", 0.35)).contains("seed"));
+    // A refused reset keeps the current run.
+    let mut run = ExplorationRun::new(3.0, "utility", 0.35).unwrap();
+    assert!(run.reset(1.0, "utility", 9.0).is_err());
+    assert_eq!(run.seed(), 3.0);
+}
