@@ -73,7 +73,7 @@ export class FrontierChaser extends ChapterWidget {
     );
     this.wcSlider = h('input', {
       type: 'range', name: 'w-c', min: 0, max: 2, step: 0.05, 'aria-label': 'w_C, cost weight per metre',
-      oninput: () => this.changeSetting('w_c', Number(this.wcSlider.value)),
+      oninput: () => this.queueWeight(Number(this.wcSlider.value)),
     });
     this.wcOut = h('output', { class: 'wc-value' });
     this.seedField = h('input', {
@@ -104,7 +104,7 @@ export class FrontierChaser extends ChapterWidget {
       this.copyLinkButton(),
     );
     this.body.append(row1, row2, this.seedNote,
-      h('p', { class: 'hint', text: 'Weights are fixed for a run, so changing wC, the policy or the seed restarts from the corridor; the first decision shows the same candidates re-scored.' }));
+      h('p', { class: 'hint', text: 'Weights are fixed for a run: a new wC replays the run with that weight up to the same step, so until the weight tips a decision you see the same candidates re-scored. A new policy or seed starts over.' }));
   }
 
   buildView() {
@@ -160,7 +160,7 @@ export class FrontierChaser extends ChapterWidget {
   // ---- the run --------------------------------------------------------------
 
   /** A fresh run with the current settings, showing its first decision at once. */
-  startRun() {
+  startRun(replaySteps = 0) {
     const { seed, policy, w_c } = this.settings;
     this.generation = (this.generation ?? 0) + 1;
     if (this.run) this.run.reset(seed, policy, w_c);
@@ -174,6 +174,7 @@ export class FrontierChaser extends ChapterWidget {
     // Deciding before the first step is what step() would do itself; the wasm test
     // `deciding_before_the_first_step_leaves_the_run_unchanged` holds us to that.
     this.run.decide();
+    if (replaySteps > 0) this.run.stepMany(replaySteps);
     this.syncControls();
     this.refresh();
   }
@@ -253,14 +254,36 @@ export class FrontierChaser extends ChapterWidget {
 
   // ---- input ----------------------------------------------------------------
 
-  /** Policy, w_C and seed fix the run, so a change starts it over (see the hint). */
+  /**
+   * Policy, w_C and seed are fixed for a run (the engine has no way to change a
+   * weight mid-run), so a change starts a new run. For w_C we replay the new run
+   * to the step the reader was at: both runs make the same moves up to the first
+   * decision the weight tips, so a reader who stops just after a decision sees
+   * that same map's candidates re-scored, and every state shown is a real run
+   * (runToEnd() still gives the native digest for the new w_C).
+   */
   changeSetting(key, value) {
     this.guard(() => {
       this.settings[key] = value;
       this.remember(key === 'w_c' ? 'w-c' : key, value);
       this.readAttributes(); // the attribute now holds a good value: clear stale notes
-      this.startRun();
+      this.restart(key === 'w_c');
     });
+  }
+
+  /** Dragging fires many inputs; replay once per frame, with the latest value. */
+  queueWeight(w_c) {
+    this.pendingWeight = w_c;
+    this.wcOut.textContent = w_c.toFixed(2);
+    this.weightFrame ||= requestAnimationFrame(() => {
+      this.weightFrame = 0;
+      this.changeSetting('w_c', this.pendingWeight);
+    });
+  }
+
+  restart(replay) {
+    const steps = replay && this.run ? this.run.steps() : 0;
+    this.startRun(steps);
   }
 
   changeSeed(raw) {
@@ -282,8 +305,9 @@ export class FrontierChaser extends ChapterWidget {
     const next = { seed: values.seed, policy: values.policy, w_c: values['w-c'] };
     const s = this.settings;
     if (next.seed !== s.seed || next.policy !== s.policy || next.w_c !== s.w_c) {
+      const onlyWeight = next.seed === s.seed && next.policy === s.policy;
       this.settings = next;
-      this.startRun();
+      this.restart(onlyWeight);
     }
   }
 
