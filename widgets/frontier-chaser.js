@@ -104,7 +104,7 @@ export class FrontierChaser extends ChapterWidget {
       this.copyLinkButton(),
     );
     this.body.append(row1, row2, this.seedNote,
-      h('p', { class: 'hint', text: 'Weights are fixed for a run: a new wC replays the run with that weight up to the same step, so until the weight tips a decision you see the same candidates re-scored. A new policy or seed starts over.' }));
+      h('p', { class: 'hint', text: 'Weights are fixed for a run: a new w_C replays the run with that weight up to the same step, so until the weight tips a decision you see the same candidates re-scored. A new policy or seed starts over.' }));
   }
 
   buildView() {
@@ -133,10 +133,9 @@ export class FrontierChaser extends ChapterWidget {
       item('resolved', 'cells resolved'), item('rate', 'bits per metre'), item('steps', 'steps'));
     this.body.append(
       h('div', { class: 'chaser-layout' },
-        h('div', { class: 'map-wrap' }, this.canvas, this.tooltip),
-        h('div', { class: 'side' }, this.candidateTable,
-          h('figure', { class: 'spark-figure' }, this.spark, h('figcaption', { text: 'bits cleared per metre, against distance' })))),
-      readouts, this.stopLine);
+        h('div', { class: 'main' }, h('div', { class: 'map-wrap' }, this.canvas, this.tooltip), readouts, this.stopLine),
+        h('div', { class: 'side' }, h('div', { class: 'candidates-wrap' }, this.candidateTable),
+          h('figure', { class: 'spark-figure' }, this.spark, h('figcaption', { text: 'bits cleared per metre, against distance' })))));
   }
 
   readTheme() {
@@ -168,6 +167,7 @@ export class FrontierChaser extends ChapterWidget {
     this.view = null;
     this.trace = [];
     this.seenDecision = 0;
+    this.decisionNow = null;
     this.doneSent = false;
     this.stepCredit = 0;
     this.resizeCanvas();
@@ -198,11 +198,26 @@ export class FrontierChaser extends ChapterWidget {
     return this.view;
   }
 
+  /** Steps one at a time so that every decision is noticed (and announced as an event). */
   stepBy(n) {
-    if (this.run.isDone()) return 0;
-    const taken = n === 1 ? Number(this.run.step()) : this.run.stepMany(n);
+    let taken = 0;
+    while (taken < n && this.run.step()) {
+      taken += 1;
+      this.noticeDecision();
+    }
     this.refresh();
     return taken;
+  }
+
+  noticeDecision() {
+    if (this.run.decisions() === this.seenDecision) return;
+    this.seenDecision = this.run.decisions();
+    const decision = this.run.lastDecision();
+    this.decisionNow = decision;
+    this.decisionShown = false;
+    this.dispatchEvent(new CustomEvent('decision', {
+      detail: { candidates: decision?.candidates ?? [], chosen: decision?.chosen ?? null },
+    }));
   }
 
   tick(dt) {
@@ -223,10 +238,8 @@ export class FrontierChaser extends ChapterWidget {
     const run = this.run;
     const fresh = run.traceFrom(this.trace.length);
     for (const p of fresh) this.trace.push(p);
-    if (run.decisions() !== this.seenDecision) {
-      this.seenDecision = run.decisions();
-      this.onDecision(run.lastDecision());
-    }
+    this.noticeDecision(); // a stopping decision is made inside a step that returns false
+    if (!this.decisionShown) this.showDecision(this.decisionNow);
     this.updateReadouts();
     if (run.isDone() && !this.doneSent) {
       this.doneSent = true;
@@ -237,8 +250,9 @@ export class FrontierChaser extends ChapterWidget {
     this.draw();
   }
 
-  onDecision(decision) {
-    this.decisionNow = decision;
+  /** The table and the frontier overlay follow the latest decision, once per frame at most. */
+  showDecision(decision) {
+    this.decisionShown = true;
     this.regionCells = this.run.frontierCells();
     this.regionIds = this.run.frontierRegions();
     this.highlight = null;
@@ -247,9 +261,6 @@ export class FrontierChaser extends ChapterWidget {
     if (best) {
       this.announce(`Heading for frontier at ${best.target.join(', ')}: I ${fmt(best.info_bits)} bits, C ${fmt(best.cost_m, 2)} m, U ${fmt(best.utility, 2)}.`);
     }
-    this.dispatchEvent(new CustomEvent('decision', {
-      detail: { candidates: decision?.candidates ?? [], chosen: decision?.chosen ?? null },
-    }));
   }
 
   // ---- input ----------------------------------------------------------------
@@ -357,6 +368,9 @@ export class FrontierChaser extends ChapterWidget {
       this.tooltip.style.left = `${((c.target[0] + 0.5) / this.run.width) * 100}%`;
       this.tooltip.style.top = `${((c.target[1] + 0.5) / this.run.height) * 100}%`;
       this.tooltip.classList.toggle('below', c.target[1] < this.run.height * 0.2);
+      // Keep the tooltip inside the map near its left and right edges.
+      this.tooltip.classList.toggle('from-left', c.target[0] < this.run.width * 0.3);
+      this.tooltip.classList.toggle('from-right', c.target[0] > this.run.width * 0.7);
     }
     this.draw();
   }
@@ -519,22 +533,26 @@ export class FrontierChaser extends ChapterWidget {
     const pts = this.trace;
     if (pts.length < 2) return;
     const maxD = Math.max(1, pts[pts.length - 1].distance_m);
+    // Over the first couple of metres the rate is the first scan divided by almost
+    // nothing; scale to what follows and let that start run off the top.
     let maxR = 1;
-    for (const p of pts) maxR = Math.max(maxR, p.bits_per_metre);
+    for (const p of pts) if (p.distance_m >= 2) maxR = Math.max(maxR, p.bits_per_metre);
+    if (maxR === 1) for (const p of pts) maxR = Math.max(maxR, p.bits_per_metre);
     const pad = 4;
     ctx.strokeStyle = this.theme.chosen;
     ctx.lineWidth = 2;
     ctx.beginPath();
     pts.forEach((p, k) => {
       const x = pad + (p.distance_m / maxD) * (width - 2 * pad);
-      const y = height - pad - (p.bits_per_metre / maxR) * (height - 2 * pad);
+      const y = Math.max(0, height - pad - (p.bits_per_metre / maxR) * (height - 2 * pad));
       if (k === 0) ctx.moveTo(x, y);
       else ctx.lineTo(x, y);
     });
     ctx.stroke();
     ctx.fillStyle = this.theme.muted;
     ctx.font = '20px system-ui, sans-serif';
-    ctx.fillText(`${fmt(maxR, 0)} b/m`, pad + 2, 22);
+    ctx.textAlign = 'right';
+    ctx.fillText(`${fmt(maxR, 0)} b/m`, width - pad - 2, 22);
   }
 
   // ---- JS API ---------------------------------------------------------------

@@ -1,0 +1,288 @@
+// <frontier-chaser> on the served chapter page: it plays by itself, w_C re-scores the
+// candidates and tips the choice past about 0.9, nearest-frontier chooses the frontier
+// under its wheels, runToEnd() is the native run bit for bit, bad attributes are
+// reported, and a frame stays inside 4 ms.
+import { test, expect } from '@playwright/test';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { golden, field } from './golden.js';
+
+const chaser = (page) => page.locator('#chaser');
+const shadow = (page, css) => chaser(page).locator(css);
+
+/** Stops the autoplay and starts seed/policy/w_C afresh, at the first decision. */
+async function fresh(page, { seed = 1, policy = 'utility', wc = 0.35 } = {}) {
+  await page.evaluate(async ([seed, policy, wc]) => {
+    const el = document.querySelector('#chaser');
+    await el.whenReady();
+    el.playing = false;
+    el.setAttribute('seed', seed);
+    el.setAttribute('policy', policy);
+    el.setAttribute('w-c', wc);
+    el.startRun();
+  }, [seed, policy, wc]);
+}
+
+const rows = (page) =>
+  page.evaluate(() =>
+    document.querySelector('#chaser').decision().candidates.map((c) => ({
+      target: c.target.join(','), I: c.info_bits, C: c.cost_m, U: c.utility, chosen: c.chosen,
+    })),
+  );
+
+test('the default run plays by itself: the distance readout grows', async ({ page }) => {
+  await page.goto('/');
+  await chaser(page).scrollIntoViewIfNeeded();
+  const distance = shadow(page, 'output.distance');
+  await expect(distance).toHaveText(/m$/);
+  const first = Number(await distance.getAttribute('data-value'));
+  await expect.poll(async () => Number(await distance.getAttribute('data-value')), { timeout: 10_000 })
+    .toBeGreaterThan(first + 1);
+  await expect(shadow(page, 'tbody tr').first()).toBeVisible();
+  await expect(shadow(page, 'button.play')).toHaveText('Pause');
+});
+
+test('moving w_C re-scores the same candidates, and past about 0.9 the choice changes', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 1 });
+  // Seed 1, step 2: the first decision with more than one candidate. Up to here the
+  // run does not depend on w_C, so every w_C replays to this same map.
+  await shadow(page, 'button.step').click();
+  await shadow(page, 'button.step').click();
+  const base = await rows(page);
+  expect(base.length).toBeGreaterThan(1);
+  expect(base[0]).toMatchObject({ target: '34,38', chosen: true });
+
+  // Keyboard: four notches of 0.05 take w_C to 0.55.
+  const slider = shadow(page, 'input[name="w-c"]');
+  await slider.focus();
+  for (let i = 0; i < 4; i++) await slider.press('ArrowRight');
+  await expect(shadow(page, 'output.wc-value')).toHaveText('0.55');
+  await expect.poll(async () => (await rows(page))[0].U).not.toBe(base[0].U);
+  const at055 = await rows(page);
+  const byTarget = (list) => Object.fromEntries(list.map((r) => [r.target, r]));
+  for (const r of base) {
+    const now = byTarget(at055)[r.target];
+    expect(now.I).toBe(r.I); // same map, same expected bits
+    expect(now.C).toBe(r.C); // same path costs
+    expect(now.U).toBeCloseTo(r.I - 0.55 * r.C, 9);
+  }
+  expect(at055[0].target).toBe('34,38');
+
+  // Fill: at 0.9 the informative far frontier still wins; at 1.0 the cheap one does.
+  await slider.fill('0.9');
+  await expect.poll(async () => (await rows(page))[0].U).toBeCloseTo(base[0].I - 0.9 * base[0].C, 9);
+  expect((await rows(page))[0].target).toBe('34,38');
+  await slider.fill('1');
+  await expect.poll(async () => (await rows(page))[0].target).toBe('42,32');
+  const cheap = (await rows(page))[0];
+  expect(cheap.C).toBeLessThan(base[0].C);
+  await expect(shadow(page, 'tbody tr.chosen td').nth(1)).toHaveText('42, 32');
+  // The slider reached the link.
+  expect(await chaser(page).getAttribute('w-c')).toBe('1');
+  expect(page.url()).toContain('chaser.w-c=1');
+});
+
+test('switching to nearest: it picks the frontier under its wheels and rescans in place', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 8 });
+  await shadow(page, 'select[name="policy"]').selectOption('nearest');
+  await expect(shadow(page, 'select[name="policy"]')).toHaveValue('nearest');
+  // Walk the run until a mid-run step is an in-place rescan: the chosen frontier is the
+  // cell under the wheels (C ≈ 0), so steps advance while the distance does not.
+  const found = await page.evaluate(async () => {
+    const el = document.querySelector('#chaser');
+    const readout = (k) => el.shadowRoot.querySelector(`output.${k}`).dataset.value;
+    for (let i = 0; i < 400; i++) {
+      const before = { distance: readout('distance'), steps: Number(readout('steps')) };
+      await el.step(1);
+      const last = el.trace[el.trace.length - 1];
+      if (last.stalled && last.step > 1) {
+        return {
+          before,
+          after: { distance: readout('distance'), steps: Number(readout('steps')) },
+          chosenCost: el.decision().candidates[0].cost_m,
+        };
+      }
+    }
+    return null;
+  });
+  expect(found, 'an in-place rescan mid-run').not.toBeNull();
+  expect(found.after.steps).toBe(found.before.steps + 1);
+  expect(found.after.distance).toBe(found.before.distance);
+  expect(found.chosenCost).toBeLessThan(0.16); // at most one cell: C ≈ 0
+  const counts = await page.evaluate(async () => {
+    const { loadCore } = await import('/widgets/core.js');
+    const core = await loadCore();
+    const count = (policy) => {
+      const run = new core.ExplorationRun(8, policy, 0.35);
+      while (run.step());
+      const n = run.traceFrom(2).filter((t) => t.stalled).length;
+      run.free();
+      return n;
+    };
+    return { nearest: count('nearest'), utility: count('utility') };
+  });
+  console.log(`[chaser] in-place rescans after step 1, seed 8: nearest ${counts.nearest}, utility ${counts.utility}`);
+  expect(counts.nearest).toBeGreaterThan(0);
+});
+
+test('runToEnd() equals the native run for seeds 1–3 under every policy', async ({ page }) => {
+  test.setTimeout(600_000);
+  // The native example's --json rows (built once; cached by cargo afterwards).
+  const native = execFileSync(
+    'cargo',
+    ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'autonomous_explore', '--', '--seeds', '3', '--json'],
+    { encoding: 'utf8', timeout: 540_000 },
+  ).trim().split('\n').map((l) => JSON.parse(l));
+  expect(native).toHaveLength(9);
+  await page.goto('/');
+  const goldens = golden('explore.txt');
+  for (const { name, digest } of goldens) {
+    const [policy, seed, wc] = [field(name, 'policy'), field(name, 'seed'), field(name, 'w_c')];
+    await fresh(page, { seed, policy, wc });
+    const summary = await page.evaluate(() => document.querySelector('#chaser').runToEnd());
+    expect(summary.digest, name).toBe(digest);
+    const row = native.find((r) => r.policy === policy && r.seed === Number(seed));
+    expect(summary, name).toEqual(row);
+    await expect(shadow(page, 'p.stop-reason')).toBeVisible();
+  }
+});
+
+test('the done and decision events carry the summary and the candidates', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 2 });
+  const got = await page.evaluate(async () => {
+    const el = document.querySelector('#chaser');
+    const decisions = [];
+    el.addEventListener('decision', (e) => decisions.push(e.detail));
+    const done = new Promise((resolve) => el.addEventListener('done', (e) => resolve(e.detail.summary), { once: true }));
+    const summary = await el.runToEnd();
+    return { summary, fromEvent: await done, decisions: decisions.length, first: decisions[0] };
+  });
+  expect(got.fromEvent).toEqual(got.summary);
+  expect(got.decisions).toBeGreaterThan(10);
+  expect(got.first.candidates[0]).toHaveProperty('utility');
+  expect(got.first.chosen).toBe(0);
+});
+
+for (const [attr, value, expected] of [
+  ['w-c', 'abc', 'w-c="abc" is not a number; using 0.35'],
+  ['w-c', '-3', 'w-c="-3" is outside 0–2; clamped to 0'],
+  ['seed', '1e99', 'seed="1e99" is outside'],
+  ['policy', 'random', 'policy="random" is not one of lawnmower, nearest, utility'],
+]) {
+  test(`bad input ${attr}="${value}" gives a visible message and a working widget`, async ({ page }) => {
+    await page.goto('/');
+    const state = await page.evaluate(async ([attr, value]) => {
+      const el = document.createElement('frontier-chaser');
+      el.setAttribute(attr, value);
+      document.body.append(el);
+      el.scrollIntoView();
+      await el.whenReady();
+      await el.step(5);
+      return {
+        messages: el.shadowRoot.querySelector('.messages').textContent,
+        steps: el.shadowRoot.querySelector('output.steps').textContent,
+        candidates: el.decision() !== null,
+        state: el.state,
+      };
+    }, [attr, value]);
+    expect(state.messages).toContain(expected);
+    expect(state.state).toBe('ready');
+    expect(state.steps).toBe('5');
+    expect(state.candidates).toBe(true);
+  });
+}
+
+test('an unparseable seed typed in the field is refused with a note, the run kept', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 3 });
+  await shadow(page, 'input[name="seed"]').fill('1.5');
+  await shadow(page, 'input[name="seed"]').press('Enter');
+  await expect(shadow(page, 'p.seed-note')).toContainText('not a whole number');
+  expect(await page.evaluate(() => document.querySelector('#chaser').run.seed)).toBe(3);
+  await shadow(page, 'button.new-seed').click();
+  await expect.poll(() => page.evaluate(() => document.querySelector('#chaser').run.seed)).not.toBe(3);
+});
+
+test('a candidate row on keyboard focus highlights its target and shows I, C, U', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 1 });
+  await shadow(page, 'button.step').click();
+  await shadow(page, 'button.step').click();
+  const row = shadow(page, 'tbody tr').nth(1);
+  await row.focus();
+  await expect(row).toHaveClass(/highlight/);
+  const tip = shadow(page, '.tooltip');
+  await expect(tip).toBeVisible();
+  await expect(tip).toContainText(/I = .* bits · C = .* m · U = /);
+  await page.keyboard.press('Tab');
+});
+
+test('a frame (steps + draw) takes at most 4 ms', async ({ page }) => {
+  await page.goto('/');
+  await chaser(page).scrollIntoViewIfNeeded();
+  const stats = await page.evaluate(async () => {
+    const el = document.querySelector('#chaser');
+    await el.whenReady();
+    el.setAttribute('speed', '60');
+    el.startRun();
+    const times = [];
+    const tick = el.tick.bind(el);
+    el.tick = (dt) => {
+      const t0 = performance.now();
+      tick(dt);
+      times.push(performance.now() - t0);
+    };
+    el.playing = true;
+    while (times.length < 300 && !el.run.isDone()) await new Promise((r) => requestAnimationFrame(r));
+    el.playing = false;
+    times.sort((a, b) => a - b);
+    return { n: times.length, median: times[times.length >> 1], p95: times[Math.floor(times.length * 0.95)] };
+  });
+  console.log(`[chaser] frame: ${stats.n} frames, median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms`);
+  expect(stats.n).toBeGreaterThan(100);
+  expect(stats.median).toBeLessThanOrEqual(4);
+});
+
+test('one mid-run decision in wasm (timing for the closing note)', async ({ page }) => {
+  await page.goto('/');
+  const ms = await page.evaluate(async () => {
+    const { loadCore } = await import('/widgets/core.js');
+    const core = await loadCore();
+    // The same state as the native criterion bench: seed 1, utility, 150 steps.
+    const run = new core.ExplorationRun(1, 'utility', 0.35);
+    for (let i = 0; i < 150; i++) run.step();
+    const n = run.decideCount();
+    for (let i = 0; i < 50; i++) run.decideCount();
+    const samples = [];
+    for (let k = 0; k < 15; k++) {
+      const t0 = performance.now();
+      for (let i = 0; i < 100; i++) run.decideCount();
+      samples.push((performance.now() - t0) / 100);
+    }
+    run.free();
+    samples.sort((a, b) => a - b);
+    return { candidates: n, median: samples[samples.length >> 1], min: samples[0] };
+  });
+  console.log(`[chaser] wasm decision mid-run (${ms.candidates} candidates): median ${(ms.median * 1000).toFixed(1)} µs, min ${(ms.min * 1000).toFixed(1)} µs`);
+  expect(ms.candidates).toBeGreaterThan(0);
+});
+
+for (const width of [1200, 390]) {
+  for (const scheme of ['light', 'dark']) {
+    test(`screenshot ${width} px ${scheme}`, async ({ page }) => {
+      await page.setViewportSize({ width, height: 1100 });
+      await page.emulateMedia({ colorScheme: scheme });
+      await page.goto('/');
+      await fresh(page, { seed: 1 });
+      await page.evaluate(() => document.querySelector('#chaser').step(120));
+      await chaser(page).scrollIntoViewIfNeeded();
+      // Point at the chosen target so the tooltip shows in the picture too.
+      await shadow(page, 'tbody tr').first().focus();
+      mkdirSync('/tmp/shots', { recursive: true });
+      await chaser(page).screenshot({ path: `/tmp/shots/chaser-${width}-${scheme}.png` });
+    });
+  }
+}
