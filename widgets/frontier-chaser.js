@@ -364,15 +364,20 @@ export class FrontierChaser extends ChapterWidget {
     const c = k === null ? null : this.decisionNow?.candidates[k];
     this.tooltip.hidden = !c;
     if (c) {
-      this.tooltip.textContent = `#${k + 1} ${c.chosen ? '(chosen) ' : ''}I = ${fmt(c.info_bits)} bits · C = ${fmt(c.cost_m, 2)} m · U = ${fmt(c.utility, 2)}`;
-      this.tooltip.style.left = `${((c.target[0] + 0.5) / this.run.width) * 100}%`;
-      this.tooltip.style.top = `${((c.target[1] + 0.5) / this.run.height) * 100}%`;
-      this.tooltip.classList.toggle('below', c.target[1] < this.run.height * 0.2);
-      // Keep the tooltip inside the map near its left and right edges.
-      this.tooltip.classList.toggle('from-left', c.target[0] < this.run.width * 0.3);
-      this.tooltip.classList.toggle('from-right', c.target[0] > this.run.width * 0.7);
+      this.tooltip.textContent = `#${k + 1}${c.chosen ? ' (chosen)' : ''}\nI = ${fmt(c.info_bits)} bits · C = ${fmt(c.cost_m, 2)} m · U = ${fmt(c.utility, 2)}`;
+      this.placeTooltip(c.target);
     }
     this.draw();
+  }
+
+  /** Above (or below, near the top) the target, slid sideways to stay over the map. */
+  placeTooltip([cx, cy]) {
+    const wrap = this.canvas.getBoundingClientRect();
+    const x = ((cx + 0.5) / this.run.width) * wrap.width;
+    const left = Math.min(Math.max(0, x - this.tooltip.offsetWidth / 2), Math.max(0, wrap.width - this.tooltip.offsetWidth));
+    this.tooltip.style.left = `${left}px`;
+    this.tooltip.style.top = `${((cy + 0.5) / this.run.height) * 100}%`;
+    this.tooltip.classList.toggle('below', cy < this.run.height * 0.25);
   }
 
   // ---- DOM readouts ---------------------------------------------------------
