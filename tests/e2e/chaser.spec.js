@@ -270,6 +270,67 @@ test('one mid-run decision in wasm (timing for the closing note)', async ({ page
   expect(ms.candidates).toBeGreaterThan(0);
 });
 
+test('with reduced motion it does not play by itself but shows the first decision', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await page.goto('/');
+  await chaser(page).scrollIntoViewIfNeeded();
+  await expect(shadow(page, 'tbody tr').first()).toBeVisible();
+  await expect(shadow(page, 'button.play')).toHaveText('Play');
+  await page.waitForTimeout(800);
+  await expect(shadow(page, 'output.steps')).toHaveText('0');
+  await shadow(page, 'button.play').click();
+  await expect.poll(async () => Number(await shadow(page, 'output.steps').getAttribute('data-value'))).toBeGreaterThan(3);
+});
+
+test('the map view is rebuilt after wasm memory grows', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 1 });
+  const result = await page.evaluate(async () => {
+    const el = document.querySelector('#chaser');
+    const { loadCore } = await import('/widgets/core.js');
+    const core = await loadCore();
+    const before = el.logOdds();
+    const pages = el.memory.buffer.byteLength;
+    const keep = [];
+    while (el.memory.buffer.byteLength === pages) keep.push(new core.ExplorationRun(1, 'utility', 0.35));
+    const detached = before.length; // a detached view reads as empty
+    await el.step(3);
+    const after = el.logOdds();
+    const known = after.filter((l) => l !== 0).length;
+    for (const r of keep) r.free();
+    return { detached, length: after.length, same: after.buffer === el.memory.buffer, known };
+  });
+  expect(result.detached).toBe(0);
+  expect(result.length).toBe(80 * 60);
+  expect(result.same).toBe(true);
+  expect(result.known).toBeGreaterThan(100);
+});
+
+test('a frame at the top speed (200 steps/s) also stays inside 4 ms', async ({ page }) => {
+  await page.goto('/');
+  await chaser(page).scrollIntoViewIfNeeded();
+  const stats = await page.evaluate(async () => {
+    const el = document.querySelector('#chaser');
+    await el.whenReady();
+    el.setAttribute('speed', '200');
+    el.startRun();
+    const times = [];
+    const tick = el.tick.bind(el);
+    el.tick = (dt) => {
+      const t0 = performance.now();
+      tick(dt);
+      times.push(performance.now() - t0);
+    };
+    el.playing = true;
+    while (times.length < 300 && !el.run.isDone()) await new Promise((r) => requestAnimationFrame(r));
+    el.playing = false;
+    times.sort((a, b) => a - b);
+    return { n: times.length, median: times[times.length >> 1], p95: times[Math.floor(times.length * 0.95)] };
+  });
+  console.log(`[chaser] frame at 200 steps/s: ${stats.n} frames, median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms`);
+  expect(stats.median).toBeLessThanOrEqual(4);
+});
+
 for (const width of [1200, 390]) {
   for (const scheme of ['light', 'dark']) {
     test(`screenshot ${width} px ${scheme}`, async ({ page }) => {
