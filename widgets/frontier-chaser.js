@@ -468,10 +468,13 @@ export class FrontierChaser extends ChapterWidget {
   paintFrontiers(ctx) {
     if (!this.regionCells) return;
     const w = this.run.width;
-    ctx.fillStyle = this.theme.frontier;
+    // The region behind the highlighted candidate stands out, so the reader sees
+    // which stretch of frontier its I was computed for.
+    const lit = this.highlight === null ? -1 : this.decisionNow?.candidates[this.highlight]?.frontier ?? -1;
     ctx.globalAlpha = 0.85;
     for (let k = 0; k < this.regionCells.length; k++) {
       const i = this.regionCells[k];
+      ctx.fillStyle = this.regionIds[k] === lit ? this.theme.focus : this.theme.frontier;
       ctx.fillRect((i % w) * CELL_PX + 1, Math.floor(i / w) * CELL_PX + 1, CELL_PX - 2, CELL_PX - 2);
     }
     ctx.globalAlpha = 1;
