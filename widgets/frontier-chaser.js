@@ -147,6 +147,7 @@ export class FrontierChaser extends ChapterWidget {
       free: rgbOf(css('--ch24-free'), scratch),
       occupied: rgbOf(css('--ch24-occupied'), scratch),
       frontier: css('--ch24-measurement'),
+      region: css('--ch24-prior'), // the highlighted candidate's frontier region
       candidate: css('--ch24-prediction'),
       chosen: css('--ch24-posterior'),
       robot: css('--ch24-accent'),
@@ -328,7 +329,18 @@ export class FrontierChaser extends ChapterWidget {
     this.syncPlayButton();
   }
 
+  // The play button follows `playing` however it changes (controls, the end of a run, the API).
+  set playing(on) {
+    super.playing = on;
+    this.syncPlayButton();
+  }
+
+  get playing() {
+    return super.playing;
+  }
+
   syncPlayButton() {
+    if (!this.playButton) return;
     this.playButton.textContent = this.playing ? 'Pause' : 'Play';
     this.playButton.setAttribute('aria-pressed', String(this.playing));
   }
@@ -474,7 +486,7 @@ export class FrontierChaser extends ChapterWidget {
     ctx.globalAlpha = 0.85;
     for (let k = 0; k < this.regionCells.length; k++) {
       const i = this.regionCells[k];
-      ctx.fillStyle = this.regionIds[k] === lit ? this.theme.focus : this.theme.frontier;
+      ctx.fillStyle = this.regionIds[k] === lit ? this.theme.region : this.theme.frontier;
       ctx.fillRect((i % w) * CELL_PX + 1, Math.floor(i / w) * CELL_PX + 1, CELL_PX - 2, CELL_PX - 2);
     }
     ctx.globalAlpha = 1;
