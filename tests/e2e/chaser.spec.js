@@ -218,6 +218,25 @@ test('a candidate row on keyboard focus highlights its target and shows I, C, U'
   await expect(tip).toBeVisible();
   await expect(tip).toContainText(/I = .* bits · C = .* m · U = /);
   await page.keyboard.press('Tab');
+  await expect(shadow(page, 'tbody tr').nth(2)).toHaveClass(/highlight/);
+  await expect(row).not.toHaveClass(/highlight/);
+});
+
+test('hovering a candidate target on the map shows its I, C, U', async ({ page }) => {
+  await page.goto('/');
+  await fresh(page, { seed: 1 });
+  await shadow(page, 'button.step').click();
+  await shadow(page, 'button.step').click();
+  const target = await page.evaluate(() => document.querySelector('#chaser').decision().candidates[1].target);
+  await page.setViewportSize({ width: 1200, height: 1100 });
+  await shadow(page, 'canvas.map').scrollIntoViewIfNeeded();
+  const box = await shadow(page, 'canvas.map').boundingBox();
+  await page.mouse.move(box.x + ((target[0] + 0.5) / 80) * box.width, box.y + ((target[1] + 0.5) / 60) * box.height);
+  await expect(shadow(page, '.tooltip')).toBeVisible();
+  await expect(shadow(page, '.tooltip')).toContainText('#2');
+  await expect(shadow(page, 'tbody tr').nth(1)).toHaveClass(/highlight/);
+  await page.mouse.move(box.x - 20, box.y - 20);
+  await expect(shadow(page, '.tooltip')).toBeHidden();
 });
 
 test('a frame (steps + draw) takes at most 4 ms', async ({ page }) => {
