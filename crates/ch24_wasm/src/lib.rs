@@ -14,6 +14,8 @@ mod exploration;
 pub use active_localization::{
     detour_flip_noise, detour_start_candidates, detour_trials, DetourSession,
 };
+pub use exploration::ExplorationRun;
+
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.
