@@ -48,16 +48,26 @@ try {
   });
   budget('first widget frame after load', firstFrame, 300, 'ms');
 
-  const wasmDecision = await page.evaluate(async () => {
+  // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps.
+  const wasmDecision = await page.evaluate(async (repeats) => {
     const core = await import('./widgets/core.js').then((m) => m.loadCore());
-    return core.benchDecisionMs ? core.benchDecisionMs(200) : null;
-  });
-  if (wasmDecision !== null) {
-    const native = Number(execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore', '--example',
-      'autonomous_explore', '--', '--bench-decision', '200'], { encoding: 'utf8' }).trim());
-    budget('one decision, wasm ÷ native', wasmDecision / native, 1.3, '×');
-    results.at(-1).detail = `${wasmDecision.toFixed(3)} ms in wasm, ${native.toFixed(3)} ms native`;
-  }
+    const run = new core.ExplorationRun(1, 'utility', 0.35);
+    run.stepMany(150);
+    // performance.now() is coarsened in the browser, so time rounds of 10 decisions.
+    const times = [];
+    for (let i = 0; i < repeats / 10; i++) {
+      const started = performance.now();
+      for (let k = 0; k < 10; k++) run.decideCount();
+      times.push((performance.now() - started) / 10);
+    }
+    run.free();
+    times.sort((a, b) => a - b);
+    return times[Math.floor(times.length / 2)];
+  }, 200);
+  const native = Number(execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore', '--example',
+    'decision_timing', '--', '200'], { encoding: 'utf8' }).trim());
+  budget('one decision, wasm ÷ native', wasmDecision / native, 1.3, '×');
+  results.at(-1).detail = `median ${wasmDecision.toFixed(3)} ms in wasm, ${native.toFixed(3)} ms native`;
 } finally {
   await browser.close();
   server.kill();
