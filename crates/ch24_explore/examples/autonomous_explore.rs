@@ -10,8 +10,10 @@
 //! (cost weight of the utility and nearest policies, default 0.35), `--json`,
 //! `--golden` (digests for seeds 1–3 at w_C = 0.35, golden-file format).
 
+use ch24_explore::ablation::{ablation, median, run_one};
 use ch24_explore::explorer::{Config, Explorer, Summary};
 use ch24_explore::policy::Policy;
+use ch24_explore::stopping::StoppingCurve;
 use ch24_explore::world::World;
 
 struct Args {
@@ -58,29 +60,6 @@ fn parse_args() -> Result<Args, String> {
     Ok(a)
 }
 
-fn run(policy: Policy, seed: u64, w_c: f64) -> Result<(Summary, Explorer), String> {
-    let mut e = Explorer::new(World::apartment(), Config::new(policy).with_w_c(w_c), seed)?;
-    let s = e.run_to_end();
-    Ok((s, e))
-}
-
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    Some(if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    })
-}
-
-fn mean(v: &[f64]) -> f64 {
-    v.iter().sum::<f64>() / v.len() as f64
-}
-
 fn metres(x: Option<f64>) -> String {
     x.map_or("—".to_string(), |d| format!("{d:.1} m"))
 }
@@ -100,8 +79,11 @@ fn main() {
         println!("# Regenerate: cargo run --release -p ch24_explore --example autonomous_explore -- --golden > tests/golden/explore.txt");
         for p in Policy::ALL {
             for seed in 1..=3 {
-                match run(p, seed, 0.35) {
-                    Ok((s, _)) => println!("explore/policy={p}/seed={seed}/w_c=0.35 {}", s.digest),
+                match run_one(&World::apartment(), p, seed, 0.35) {
+                    Ok(r) => println!(
+                        "explore/policy={p}/seed={seed}/w_c=0.35 {}",
+                        r.summary.digest
+                    ),
                     Err(e) => {
                         eprintln!("{p} seed {seed}: {e}");
                         std::process::exit(1);
@@ -112,30 +94,22 @@ fn main() {
         return;
     }
     let started = std::time::Instant::now();
-    let mut rows = Vec::new();
-    for p in Policy::ALL {
-        let mut runs = Vec::new();
-        for seed in 1..=args.seeds {
-            match run(p, seed, args.w_c) {
-                Ok((s, e)) => {
-                    if args.json {
-                        println!(
-                            "{}",
-                            serde_json::to_string(&s).expect("a summary serialises")
-                        );
-                    }
-                    runs.push((s, e.stall_steps(), e.steps()));
-                }
-                Err(e) => {
-                    eprintln!("autonomous_explore: {e}");
-                    std::process::exit(2);
-                }
-            }
+    // The table's numbers come from the core, as the page's live table does.
+    let table = match ablation(&World::apartment(), args.w_c, args.seeds) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("autonomous_explore: {e}");
+            std::process::exit(2);
         }
-        rows.push((p, runs));
-    }
+    };
     let elapsed = started.elapsed();
     if args.json {
+        for r in &table.runs {
+            println!(
+                "{}",
+                serde_json::to_string(&r.summary).expect("a summary serialises")
+            );
+        }
         return;
     }
     let n = args.seeds;
@@ -156,37 +130,27 @@ fn main() {
         "d 99 %",
         "stall steps"
     );
-    for (p, runs) in &rows {
-        let reached: Vec<f64> = runs
-            .iter()
-            .filter_map(|r| r.0.distance_to_target_m)
-            .collect();
-        let col =
-            |f: &dyn Fn(&Summary) -> f64| mean(&runs.iter().map(|r| f(&r.0)).collect::<Vec<_>>());
-        let d90 = median(runs.iter().filter_map(|r| r.0.distance_to_90_m).collect());
-        let d99 = median(runs.iter().filter_map(|r| r.0.distance_to_99_m).collect());
-        let stalls: usize = runs.iter().map(|r| r.1).sum();
-        let steps: usize = runs.iter().map(|r| r.2).sum();
+    for row in &table.rows {
         println!(
             "{:<11} {:>9} {:>10} {:>7.1} m {:>6.0} b {:>6.1}% {:>6.1} {:>9} {:>9} {:>5}/{:<5}",
-            p.as_str(),
-            format!("{}/{}", reached.len(), n),
-            metres(median(reached.clone())),
-            col(&|s| s.total_distance_m),
-            col(&|s| s.final_entropy_bits),
-            100.0 * col(&|s| s.cells_resolved),
-            col(&|s| s.bits_per_metre),
-            metres(d90),
-            metres(d99),
-            stalls,
-            steps,
+            row.policy.as_str(),
+            format!("{}/{}", row.reached, row.runs),
+            metres(row.median_distance_to_target_m),
+            row.mean_total_distance_m,
+            row.mean_final_entropy_bits,
+            100.0 * row.mean_cells_resolved,
+            row.mean_bits_per_metre,
+            metres(row.median_distance_to_90_m),
+            metres(row.median_distance_to_99_m),
+            row.stall_steps,
+            row.steps,
         );
     }
     println!("(median d: median distance to 4000 bits cleared over the runs that got there; total, H(m), cells, b/m: means; d 90 %/99 %: median distance to that share of cells resolved)");
     println!("chapter:    lawnmower 10/10 46.0 m 92.6 m 586 b 96.0% 45.5 | nearest 2/10 75.2 m 42.5 m 1722 b 72.7% 83.2 | utility 9/10 33.6 m 71.3 m 370 b 94.9% 76.8");
     println!(
         "{} runs in {:.3} s",
-        rows.iter().map(|r| r.1.len()).sum::<usize>(),
+        table.runs.len(),
         elapsed.as_secs_f64()
     );
 
@@ -213,24 +177,29 @@ fn main() {
         );
     }
 
-    // Diminishing returns: where the gain-per-cost floor stops one run.
+    // Diminishing returns: where the gain-per-cost floor would stop one run,
+    // read off the full run (ε = 0) by the core's stopping analysis.
     println!();
-    println!("Stopping by gain-per-cost floor (utility, seed 1): distance and share of the bits the full run clears");
-    let full = run(Policy::Utility, 1, args.w_c).expect("valid config").0;
-    let full_cleared = 4800.0 - full.final_entropy_bits;
-    for eps in [8.0, 6.0, 4.0, 2.0, 1.0, 0.5] {
-        let cfg = Config::new(Policy::Utility)
-            .with_w_c(args.w_c)
-            .with_epsilon(eps);
-        let mut e = Explorer::new(World::apartment(), cfg, 1).expect("valid config");
-        let s = e.run_to_end();
+    println!("Stopping by gain-per-cost floor (utility, seed 1): distance and share of the bits the full run (ε = 0) clears");
+    let curve = StoppingCurve::new(&World::apartment(), Policy::Utility, 1, args.w_c)
+        .expect("valid config");
+    for eps in [15.0, 8.0, 6.0, 4.0, 2.0, 1.0, 0.5] {
+        let s = curve.stop_at(eps).expect("valid ε");
         println!(
-            "  ε = {eps:>4} b/m: stops after {:>5.1} m ({:?}) holding {:>5.1} % of the information",
-            s.total_distance_m,
-            s.stop_reason,
-            100.0 * (4800.0 - s.final_entropy_bits) / full_cleared
+            "  ε = {eps:>4} b/m: stops after {:>5.1} m ({}) holding {:>5.1} %; the remaining {:>5.1} m buy {:>4.1} %",
+            s.distance_m,
+            s.reason.as_str(),
+            100.0 * s.share,
+            s.remaining_m,
+            100.0 * s.remaining_share
         );
     }
+    println!(
+        "  full run: {:.1} m, {:.0} bits cleared ({})",
+        curve.total_distance_m,
+        curve.full_cleared_bits,
+        curve.stop_reason.as_str()
+    );
 }
 
 /// Runs the utility policy and counts decisions whose choice is also the

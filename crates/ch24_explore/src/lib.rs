@@ -16,6 +16,7 @@ pub mod digest;
 pub mod rng;
 
 // Frontier Chaser: mapping an unknown apartment.
+pub mod ablation;
 pub mod explorer;
 pub mod frontier;
 pub mod grid;
@@ -23,6 +24,7 @@ pub mod info_gain;
 pub mod nav_field;
 pub mod policy;
 pub mod sensor;
+pub mod stopping;
 pub mod utility;
 pub mod world;
 

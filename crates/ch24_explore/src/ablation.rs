@@ -1,0 +1,198 @@
+//! The Frontier Chaser ablation: every policy over seeds `1..=N` in one world,
+//! aggregated into the chapter's table ("Putting it together").
+//!
+//! The native example `autonomous_explore` and the page's live table both call
+//! [`ablation`], so the two cannot disagree about what a column means.
+//!
+//! Columns, per policy:
+//! * runs reaching the target (4000 of 4800 bits: 5/6 of the initial entropy);
+//! * median distance to the target over the runs that reached it;
+//! * means over all runs of total distance, final `H(m)`, cells resolved and
+//!   bits per metre;
+//! * median distance to 90 % and 99 % of cells resolved (over the runs that
+//!   got there), and the steps spent rescanning in place.
+
+use serde::Serialize;
+
+use crate::explorer::{Config, Explorer, Summary};
+use crate::policy::Policy;
+use crate::world::World;
+
+/// One run of the ablation: its summary (the `--json` line) and the two
+/// step counts the table's stall column needs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AblationRun {
+    #[serde(flatten)]
+    pub summary: Summary,
+    /// Steps spent rescanning in place (the target under the wheels).
+    pub stall_steps: usize,
+    /// All steps, moves and rescans.
+    pub steps: usize,
+}
+
+/// One row of the table: a policy's aggregates over the seeds.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AblationRow {
+    pub policy: Policy,
+    pub runs: usize,
+    /// Runs that cleared the target bits.
+    pub reached: usize,
+    pub median_distance_to_target_m: Option<f64>,
+    pub mean_total_distance_m: f64,
+    pub mean_final_entropy_bits: f64,
+    /// Mean fraction of cells resolved, 0–1.
+    pub mean_cells_resolved: f64,
+    pub mean_bits_per_metre: f64,
+    pub median_distance_to_90_m: Option<f64>,
+    pub median_distance_to_99_m: Option<f64>,
+    pub stall_steps: usize,
+    pub steps: usize,
+}
+
+/// The whole table: rows in [`Policy::ALL`] order, and every run, policy by
+/// policy, seed by seed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Ablation {
+    pub w_c: f64,
+    pub seeds: u64,
+    pub rows: Vec<AblationRow>,
+    pub runs: Vec<AblationRun>,
+}
+
+/// One seeded run to its end, with the default configuration but `w_C`.
+pub fn run_one(world: &World, policy: Policy, seed: u64, w_c: f64) -> Result<AblationRun, String> {
+    let mut e = Explorer::new(world.clone(), Config::new(policy).with_w_c(w_c), seed)?;
+    let summary = e.run_to_end();
+    Ok(AblationRun {
+        summary,
+        stall_steps: e.stall_steps(),
+        steps: e.steps(),
+    })
+}
+
+/// Every policy over seeds `1..=seeds` at `w_C`, aggregated.
+///
+/// Errors (never panics): no seeds, or a `w_C` the explorer refuses (NaN,
+/// negative, above 2).
+pub fn ablation(world: &World, w_c: f64, seeds: u64) -> Result<Ablation, String> {
+    if seeds == 0 {
+        return Err("the ablation needs at least one seed (got 0)".into());
+    }
+    // Refuse a bad w_C before any run, with the explorer's own message.
+    Config::new(Policy::Utility).with_w_c(w_c).validate()?;
+    let mut rows = Vec::with_capacity(Policy::ALL.len());
+    let mut runs = Vec::with_capacity(Policy::ALL.len() * seeds as usize);
+    for policy in Policy::ALL {
+        let first = runs.len();
+        for seed in 1..=seeds {
+            runs.push(run_one(world, policy, seed, w_c)?);
+        }
+        rows.push(aggregate(policy, &runs[first..]));
+    }
+    Ok(Ablation {
+        w_c,
+        seeds,
+        rows,
+        runs,
+    })
+}
+
+/// A policy's row from its runs (at least one).
+pub fn aggregate(policy: Policy, runs: &[AblationRun]) -> AblationRow {
+    let reached: Vec<f64> = runs
+        .iter()
+        .filter_map(|r| r.summary.distance_to_target_m)
+        .collect();
+    let mean_of = |f: fn(&Summary) -> f64| mean(runs.iter().map(|r| f(&r.summary)));
+    let median_of = |f: fn(&Summary) -> Option<f64>| {
+        median(runs.iter().filter_map(|r| f(&r.summary)).collect())
+    };
+    AblationRow {
+        policy,
+        runs: runs.len(),
+        reached: reached.len(),
+        median_distance_to_target_m: median(reached),
+        mean_total_distance_m: mean_of(|s| s.total_distance_m),
+        mean_final_entropy_bits: mean_of(|s| s.final_entropy_bits),
+        mean_cells_resolved: mean_of(|s| s.cells_resolved),
+        mean_bits_per_metre: mean_of(|s| s.bits_per_metre),
+        median_distance_to_90_m: median_of(|s| s.distance_to_90_m),
+        median_distance_to_99_m: median_of(|s| s.distance_to_99_m),
+        stall_steps: runs.iter().map(|r| r.stall_steps).sum(),
+        steps: runs.iter().map(|r| r.steps).sum(),
+    }
+}
+
+/// The middle value (the mean of the middle two for an even count); `None`
+/// for no values. Sorting by `total_cmp` keeps it deterministic.
+pub fn median(mut v: Vec<f64>) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    })
+}
+
+/// Summed in seed order, so that native and wasm add in the same order.
+fn mean(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, n) = values.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 {
+        0.0
+    } else {
+        sum / n as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_odd_even_and_empty() {
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(vec![4.0, 1.0, 3.0, 2.0]), Some(2.5));
+        assert_eq!(median(vec![]), None);
+    }
+
+    #[test]
+    fn zero_seeds_and_bad_w_c_are_refused() {
+        let world = World::apartment();
+        assert!(ablation(&world, 0.35, 0).unwrap_err().contains("seed"));
+        for w_c in [f64::NAN, -0.1, 2.5] {
+            assert!(ablation(&world, w_c, 1).unwrap_err().contains("w_C"));
+        }
+    }
+
+    #[test]
+    fn rows_aggregate_the_runs_in_policy_order() {
+        let t = ablation(&World::apartment(), 0.35, 2).unwrap();
+        assert_eq!(t.runs.len(), 6);
+        let policies: Vec<Policy> = t.rows.iter().map(|r| r.policy).collect();
+        assert_eq!(policies, Policy::ALL);
+        for (row, runs) in t.rows.iter().zip(t.runs.chunks(2)) {
+            assert!(runs.iter().all(|r| r.summary.policy == row.policy));
+            assert_eq!(runs[0].summary.seed, 1);
+            assert_eq!(runs[1].summary.seed, 2);
+            let total = 0.5 * (runs[0].summary.total_distance_m + runs[1].summary.total_distance_m);
+            assert_eq!(row.mean_total_distance_m, total);
+            assert_eq!(
+                row.reached,
+                runs.iter().filter(|r| r.summary.reached_target).count()
+            );
+        }
+    }
+
+    #[test]
+    fn a_run_is_the_explorers_own_run() {
+        let world = World::apartment();
+        let r = run_one(&world, Policy::Nearest, 3, 0.35).unwrap();
+        let mut e = Explorer::new(world, Config::new(Policy::Nearest), 3).unwrap();
+        assert_eq!(r.summary, e.run_to_end());
+        assert_eq!(r.steps, e.steps());
+    }
+}
