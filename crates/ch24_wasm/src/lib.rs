@@ -10,7 +10,9 @@ mod panic;
 mod active_localization;
 mod d_optimality;
 mod exploration;
+mod exploration_batch;
 
+pub use exploration_batch::{ablation_table, stop_at, stopping_curve};
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.
@@ -53,7 +55,6 @@ pub(crate) fn to_js_error(e: impl std::fmt::Display) -> JsError {
 }
 
 /// Plain data (summaries, candidates) crosses as ordinary JS objects.
-#[allow(dead_code)] // until the widget modules use it
 pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
     let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
     value.serialize(&serializer).map_err(to_js_error)

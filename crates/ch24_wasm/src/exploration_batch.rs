@@ -1,0 +1,59 @@
+//! Batches over the Frontier Chaser engine for two figures: the live ablation
+//! table (every policy over seeds 1..=N) and the stopping curve (one full run
+//! cut by the gain-per-cost floor). Conversions only: the aggregation lives in
+//! `ch24_explore::ablation`, the stopping analysis in `ch24_explore::stopping`.
+
+use ch24_explore::ablation::ablation;
+use ch24_explore::policy::Policy;
+use ch24_explore::stopping::{stopping_chart, StoppingCurve};
+use ch24_explore::world::World;
+use wasm_bindgen::prelude::*;
+
+use crate::{seed_from_js, to_js, to_js_error};
+
+/// More seeds than this would keep a worker busy for minutes: refused, not run.
+const MAX_SEEDS: f64 = 1000.0;
+
+fn seeds_from_js(seeds: f64) -> Result<u64, JsError> {
+    if (1.0..=MAX_SEEDS).contains(&seeds) && seeds.fract() == 0.0 {
+        Ok(seeds as u64)
+    } else {
+        Err(JsError::new(&format!(
+            "seeds must be a whole number from 1 to {MAX_SEEDS}, got {seeds}"
+        )))
+    }
+}
+
+/// The chapter's table at `w_c`: `{ w_c, seeds, rows, runs }`, with `rows` one
+/// per policy (lawnmower, nearest, utility) and `runs` every run's summary
+/// (the fields and digest of `autonomous_explore --json`, plus step counts).
+#[wasm_bindgen(js_name = ablationTable)]
+pub fn ablation_table(w_c: f64, seeds: f64) -> Result<JsValue, JsError> {
+    let seeds = seeds_from_js(seeds)?;
+    let table = ablation(&World::apartment(), w_c, seeds).map_err(to_js_error)?;
+    to_js(&table)
+}
+
+/// One full run (floor off) as the stopping figure draws it: the curve
+/// (`points`: distance, bits cleared, share), every decision's best `I/C`
+/// (`decisions`), and `bands`: for each range `above < ε ≤ up_to` of the
+/// floor, where it stops (`stop`), so the widget only has to pick.
+#[wasm_bindgen(js_name = stoppingCurve)]
+pub fn stopping_curve(seed: f64, policy: &str, w_c: f64) -> Result<JsValue, JsError> {
+    let seed = seed_from_js(seed)?;
+    let policy = Policy::parse(policy).map_err(to_js_error)?;
+    let chart = stopping_chart(&World::apartment(), policy, seed, w_c).map_err(to_js_error)?;
+    to_js(&chart)
+}
+
+/// Where the floor `epsilon` (bits per metre) stops that run: one stop point.
+/// Recomputes the run; the widget uses the bands of `stoppingCurve` instead.
+#[wasm_bindgen(js_name = stopAt)]
+pub fn stop_at(seed: f64, policy: &str, w_c: f64, epsilon: f64) -> Result<JsValue, JsError> {
+    let seed = seed_from_js(seed)?;
+    let policy = Policy::parse(policy).map_err(to_js_error)?;
+    // Check ε before spending a run on it.
+    ch24_explore::stopping::validate_epsilon(epsilon).map_err(to_js_error)?;
+    let curve = StoppingCurve::new(&World::apartment(), policy, seed, w_c).map_err(to_js_error)?;
+    to_js(&curve.stop_at(epsilon).map_err(to_js_error)?)
+}

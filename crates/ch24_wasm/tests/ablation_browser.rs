@@ -1,0 +1,110 @@
+//! The live ablation table and the stopping curve, through the bindings, in
+//! wasm32 inside headless Chromium.
+//!
+//! Run with `wasm-pack test --headless --chrome --mode no-install crates/ch24_wasm`.
+//! The ablation's runs for seeds 1–3 at w_C = 0.35 must carry the digests that
+//! `tests/golden/explore.txt` holds for the native runs.
+
+use js_sys::{Array, Reflect};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    Reflect::get(v, &JsValue::from_str(key)).unwrap_or_else(|_| panic!("no {key}"))
+}
+
+fn text(v: &JsValue, key: &str) -> String {
+    get(v, key)
+        .as_string()
+        .unwrap_or_else(|| panic!("{key} is not a string"))
+}
+
+fn number(v: &JsValue, key: &str) -> f64 {
+    get(v, key)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn items(v: &JsValue, key: &str) -> Vec<JsValue> {
+    Array::from(&get(v, key)).iter().collect()
+}
+
+#[wasm_bindgen_test]
+fn ablation_runs_match_the_native_golden_digests() {
+    let golden =
+        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/explore.txt"));
+    assert_eq!(golden.len(), 9, "three policies × seeds 1–3");
+    let table = ch24_wasm::ablation_table(0.35, 3.0).expect("the table computes");
+    let runs = items(&table, "runs");
+    assert_eq!(runs.len(), 9);
+    for run in &runs {
+        let name = format!(
+            "explore/policy={}/seed={}/w_c=0.35",
+            text(run, "policy"),
+            number(run, "seed")
+        );
+        let expected = golden
+            .iter()
+            .find(|(n, _)| *n == name)
+            .unwrap_or_else(|| panic!("{name} is not in the golden file"));
+        assert_eq!(text(run, "digest"), expected.1, "{name}");
+    }
+    let rows = items(&table, "rows");
+    let policies: Vec<String> = rows.iter().map(|r| text(r, "policy")).collect();
+    assert_eq!(policies, ["lawnmower", "nearest", "utility"]);
+    assert!(rows.iter().all(|r| number(r, "runs") == 3.0));
+}
+
+#[wasm_bindgen_test]
+fn ablation_refuses_bad_input() {
+    for (w_c, seeds) in [
+        (0.35, 0.0),
+        (0.35, -1.0),
+        (0.35, 1.5),
+        (0.35, f64::NAN),
+        (0.35, 1e9),
+        (f64::NAN, 1.0),
+        (-3.0, 1.0),
+        (2.5, 1.0),
+    ] {
+        assert!(
+            ch24_wasm::ablation_table(w_c, seeds).is_err(),
+            "w_c {w_c}, seeds {seeds}"
+        );
+    }
+}
+
+#[wasm_bindgen_test]
+fn stopping_curve_bands_pick_the_same_stop_as_stop_at() {
+    let chart = ch24_wasm::stopping_curve(1.0, "utility", 0.35).expect("the curve computes");
+    let points = items(&chart, "points");
+    assert!(points.len() > 10);
+    assert_eq!(number(&points[0], "distance_m"), 0.0);
+    let bands = items(&chart, "bands");
+    assert!(bands.len() >= 2);
+    for eps in [0.0, 0.5, 2.0, 4.0, 15.0, 30.0] {
+        let band = bands
+            .iter()
+            .find(|b| {
+                let above = get(b, "above").as_f64();
+                let up_to = get(b, "up_to").as_f64();
+                above.is_none_or(|a| eps > a) && up_to.is_none_or(|u| eps <= u)
+            })
+            .expect("the bands cover every ε");
+        let picked = get(band, "stop");
+        let direct = ch24_wasm::stop_at(1.0, "utility", 0.35, eps).expect("stop computes");
+        assert_eq!(number(&picked, "distance_m"), number(&direct, "distance_m"));
+        assert_eq!(number(&picked, "share"), number(&direct, "share"));
+    }
+}
+
+#[wasm_bindgen_test]
+fn stopping_refuses_bad_input() {
+    assert!(ch24_wasm::stopping_curve(1e99, "utility", 0.35).is_err());
+    assert!(ch24_wasm::stopping_curve(1.0, "spiral", 0.35).is_err());
+    assert!(ch24_wasm::stopping_curve(1.0, "utility", f64::NAN).is_err());
+    assert!(ch24_wasm::stop_at(1.0, "utility", 0.35, -3.0).is_err());
+    assert!(ch24_wasm::stop_at(1.0, "utility", 0.35, f64::NAN).is_err());
+}
