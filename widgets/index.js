@@ -1,3 +1,5 @@
 // The one module an author includes; it defines every widget's custom element.
 //   <script type="module" src="widgets/index.js"></script>
 export { ReferenceRun } from './reference-run.js';
+export { StoppingCurve } from './stopping-curve.js';
+export { AblationTable } from './ablation-table.js';

@@ -1,0 +1,257 @@
+// <stopping-curve> and the live <ablation-table> on the served chapter page.
+import { test, expect } from '@playwright/test';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const SHOTS = '/tmp/shots';
+
+/** The native example's `--json` rows for 10 seeds at `wC` (one Summary per line). */
+function nativeRuns(wC) {
+  const out = execFileSync(
+    'cargo',
+    ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'autonomous_explore', '--',
+      '--seeds', '10', '--w-c', String(wC), '--json'],
+    { cwd: ROOT, encoding: 'utf8', timeout: 600_000, maxBuffer: 1 << 24 },
+  );
+  return out.trim().split('\n').map((l) => JSON.parse(l));
+}
+
+// An independent aggregation of the native rows, formatted like the table's cells.
+const median = (v) => {
+  if (!v.length) return null;
+  const s = [...v].sort((a, b) => a - b);
+  const n = s.length;
+  return n % 2 ? s[(n - 1) / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+};
+const mean = (v) => v.reduce((a, b) => a + b, 0) / v.length;
+const m = (x) => (x == null ? '—' : `${x.toFixed(1)} m`);
+function expectedCells(runs, policy) {
+  const rs = runs.filter((r) => r.policy === policy);
+  const reached = rs.filter((r) => r.reached_target).map((r) => r.distance_to_target_m);
+  return [
+    `${reached.length} / ${rs.length}`,
+    m(median(reached)),
+    m(mean(rs.map((r) => r.total_distance_m))),
+    `${Math.round(mean(rs.map((r) => r.final_entropy_bits)))} b`,
+    `${(100 * mean(rs.map((r) => r.cells_resolved))).toFixed(1)}%`,
+    mean(rs.map((r) => r.bits_per_metre)).toFixed(1),
+  ];
+}
+
+const FIELDS = ['policy', 'seed', 'w_c', 'reached_target', 'distance_to_target_m', 'total_distance_m',
+  'final_entropy_bits', 'cells_resolved', 'bits_per_metre', 'stop_reason', 'digest'];
+
+async function tableCells(page) {
+  return page.locator('ablation-table tbody tr').evaluateAll((rows) =>
+    rows.map((r) => ({ policy: r.dataset.policy, cells: [...r.querySelectorAll('td')].map((td) => td.textContent) })));
+}
+
+/** Sets the chaser's w-c and resolves the table that follows it, with its timings. */
+async function followWc(page, wC) {
+  return page.evaluate(async (value) => {
+    const table = document.querySelector('ablation-table');
+    const next = table.nextTable();
+    document.getElementById('chaser').setAttribute('w-c', String(value));
+    const { w_c, ms, wallMs, table: result } = await next;
+    return { w_c, ms, wallMs, runs: result.runs };
+  }, wC);
+}
+
+test.describe('stopping curve', () => {
+  test('renders, and its stop readout follows the ε slider from the keyboard', async ({ page }) => {
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto('/');
+    const widget = page.locator('stopping-curve');
+    await widget.scrollIntoViewIfNeeded();
+    const readout = widget.locator('.sc-readout');
+    await expect(readout).toContainText('At ε = 4 b/m');
+    await expect(widget.locator('path.sc-curve')).toHaveAttribute('d', /^M[\d.]+,[\d.]+L/);
+    await expect(widget.locator('circle.sc-stop')).toHaveCount(1);
+    expect(await widget.locator('circle.sc-rate').count()).toBeGreaterThan(3);
+    const before = await readout.textContent();
+
+    const slider = widget.locator('input[type=range]');
+    await slider.focus();
+    for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowLeft'); // 4 → 2 b/m
+    await expect(widget.locator('output.sc-eps-value')).toHaveText('2.0');
+    await expect(readout).toContainText('At ε = 2 b/m');
+    expect(await readout.textContent()).not.toBe(before);
+    // The permalink carries ε.
+    expect(await page.evaluate(() => location.hash)).toContain('stopping.epsilon=2');
+    expect(errors).toEqual([]);
+  });
+
+  test('a higher floor stops earlier, holding less', async ({ page }) => {
+    await page.goto('/');
+    const stops = await page.evaluate(async () => {
+      const el = document.getElementById('stopping');
+      await el.whenReady();
+      const at = (eps) => new Promise((resolve) => {
+        el.addEventListener('stop', (e) => resolve({ ...e.detail.stop, text: el.shadowRoot.querySelector('.sc-readout').textContent }), { once: true });
+        el.setAttribute('epsilon', String(eps));
+      });
+      await new Promise((r) => (el.chart ? r() : el.addEventListener('stop', r, { once: true })));
+      return { low: await at(2), high: await at(8), off: await at(0) };
+    });
+    expect(stops.high.distance_m).toBeLessThan(stops.low.distance_m);
+    expect(stops.high.share).toBeLessThan(stops.low.share);
+    expect(stops.low.reason).toBe('gain_rate');
+    expect(stops.low.text).toMatch(/stops at [\d.]+ m holding \d+ % of the information; the remaining [\d.]+ m would buy \d+ %/);
+    expect(stops.off.share).toBe(1);
+    expect(stops.off.text).toContain('the floor never fires');
+  });
+
+  test('bad attributes get a clamp note or a clear message, never a blank figure', async ({ page }) => {
+    await page.goto('/');
+    for (const [attrs, expected] of [
+      [{ epsilon: 'abc' }, 'epsilon="abc" is not a number; using 4.'],
+      [{ epsilon: '-3' }, 'epsilon="-3" is outside 0–30; clamped to 0.'],
+      [{ seed: '1e99' }, 'seed="1e99" is outside 0–9007199254740991; clamped to 9007199254740991.'],
+    ]) {
+      const got = await page.evaluate(async (a) => {
+        const el = document.createElement('stopping-curve');
+        for (const [k, v] of Object.entries(a)) el.setAttribute(k, v);
+        document.querySelector('main').append(el);
+        await el.whenReady();
+        await new Promise((r) => (el.chart ? r() : el.addEventListener('stop', r, { once: true })));
+        const out = {
+          messages: el.shadowRoot.querySelector('.messages').textContent,
+          readout: el.shadowRoot.querySelector('.sc-readout').textContent,
+          state: el.state,
+        };
+        el.remove();
+        return out;
+      }, attrs);
+      expect(got.messages).toContain(expected);
+      expect(got.readout).toMatch(/^At ε = /);
+      expect(got.state).toBe('ready');
+    }
+  });
+});
+
+test.describe('live ablation table', () => {
+  test.setTimeout(600_000);
+
+  test('equals the native autonomous_explore --json figures, following the chaser\'s w-c', async ({ page }) => {
+    await page.goto('/');
+    const table = page.locator('ablation-table');
+    await table.scrollIntoViewIfNeeded();
+    for (const wC of [0.35, 1.2]) {
+      const native = nativeRuns(wC);
+      expect(native).toHaveLength(30);
+      const live = await followWc(page, wC);
+      expect(live.w_c).toBe(wC);
+      console.log(`live table at w_C = ${wC}: ${live.ms.toFixed(0)} ms in the worker, ${live.wallMs.toFixed(0)} ms wall`);
+      expect(live.runs).toHaveLength(30);
+      for (const [i, row] of native.entries()) {
+        const got = Object.fromEntries(FIELDS.map((f) => [f, live.runs[i][f] ?? null]));
+        const want = Object.fromEntries(FIELDS.map((f) => [f, row[f]]));
+        expect(got, `${row.policy} seed ${row.seed}`).toEqual(want);
+      }
+      const shown = await tableCells(page);
+      expect(shown.map((r) => r.policy)).toEqual(['lawnmower', 'nearest', 'utility']);
+      for (const { policy, cells } of shown) expect(cells, policy).toEqual(expectedCells(native, policy));
+      await expect(table.locator('tbody th').last()).toContainText(`= ${wC})`);
+      await expect(table.locator('.at-status')).toContainText('30 runs computed in');
+    }
+  });
+
+  test('computes in at most a second, off the main thread (timers keep firing)', async ({ page }) => {
+    await page.goto('/');
+    await page.locator('ablation-table').scrollIntoViewIfNeeded();
+    await page.evaluate(() => document.querySelector('ablation-table').whenReady());
+    await followWc(page, 0.35); // warm: the worker has loaded its wasm
+    const got = await page.evaluate(async () => {
+      const table = document.querySelector('ablation-table');
+      let last = performance.now();
+      let maxGap = 0;
+      let ticks = 0;
+      const timer = setInterval(() => {
+        const now = performance.now();
+        maxGap = Math.max(maxGap, now - last);
+        last = now;
+        ticks++;
+      }, 16);
+      const next = table.nextTable();
+      document.getElementById('chaser').setAttribute('w-c', '0.6');
+      const busy = table.shadowRoot.querySelector('.at-status').textContent;
+      const { ms, wallMs } = await next;
+      clearInterval(timer);
+      return { ms, wallMs, maxGap, ticks, busy };
+    });
+    console.log(`live table: ${got.ms.toFixed(0)} ms in the worker (${got.wallMs.toFixed(0)} ms wall), `
+      + `${got.ticks} timer ticks, longest main-thread gap ${got.maxGap.toFixed(0)} ms`);
+    expect(got.ms).toBeLessThanOrEqual(1000);
+    expect(got.maxGap).toBeLessThan(200);
+    expect(got.ticks).toBeGreaterThan(got.wallMs / 16 / 3);
+  });
+
+  test('a fast slider costs one refresh: the newest w_C wins', async ({ page }) => {
+    await page.goto('/');
+    await page.evaluate(() => document.querySelector('ablation-table').whenReady());
+    const got = await page.evaluate(async () => {
+      const table = document.querySelector('ablation-table');
+      const chaser = document.getElementById('chaser');
+      const seen = [];
+      table.addEventListener('computed', (e) => seen.push(e.detail.w_c));
+      await table.nextTable(); // the first table at page load
+      seen.length = 0;
+      for (const v of ['0.5', '0.8', '1.1', '1.4']) {
+        chaser.setAttribute('w-c', v);
+        await new Promise((r) => setTimeout(r, 40)); // faster than the 300 ms settle
+      }
+      const last = await table.nextTable();
+      await new Promise((r) => setTimeout(r, 500));
+      return { seen, last: last.w_c, status: table.shadowRoot.querySelector('.at-status').textContent };
+    });
+    expect(got.last).toBe(1.4);
+    expect(got.seen).toEqual([1.4]);
+  });
+
+  test('a malformed w-c on the chaser is named in the table, which uses the default', async ({ page }) => {
+    await page.goto('/');
+    const got = await page.evaluate(async () => {
+      const table = document.querySelector('ablation-table');
+      await table.whenReady();
+      const next = table.nextTable();
+      document.getElementById('chaser').setAttribute('w-c', 'abc');
+      const { w_c } = await next;
+      return { w_c, note: table.shadowRoot.querySelector('.at-note').textContent };
+    });
+    expect(got.w_c).toBe(0.35);
+    expect(got.note).toContain('w-c="abc" is not a number; using 0.35. (on #chaser)');
+  });
+
+  test('without JavaScript the table still says what it would show', async ({ browser, baseURL }) => {
+    const context = await browser.newContext({ javaScriptEnabled: false });
+    const page = await context.newPage();
+    await page.goto(baseURL);
+    await expect(page.locator('ablation-table .no-js')).toBeVisible();
+    await context.close();
+  });
+});
+
+test('screenshots at desktop and phone widths, light and dark', async ({ page }) => {
+  mkdirSync(SHOTS, { recursive: true });
+  for (const scheme of ['light', 'dark']) {
+    for (const width of [1200, 390]) {
+      await page.emulateMedia({ colorScheme: scheme });
+      await page.setViewportSize({ width, height: 900 });
+      await page.goto('/');
+      await page.evaluate(async () => {
+        const table = document.querySelector('ablation-table');
+        const curve = document.getElementById('stopping');
+        await Promise.all([curve.whenReady(), table.whenReady()]);
+        await Promise.all([
+          table.table ? null : table.nextTable(),
+          curve.chart ? null : new Promise((r) => curve.addEventListener('stop', r, { once: true })),
+        ]);
+      });
+      await page.locator('#stopping-curve-figure').screenshot({ path: `${SHOTS}/stopping-curve-${width}-${scheme}.png` });
+      await page.locator('ablation-table').screenshot({ path: `${SHOTS}/stopping-table-${width}-${scheme}.png` });
+    }
+  }
+});

@@ -1,0 +1,160 @@
+// <ablation-table for="chaser">: the chapter's "Putting it together" table, live. The
+// three policies over seeds 1–10 at the w_C of the element named by `for` (normally the
+// <frontier-chaser>), recomputed in a Web Worker ~300 ms after that element's `w-c`
+// settles. The numbers come from ch24_explore::ablation, the same code that prints the
+// native `autonomous_explore` table.
+import { ChapterWidget, h } from './base.js';
+import { runInWorker } from './core.js';
+import { parseAttributes } from './attributes.js';
+
+const SETTLE_MS = 300;
+const W_C = { type: 'number', min: 0, max: 2, default: 0.35 };
+
+const LABELS = {
+  lawnmower: () => ['lawnmower (scripted sweep)'],
+  nearest: () => ['nearest frontier (', h('var', {}, 'w'), h('sub', {}, 'I'), ' = 0)'],
+  utility: (wC) => ['utility (', h('var', {}, 'w'), h('sub', {}, 'I'), ' = 1, ', h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${wC})`],
+};
+
+const metres = (m) => (m == null ? '—' : `${m.toFixed(1)} m`);
+
+/** The table's cells for one row, in the chapter's column order. */
+export function rowCells(row) {
+  return [
+    `${row.reached} / ${row.runs}`,
+    metres(row.median_distance_to_target_m),
+    metres(row.mean_total_distance_m),
+    `${Math.round(row.mean_final_entropy_bits)} b`,
+    `${(100 * row.mean_cells_resolved).toFixed(1)}%`,
+    row.mean_bits_per_metre.toFixed(1),
+  ];
+}
+
+export class AblationTable extends ChapterWidget {
+  static schema = {
+    'w-c': W_C, // used when there is no `for` element
+    seeds: { type: 'int', min: 1, max: 20, default: 10 },
+  };
+  static fallbackText = 'Every policy over ten seeded runs, recomputed for the current w_C.';
+
+  static get observedAttributes() {
+    return [...super.observedAttributes, 'for'];
+  }
+
+  setup(core, values) {
+    this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./stopping.css', import.meta.url).href }));
+    this.pending = null; // the latest w_C asked for while a batch runs
+    this.running = false;
+    this.generation = 0;
+    this.caption = h('caption', {});
+    this.rows = h('tbody', {});
+    this.status = h('p', { class: 'at-status', role: 'status' });
+    this.sourceNote = h('p', { class: 'at-note' });
+    const head = ['policy', 'runs reaching 4000 of 4800 bits', 'median distance to 4000 bits',
+      'total distance', ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'], 'cells resolved', 'bits per metre'];
+    this.tableEl = h('table', { class: 'at-table' }, this.caption,
+      h('thead', {}, h('tr', {}, head.map((c) => h('th', { scope: 'col' }, c)))), this.rows);
+    this.body.append(h('div', { class: 'at-scroll', tabindex: '0' }, this.tableEl), this.status, this.sourceNote);
+    this.attributesChanged(values);
+  }
+
+  attributesChanged() {
+    this.follow(this.getAttribute('for'));
+    this.schedule(0);
+  }
+
+  disconnectedCallback() {
+    super.disconnectedCallback();
+    this.observer?.disconnect();
+    clearTimeout(this.timer);
+  }
+
+  /** Watches the `w-c` of the element named by `for` (it may be defined or not). */
+  follow(id) {
+    this.observer?.disconnect();
+    this.source = id ? document.getElementById(id) : null;
+    if (!this.source) {
+      this.sourceNote.textContent = id ? `No element with id "${id}" on the page; using w-c of this table.` : '';
+      return;
+    }
+    this.sourceNote.textContent = '';
+    this.observer = new MutationObserver(() => this.schedule(SETTLE_MS));
+    this.observer.observe(this.source, { attributes: true, attributeFilter: ['w-c'] });
+  }
+
+  /** The w_C to compute for, parsed like the chaser parses it (clamp or default, with a note). */
+  currentWc() {
+    if (!this.source) return { value: this.values['w-c'], notes: [] };
+    const { values, notes, errors } = parseAttributes({ 'w-c': W_C }, (n) => this.source.getAttribute(n));
+    const where = ` (on #${this.source.id})`;
+    return { value: values['w-c'], notes: [...errors, ...notes].map((t) => t + where) };
+  }
+
+  /** Recompute once the slider has been still for `delay` ms; a newer move restarts the wait. */
+  schedule(delay) {
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => this.request(), delay);
+  }
+
+  request() {
+    const { value, notes } = this.currentWc();
+    this.sourceNote.textContent = notes.join(' ');
+    this.pending = value;
+    this.setBusy(value);
+    if (!this.running) this.drain();
+  }
+
+  /**
+   * One batch at a time in the shared worker; a w_C asked for meanwhile replaces any
+   * earlier waiting one, so a fast slider costs at most one stale batch.
+   */
+  async drain() {
+    this.running = true;
+    while (this.pending !== null) {
+      const wC = this.pending;
+      this.pending = null;
+      const started = performance.now();
+      try {
+        const { result, ms } = await runInWorker('ablationTable', wC, this.values.seeds);
+        if (this.pending !== null) continue; // superseded while it ran
+        this.show(result, ms, performance.now() - started);
+      } catch (err) {
+        this.running = false;
+        this.fail(err);
+        return;
+      }
+    }
+    this.running = false;
+  }
+
+  setBusy(wC) {
+    this.tableEl.setAttribute('aria-busy', 'true');
+    this.classList.add('computing');
+    this.status.textContent = `computing… (w_C = ${wC})`;
+    this.dispatchEvent(new CustomEvent('computing', { detail: { w_c: wC } }));
+  }
+
+  show(table, ms, wallMs) {
+    this.table = table;
+    this.ms = ms;
+    this.wallMs = wallMs;
+    this.rows.replaceChildren(...table.rows.map((row) =>
+      h('tr', { 'data-policy': row.policy },
+        h('th', { scope: 'row' }, LABELS[row.policy](table.w_c)),
+        rowCells(row).map((c) => h('td', {}, c)))));
+    this.caption.textContent = `${table.runs.length / table.rows.length} seeds per policy at w_C = ${table.w_c}`;
+    this.tableEl.removeAttribute('aria-busy');
+    this.classList.remove('computing');
+    this.status.textContent = `${table.runs.length} runs computed in ${(ms / 1000).toFixed(2)} s in a Web Worker`;
+    this.announce(`Table updated for w_C = ${table.w_c}.`, true);
+    this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, ms, wallMs, table } }));
+  }
+
+  /** Resolves the next table computed (JS API; also what the tests wait on). */
+  nextTable() {
+    return new Promise((resolve) =>
+      this.addEventListener('computed', (e) => resolve(e.detail), { once: true }));
+  }
+}
+
+customElements.define('ablation-table', AblationTable);
