@@ -2,7 +2,8 @@
 // `scripts/test.sh` builds dist/ first; this config only serves it.
 import { defineConfig } from '@playwright/test';
 
-const PORT = 8124;
+// E2E_PORT lets two worktrees on one machine run their suites at the same time.
+const PORT = Number(process.env.E2E_PORT) || 8124;
 
 export default defineConfig({
   testDir: 'tests/e2e',
