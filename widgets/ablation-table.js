@@ -50,8 +50,17 @@ export class AblationTable extends ChapterWidget {
     this.rows = h('tbody', {});
     this.status = h('p', { class: 'at-status', role: 'status' });
     this.sourceNote = h('p', { class: 'at-note' });
-    const head = ['policy', 'runs reaching 4000 of 4800 bits', 'median distance to 4000 bits',
-      'total distance', ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'], 'cells resolved', 'bits per metre'];
+    // Each heading has a long form and a short one for phone widths (stopping.css picks).
+    const hm = () => ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'];
+    const head = [
+      ['policy', 'policy'],
+      ['runs reaching 4000 of 4800 bits', '≥ 4000 b'],
+      ['median distance to 4000 bits', 'median to 4000 b'],
+      ['total distance', 'total'],
+      [hm(), hm()],
+      ['cells resolved', 'cells'],
+      ['bits per metre', 'b/m'],
+    ].map(([long, short]) => [h('span', { class: 'long' }, long), h('span', { class: 'short', 'aria-hidden': 'true' }, short)]);
     this.tableEl = h('table', { class: 'at-table' }, this.caption,
       h('thead', {}, h('tr', {}, head.map((c) => h('th', { scope: 'col' }, c)))), this.rows);
     this.body.append(h('div', { class: 'at-scroll', tabindex: '0' }, this.tableEl), this.status, this.sourceNote);
@@ -130,7 +139,7 @@ export class AblationTable extends ChapterWidget {
   setBusy(wC) {
     this.tableEl.setAttribute('aria-busy', 'true');
     this.classList.add('computing');
-    this.status.textContent = `computing… (w_C = ${wC})`;
+    this.status.textContent = `computing… (w_C = ${wC})`; // plain text: it changes often
     this.dispatchEvent(new CustomEvent('computing', { detail: { w_c: wC } }));
   }
 
@@ -142,7 +151,8 @@ export class AblationTable extends ChapterWidget {
       h('tr', { 'data-policy': row.policy },
         h('th', { scope: 'row' }, LABELS[row.policy](table.w_c)),
         rowCells(row).map((c) => h('td', {}, c)))));
-    this.caption.textContent = `${table.runs.length / table.rows.length} seeds per policy at w_C = ${table.w_c}`;
+    this.caption.replaceChildren(`${table.runs.length / table.rows.length} seeds per policy at `,
+      h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`);
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing');
     this.status.textContent = `${table.runs.length} runs computed in ${(ms / 1000).toFixed(2)} s in a Web Worker`;

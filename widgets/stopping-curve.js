@@ -75,8 +75,8 @@ export class StoppingCurve extends ChapterWidget {
     this.body.append(
       h('div', { class: 'sc-plot' }, this.figure),
       h('div', { class: 'controls' },
-        h('label', { for: 'sc-epsilon' }, 'floor ε', this.slider),
-        this.epsilonOut, ' b/m', this.copyLinkButton()),
+        h('label', { for: 'sc-epsilon' }, 'floor ε', this.slider, h('span', {}, this.epsilonOut, ' b/m')),
+        this.copyLinkButton()),
       this.readout,
       this.status,
     );
@@ -160,25 +160,30 @@ export class StoppingCurve extends ChapterWidget {
   /** Plot areas and scales: the curve on top, the decisions' best I/C below it. */
   geometry(width, height) {
     const left = 46, right = width - 14;
-    const top = 14, bottom = height - 40;
-    const split = top + Math.round((bottom - top) * 0.64);
-    const maxX = Math.max(1, this.chart.total_distance_m);
+    const top = 22, bottom = height - 40;
+    const split = top + Math.round((bottom - top) * 0.58);
+    const rateTop = split + 34;
+    // The distance axis ends on a round tick, so the last label sits at the edge.
+    const step = tickStep(this.chart.total_distance_m || 1, width < 520 ? 4 : 8);
+    const maxX = Math.max(step, Math.ceil(this.chart.total_distance_m / step) * step);
+    // Rates crowd near zero; a square-root scale spreads the few b/m where floors bite.
+    const rateY = (r) => bottom - Math.sqrt(Math.min(Math.max(r, 0), RATE_MAX) / RATE_MAX) * (bottom - rateTop);
     return {
-      width, height, left, right, top, bottom,
-      curveBottom: split, rateTop: split + 18,
+      width, height, left, right, top, bottom, step, maxX,
+      curveBottom: split, rateTop,
       x: (m) => left + (m / maxX) * (right - left),
       y: (share) => split - share * (split - top),
-      yRate: (r) => bottom - (Math.min(r, RATE_MAX) / RATE_MAX) * (bottom - split - 18),
-      maxX,
+      yRate: rateY,
     };
   }
 
   axes(g) {
     const out = [];
-    const step = tickStep(g.maxX, g.width < 520 ? 4 : 8);
+    const { step } = g;
     for (let m = 0; m <= g.maxX + 1e-9; m += step) {
       out.push(
-        svg('line', { class: 'sc-grid', x1: g.x(m), x2: g.x(m), y1: g.top, y2: g.bottom }),
+        svg('line', { class: 'sc-grid', x1: g.x(m), x2: g.x(m), y1: g.top, y2: g.curveBottom }),
+        svg('line', { class: 'sc-grid', x1: g.x(m), x2: g.x(m), y1: g.rateTop, y2: g.bottom }),
         svg('text', { class: 'sc-tick', x: g.x(m), y: g.bottom + 15, 'text-anchor': 'middle' }, `${m}`),
       );
     }
@@ -188,15 +193,16 @@ export class StoppingCurve extends ChapterWidget {
         svg('text', { class: 'sc-tick', x: g.left - 5, y: g.y(share) + 4, 'text-anchor': 'end' }, `${share * 100}%`),
       );
     }
-    for (const r of [0, 15, 30]) {
+    for (const r of [0, 2, 5, 10, 20, 30]) {
+      out.push(svg('line', { class: 'sc-grid', x1: g.left, x2: g.right, y1: g.yRate(r), y2: g.yRate(r) }));
       out.push(svg('text', { class: 'sc-tick', x: g.left - 5, y: g.yRate(r) + 4, 'text-anchor': 'end' }, `${r}`));
     }
     out.push(
       svg('line', { class: 'sc-axis', x1: g.left, x2: g.right, y1: g.curveBottom, y2: g.curveBottom }),
       svg('line', { class: 'sc-axis', x1: g.left, x2: g.right, y1: g.bottom, y2: g.bottom }),
       svg('text', { class: 'sc-label', x: g.right, y: g.height - 6, 'text-anchor': 'end' }, 'distance driven (m)'),
-      svg('text', { class: 'sc-label', x: g.left + 6, y: g.top + 12 }, 'information cleared (share of the full run)'),
-      svg('text', { class: 'sc-label', x: g.left + 6, y: g.rateTop + 10 }, 'best I/C at each decision (b/m)'),
+      svg('text', { class: 'sc-label', x: g.left, y: g.top - 9 }, 'information cleared, share of the full run'),
+      svg('text', { class: 'sc-label', x: g.left, y: g.rateTop - 9 }, 'best I/C at each decision, b/m (√ scale)'),
     );
     return out;
   }
@@ -234,7 +240,8 @@ export class StoppingCurve extends ChapterWidget {
     const onRight = x > (g.left + g.right) / 2;
     const label = `${metres(stop.distance_m)}, ${pct(stop.share)}`;
     return [
-      svg('line', { class: 'sc-stop-line', x1: x, x2: x, y1: g.top, y2: g.bottom }),
+      svg('line', { class: 'sc-stop-line', x1: x, x2: x, y1: g.top, y2: g.curveBottom }),
+      svg('line', { class: 'sc-stop-line', x1: x, x2: x, y1: g.rateTop, y2: g.bottom }),
       svg('line', { class: 'sc-stop-line', x1: g.left, x2: x, y1: y, y2: y }),
       svg('circle', { class: 'sc-stop', cx: x, cy: y, r: 5 }),
       svg('text', {
