@@ -1,32 +1,37 @@
 // <ablation-table for="chaser">: the chapter's "Putting it together" table, live. The
 // three policies over seeds 1–10 at the w_C of the element named by `for` (normally the
-// <frontier-chaser>), recomputed in a Web Worker ~300 ms after that element's `w-c`
-// settles. The numbers come from ch24_explore::ablation, the same code that prints the
-// native `autonomous_explore` table.
+// <frontier-chaser>), recomputed in Web Workers (one policy each, see worker-pool.js)
+// ~300 ms after that element's `w-c` settles. The numbers come from
+// ch24_explore::ablation, the same code that prints the native `autonomous_explore` table.
 import { ChapterWidget, h } from './base.js';
-import { runInWorker } from './core.js';
+import { runInPool, poolSize } from './worker-pool.js';
 import { parseAttributes } from './attributes.js';
 
 const SETTLE_MS = 300;
+const POLICIES = ['lawnmower', 'nearest', 'utility'];
 const W_C = { type: 'number', min: 0, max: 2, default: 0.35 };
 
+const w = (sub) => [h('var', {}, 'w'), h('sub', {}, sub)];
+const detail = (...parts) => h('span', { class: 'long' }, ...parts);
 const LABELS = {
-  lawnmower: () => ['lawnmower (scripted sweep)'],
-  nearest: () => ['nearest frontier (', h('var', {}, 'w'), h('sub', {}, 'I'), ' = 0)'],
-  utility: (wC) => ['utility (', h('var', {}, 'w'), h('sub', {}, 'I'), ' = 1, ', h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${wC})`],
+  lawnmower: () => ['lawnmower', detail(' (scripted sweep)')],
+  nearest: () => ['nearest', detail(' frontier (', ...w('I'), ' = 0)')],
+  utility: (wC) => ['utility', detail(' (', ...w('I'), ' = 1, ', ...w('C'), ` = ${wC})`)],
 };
 
-const metres = (m) => (m == null ? '—' : `${m.toFixed(1)} m`);
+/** A number and its unit; the unit moves to the heading on phone widths (stopping.css). */
+const withUnit = (text, unit) => [text, h('span', { class: 'unit' }, unit)];
+const metres = (m) => (m == null ? ['—'] : withUnit(m.toFixed(1), ' m'));
 
 /** The table's cells for one row, in the chapter's column order. */
 export function rowCells(row) {
   return [
-    `${row.reached} / ${row.runs}`,
+    [`${row.reached} / ${row.runs}`],
     metres(row.median_distance_to_target_m),
     metres(row.mean_total_distance_m),
-    `${Math.round(row.mean_final_entropy_bits)} b`,
-    `${(100 * row.mean_cells_resolved).toFixed(1)}%`,
-    row.mean_bits_per_metre.toFixed(1),
+    withUnit(String(Math.round(row.mean_final_entropy_bits)), ' b'),
+    withUnit((100 * row.mean_cells_resolved).toFixed(1), '%'),
+    [row.mean_bits_per_metre.toFixed(1)],
   ];
 }
 
@@ -54,11 +59,11 @@ export class AblationTable extends ChapterWidget {
     const hm = () => ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'];
     const head = [
       ['policy', 'policy'],
-      ['runs reaching 4000 of 4800 bits', '≥ 4000 b'],
-      ['median distance to 4000 bits', 'median to 4000 b'],
-      ['total distance', 'total'],
-      [hm(), hm()],
-      ['cells resolved', 'cells'],
+      ['runs reaching 4000 of 4800 bits', 'reach 4000 b'],
+      ['median distance to 4000 bits', 'median to 4000 b, m'],
+      ['total distance', 'total, m'],
+      [hm(), [...hm(), ', b']],
+      ['cells resolved', 'cells, %'],
       ['bits per metre', 'b/m'],
     ].map(([long, short]) => [h('span', { class: 'long' }, long), h('span', { class: 'short', 'aria-hidden': 'true' }, short)]);
     this.tableEl = h('table', { class: 'at-table' }, this.caption,
@@ -124,9 +129,11 @@ export class AblationTable extends ChapterWidget {
       this.pending = null;
       const started = performance.now();
       try {
-        const { result, ms } = await runInWorker('ablationTable', wC, this.values.seeds);
+        const parts = await Promise.all(POLICIES.map((p) => runInPool('ablationRow', p, wC, this.values.seeds)));
         if (this.pending !== null) continue; // superseded while it ran
-        this.show(result, ms, performance.now() - started);
+        // Each row is complete in its part (the core aggregates per policy): lay them side by side.
+        const table = { w_c: wC, seeds: this.values.seeds, rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs) };
+        this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started);
       } catch (err) {
         this.running = false;
         this.fail(err);
@@ -150,12 +157,14 @@ export class AblationTable extends ChapterWidget {
     this.rows.replaceChildren(...table.rows.map((row) =>
       h('tr', { 'data-policy': row.policy },
         h('th', { scope: 'row' }, LABELS[row.policy](table.w_c)),
-        rowCells(row).map((c) => h('td', {}, c)))));
+        rowCells(row).map((c) => h('td', {}, ...c)))));
     this.caption.replaceChildren(`${table.runs.length / table.rows.length} seeds per policy at `,
       h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`);
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing');
-    this.status.textContent = `${table.runs.length} runs computed in ${(ms / 1000).toFixed(2)} s in a Web Worker`;
+    const workers = Math.min(poolSize(), POLICIES.length);
+    this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
+      + `(${workers} Web Worker${workers > 1 ? 's' : ''}, one policy each)`;
     this.announce(`Table updated for w_C = ${table.w_c}.`, true);
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, ms, wallMs, table } }));
   }

@@ -165,7 +165,8 @@ export class StoppingCurve extends ChapterWidget {
     const rateTop = split + 34;
     // The distance axis ends on a round tick, so the last label sits at the edge.
     const step = tickStep(this.chart.total_distance_m || 1, width < 520 ? 4 : 8);
-    const maxX = Math.max(step, Math.ceil(this.chart.total_distance_m / step) * step);
+    // (A budget overshoot of a fraction of a cell does not earn a whole extra tick.)
+    const maxX = Math.max(step, Math.ceil(this.chart.total_distance_m / step - 0.01) * step);
     // Rates crowd near zero; a square-root scale spreads the few b/m where floors bite.
     const rateY = (r) => bottom - Math.sqrt(Math.min(Math.max(r, 0), RATE_MAX) / RATE_MAX) * (bottom - rateTop);
     return {

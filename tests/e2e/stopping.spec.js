@@ -144,7 +144,7 @@ test.describe('live ablation table', () => {
       expect(native).toHaveLength(30);
       const live = await followWc(page, wC);
       expect(live.w_c).toBe(wC);
-      console.log(`live table at w_C = ${wC}: ${live.ms.toFixed(0)} ms in the worker, ${live.wallMs.toFixed(0)} ms wall`);
+      console.log(`live table at w_C = ${wC}: ${live.wallMs.toFixed(0)} ms wall, slowest worker ${live.ms.toFixed(0)} ms`);
       expect(live.runs).toHaveLength(30);
       for (const [i, row] of native.entries()) {
         const got = Object.fromEntries(FIELDS.map((f) => [f, live.runs[i][f] ?? null]));
@@ -155,7 +155,7 @@ test.describe('live ablation table', () => {
       expect(shown.map((r) => r.policy)).toEqual(['lawnmower', 'nearest', 'utility']);
       for (const { policy, cells } of shown) expect(cells, policy).toEqual(expectedCells(native, policy));
       await expect(table.locator('tbody th').last()).toContainText(`= ${wC})`);
-      await expect(table.locator('.at-status')).toContainText('30 runs computed in');
+      await expect(table.locator('.at-status')).toContainText(/30 runs computed in [\d.]+ s \(\d Web Workers?, one policy each\)/);
     }
   });
 
@@ -182,9 +182,9 @@ test.describe('live ablation table', () => {
       clearInterval(timer);
       return { ms, wallMs, maxGap, ticks, busy };
     });
-    console.log(`live table: ${got.ms.toFixed(0)} ms in the worker (${got.wallMs.toFixed(0)} ms wall), `
+    console.log(`live table: ${got.wallMs.toFixed(0)} ms wall (slowest worker ${got.ms.toFixed(0)} ms), `
       + `${got.ticks} timer ticks, longest main-thread gap ${got.maxGap.toFixed(0)} ms`);
-    expect(got.ms).toBeLessThanOrEqual(1000);
+    expect(got.wallMs).toBeLessThanOrEqual(1000);
     expect(got.maxGap).toBeLessThan(200);
     expect(got.ticks).toBeGreaterThan(got.wallMs / 16 / 3);
   });

@@ -75,14 +75,26 @@ pub fn run_one(world: &World, policy: Policy, seed: u64, w_c: f64) -> Result<Abl
 /// Errors (never panics): no seeds, or a `w_C` the explorer refuses (NaN,
 /// negative, above 2).
 pub fn ablation(world: &World, w_c: f64, seeds: u64) -> Result<Ablation, String> {
+    ablation_of(world, &Policy::ALL, w_c, seeds)
+}
+
+/// [`ablation`] for some of the policies, in the order given. A row depends
+/// only on its own policy's runs, so the page computes one policy per worker
+/// and lists the rows side by side.
+pub fn ablation_of(
+    world: &World,
+    policies: &[Policy],
+    w_c: f64,
+    seeds: u64,
+) -> Result<Ablation, String> {
     if seeds == 0 {
         return Err("the ablation needs at least one seed (got 0)".into());
     }
     // Refuse a bad w_C before any run, with the explorer's own message.
     Config::new(Policy::Utility).with_w_c(w_c).validate()?;
-    let mut rows = Vec::with_capacity(Policy::ALL.len());
-    let mut runs = Vec::with_capacity(Policy::ALL.len() * seeds as usize);
-    for policy in Policy::ALL {
+    let mut rows = Vec::with_capacity(policies.len());
+    let mut runs = Vec::with_capacity(policies.len() * seeds as usize);
+    for &policy in policies {
         let first = runs.len();
         for seed in 1..=seeds {
             runs.push(run_one(world, policy, seed, w_c)?);
@@ -185,6 +197,15 @@ mod tests {
                 runs.iter().filter(|r| r.summary.reached_target).count()
             );
         }
+    }
+
+    #[test]
+    fn one_policy_is_its_row_of_the_whole_table() {
+        let world = World::apartment();
+        let whole = ablation(&world, 0.6, 2).unwrap();
+        let part = ablation_of(&world, &[Policy::Utility], 0.6, 2).unwrap();
+        assert_eq!(part.rows, whole.rows[2..]);
+        assert_eq!(part.runs, whole.runs[4..]);
     }
 
     #[test]

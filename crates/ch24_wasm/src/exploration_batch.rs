@@ -3,7 +3,7 @@
 //! cut by the gain-per-cost floor). Conversions only: the aggregation lives in
 //! `ch24_explore::ablation`, the stopping analysis in `ch24_explore::stopping`.
 
-use ch24_explore::ablation::ablation;
+use ch24_explore::ablation::{ablation, ablation_of};
 use ch24_explore::policy::Policy;
 use ch24_explore::stopping::{stopping_chart, StoppingCurve};
 use ch24_explore::world::World;
@@ -31,6 +31,16 @@ fn seeds_from_js(seeds: f64) -> Result<u64, JsError> {
 pub fn ablation_table(w_c: f64, seeds: f64) -> Result<JsValue, JsError> {
     let seeds = seeds_from_js(seeds)?;
     let table = ablation(&World::apartment(), w_c, seeds).map_err(to_js_error)?;
+    to_js(&table)
+}
+
+/// The table's row for one policy (`lawnmower`, `nearest` or `utility`), in the
+/// same shape as `ablationTable`; the page runs the three in parallel workers.
+#[wasm_bindgen(js_name = ablationRow)]
+pub fn ablation_row(policy: &str, w_c: f64, seeds: f64) -> Result<JsValue, JsError> {
+    let seeds = seeds_from_js(seeds)?;
+    let policy = Policy::parse(policy).map_err(to_js_error)?;
+    let table = ablation_of(&World::apartment(), &[policy], w_c, seeds).map_err(to_js_error)?;
     to_js(&table)
 }
 

@@ -12,7 +12,7 @@ mod d_optimality;
 mod exploration;
 mod exploration_batch;
 
-pub use exploration_batch::{ablation_table, stop_at, stopping_curve};
+pub use exploration_batch::{ablation_row, ablation_table, stop_at, stopping_curve};
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.

@@ -1,0 +1,43 @@
+// A few Web Workers, each with its own wasm core (widgets/core-worker.js), for batches
+// that split into independent parts: the live ablation table runs one policy per
+// worker, so on a multi-core machine it takes the time of its slowest policy rather
+// than of all three. Same protocol as core.js's runInWorker; the pool is created on
+// first use and sized by the machine (at most `MAX_WORKERS`).
+const MAX_WORKERS = 3;
+const workers = [];
+const pending = new Map();
+let nextId = 0;
+let turn = 0;
+
+function spawn() {
+  const worker = new Worker(new URL('./core-worker.js', import.meta.url), { type: 'module' });
+  worker.onmessage = ({ data }) => {
+    const job = pending.get(data.id);
+    pending.delete(data.id);
+    if (data.error) job.reject(new Error(data.error));
+    else job.resolve({ result: data.result, ms: data.ms });
+  };
+  worker.onerror = (e) => {
+    // A worker that fails to start (or crashes) takes its jobs with it; the next
+    // call spawns a fresh pool.
+    for (const [id, job] of pending) if (job.worker === worker) { job.reject(new Error(e.message || 'a worker failed')); pending.delete(id); }
+    workers.splice(0, workers.length).forEach((w) => w.terminate());
+  };
+  return worker;
+}
+
+/** How many workers the pool runs: the machine's cores, capped. */
+export function poolSize() {
+  return Math.max(1, Math.min(MAX_WORKERS, navigator.hardwareConcurrency || 1));
+}
+
+/** Calls the core's exported `fn(...args)` in the next worker of the pool; resolves `{ result, ms }`. */
+export function runInPool(fn, ...args) {
+  while (workers.length < poolSize()) workers.push(spawn());
+  const worker = workers[turn++ % workers.length];
+  const id = nextId++;
+  return new Promise((resolve, reject) => {
+    pending.set(id, { resolve, reject, worker });
+    worker.postMessage({ id, fn, args });
+  });
+}
