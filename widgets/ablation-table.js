@@ -60,10 +60,10 @@ export class AblationTable extends ChapterWidget {
     const head = [
       ['policy', 'policy'],
       ['runs reaching 4000 of 4800 bits', 'reach 4000 b'],
-      ['median distance to 4000 bits', 'median to 4000 b, m'],
-      ['total distance', 'total, m'],
-      [hm(), [...hm(), ', b']],
-      ['cells resolved', 'cells, %'],
+      ['median distance to 4000 bits', 'median m to 4000 b'],
+      ['total distance', 'total m'],
+      [hm(), [...hm(), ' b']],
+      ['cells resolved', 'cells %'],
       ['bits per metre', 'b/m'],
     ].map(([long, short]) => [h('span', { class: 'long' }, long), h('span', { class: 'short', 'aria-hidden': 'true' }, short)]);
     this.tableEl = h('table', { class: 'at-table' }, this.caption,
@@ -164,7 +164,7 @@ export class AblationTable extends ChapterWidget {
     this.classList.remove('computing');
     const workers = Math.min(poolSize(), POLICIES.length);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
-      + `(${workers} Web Worker${workers > 1 ? 's' : ''}, one policy each)`;
+      + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
     this.announce(`Table updated for w_C = ${table.w_c}.`, true);
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, ms, wallMs, table } }));
   }

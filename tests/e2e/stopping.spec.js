@@ -155,7 +155,7 @@ test.describe('live ablation table', () => {
       expect(shown.map((r) => r.policy)).toEqual(['lawnmower', 'nearest', 'utility']);
       for (const { policy, cells } of shown) expect(cells, policy).toEqual(expectedCells(native, policy));
       await expect(table.locator('tbody th').last()).toContainText(`= ${wC})`);
-      await expect(table.locator('.at-status')).toContainText(/30 runs computed in [\d.]+ s \(\d Web Workers?, one policy each\)/);
+      await expect(table.locator('.at-status')).toContainText(/30 runs computed in [\d.]+ s in \d Web Workers?/);
     }
   });
 
