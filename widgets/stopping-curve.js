@@ -222,11 +222,16 @@ export class StoppingCurve extends ChapterWidget {
   /** Each decision's best rate; the floor fires at the first dot under the ε line. */
   rates(g) {
     const stop = this.stop;
-    const dots = this.chart.decisions.map((d) =>
-      svg('circle', {
-        class: d.point === stop.point && stop.reason === 'gain_rate' ? 'sc-rate sc-rate-fired' : 'sc-rate',
-        cx: g.x(d.distance_m), cy: g.yRate(d.best_rate), r: 2.5,
-      }));
+    const dots = this.chart.decisions.map((d) => {
+      const fired = d.point === stop.point && stop.reason === 'gain_rate';
+      const cls = `sc-rate${fired ? ' sc-rate-fired' : ''}`;
+      const x = g.x(d.distance_m), y = g.yRate(d.best_rate);
+      const tip = svg('title', {}, `${d.distance_m.toFixed(1)} m: best I/C ${d.best_rate.toFixed(1)} b/m`);
+      // Off the scale (above the slider's range): a triangle pointing up, not a clipped dot.
+      return d.best_rate > RATE_MAX
+        ? svg('path', { class: cls, d: `M${x - 4},${y + 3}L${x + 4},${y + 3}L${x},${y - 4}Z` }, tip)
+        : svg('circle', { class: cls, cx: x, cy: y, r: 2.5 }, tip);
+    });
     const y = g.yRate(this.epsilon);
     return [
       ...dots,
