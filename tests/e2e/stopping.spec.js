@@ -163,8 +163,8 @@ test.describe('live ablation table', () => {
     await page.goto('/');
     await page.locator('ablation-table').scrollIntoViewIfNeeded();
     await page.evaluate(() => document.querySelector('ablation-table').whenReady());
-    await followWc(page, 0.35); // warm: the worker has loaded its wasm
-    const got = await page.evaluate(async () => {
+    await followWc(page, 0.35); // warm: the workers have loaded their wasm
+    const measure = (wC) => page.evaluate(async (value) => {
       const table = document.querySelector('ablation-table');
       let last = performance.now();
       let maxGap = 0;
@@ -176,17 +176,25 @@ test.describe('live ablation table', () => {
         ticks++;
       }, 16);
       const next = table.nextTable();
-      document.getElementById('chaser').setAttribute('w-c', '0.6');
-      const busy = table.shadowRoot.querySelector('.at-status').textContent;
+      document.getElementById('chaser').setAttribute('w-c', String(value));
       const { ms, wallMs } = await next;
       clearInterval(timer);
-      return { ms, wallMs, maxGap, ticks, busy };
-    });
-    console.log(`live table: ${got.wallMs.toFixed(0)} ms wall (slowest worker ${got.ms.toFixed(0)} ms), `
-      + `${got.ticks} timer ticks, longest main-thread gap ${got.maxGap.toFixed(0)} ms`);
-    expect(got.wallMs).toBeLessThanOrEqual(1000);
-    expect(got.maxGap).toBeLessThan(200);
-    expect(got.ticks).toBeGreaterThan(got.wallMs / 16 / 3);
+      return { wC: value, ms, wallMs, maxGap, ticks };
+    }, wC);
+    const runs = [];
+    for (const wC of [0.6, 1.2, 0.0, 2.0, 0.35]) runs.push(await measure(wC));
+    for (const r of runs) {
+      console.log(`live table at w_C = ${r.wC}: ${r.wallMs.toFixed(0)} ms wall (slowest worker ${r.ms.toFixed(0)} ms), `
+        + `${r.ticks} timer ticks, longest main-thread gap ${r.maxGap.toFixed(0)} ms`);
+      expect(r.maxGap).toBeLessThan(200); // the page never froze
+      expect(r.ticks).toBeGreaterThan(r.wallMs / 16 / 3);
+    }
+    // Native, same machine, same moment: what the load on the machine costs.
+    const native = execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example',
+      'autonomous_explore', '--', '--seeds', '10'], { cwd: ROOT, encoding: 'utf8', timeout: 600_000 });
+    console.log(`native: ${native.match(/30 runs in [\d.]+ s/)?.[0]}`);
+    const walls = runs.map((r) => r.wallMs).sort((a, b) => a - b);
+    expect(walls[Math.floor(walls.length / 2)]).toBeLessThanOrEqual(1000);
   });
 
   test('a fast slider costs one refresh: the newest w_C wins', async ({ page }) => {
