@@ -3,3 +3,5 @@
 export { ReferenceRun } from './reference-run.js';
 export { FrontierChaser } from './frontier-chaser.js';
 export { DisambiguationDetour } from './disambiguation-detour.js';
+export { StoppingCurve } from './stopping-curve.js';
+export { AblationTable } from './ablation-table.js';

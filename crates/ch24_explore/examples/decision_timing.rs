@@ -14,9 +14,13 @@ use ch24_explore::world::World;
 use std::time::Instant;
 
 fn main() {
-    let repeats: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(200);
+    let repeats: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(200);
     let config = Config::new(Policy::Utility).with_w_c(0.35);
-    let mut explorer = Explorer::new(World::apartment(), config, 1).expect("the default run is valid");
+    let mut explorer =
+        Explorer::new(World::apartment(), config, 1).expect("the default run is valid");
     for _ in 0..150 {
         explorer.step();
     }
