@@ -18,6 +18,20 @@
 //! robot is standing on it. With the timid default inverse model the very
 //! first decision is therefore "rescan here" (C = 0), the stall in miniature.
 //!
+//! The stall proper comes from the target rule (the chapter's
+//! `nearest_reachable(representative, 4)`: the *cheapest* reachable cell
+//! within `target_radius` cells of the representative). Once the robot stands
+//! within that radius of a region's representative, that region's target is
+//! the cell under the wheels, at `C = 0`. With `w_I = 0` nothing outranks
+//! it, yet standing there need not resolve the region: its unknown cells may
+//! lie beyond the representative on the far side of a wall (the radius is
+//! measured in cells, not along a path), round a door jamb, or in the
+//! sensor's blind sector: outside what one scan from that cell can see. So nearest-frontier rescans in place
+//! (`TracePoint::stalled`) until `max_stall` ends the run with frontiers
+//! still on the map. The utility policy sees the same candidate with its
+//! expected gain `I` scored at that pose; a rescan that cannot see the
+//! region is worth little, and a candidate elsewhere wins.
+//!
 //! Stop rules, checked at each decision (and the first two before each move):
 //! * `Budget` — distance travelled reached `budget_m`;
 //! * `StepCap` — `max_steps` steps taken (moves and in-place rescans);
@@ -90,7 +104,10 @@ pub struct Config {
     pub min_frontier_size: usize,
     /// Obstacle inflation for the navigation field, cells.
     pub inflation: usize,
-    /// How far (cells) a target may move from a frontier's representative.
+    /// Target rule: a frontier's target is the *cheapest* reachable cell
+    /// within this many cells of its representative (the chapter's 4). When
+    /// the robot already stands that close, the target is its own cell and
+    /// `C = 0`.
     pub target_radius: usize,
     pub replan_every: usize,
     /// Lawnmower lane spacing, cells.
@@ -120,7 +137,7 @@ impl Config {
             thresholds: Thresholds::default(),
             min_frontier_size: 3,
             inflation: 1,
-            target_radius: 3,
+            target_radius: 4,
             replan_every: 8,
             lane_spacing: 12,
             lane_margin: 3,

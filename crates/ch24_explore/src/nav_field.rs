@@ -196,6 +196,42 @@ impl NavField {
         best.map(|(_, c, i)| (i, c))
     }
 
+    /// The cheapest reachable cell (path cost from the source) within `radius`
+    /// cells (Euclidean, in cells) of `goal`; ties go to the cell nearer
+    /// `goal`, then the lower index. Returns the cell and its path cost.
+    ///
+    /// This is the chapter's target rule: when the robot already stands
+    /// within `radius` of a frontier's representative, the target is the
+    /// robot's own cell and its cost is 0.
+    pub fn cheapest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
+        let r = radius as i64;
+        let (gx, gy) = (goal.0 as i64, goal.1 as i64);
+        let mut best: Option<(f64, i64, usize)> = None;
+        for y in (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1) {
+            for x in (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1) {
+                let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
+                if d2 > r * r {
+                    continue;
+                }
+                let i = y as usize * self.width + x as usize;
+                let c = self.cost[i];
+                if !c.is_finite() {
+                    continue;
+                }
+                let better = match best {
+                    None => true,
+                    Some((bc, bd, bi)) => {
+                        c.total_cmp(&bc).then(d2.cmp(&bd)).then(i.cmp(&bi)).is_lt()
+                    }
+                };
+                if better {
+                    best = Some((c, d2, i));
+                }
+            }
+        }
+        best.map(|(c, _, i)| (i, c))
+    }
+
     /// Cells from the source to `goal`, both included; empty when unreachable.
     pub fn path_to(&self, goal: usize) -> Vec<usize> {
         if !self.is_reachable(goal) {
@@ -277,6 +313,22 @@ mod tests {
         assert!(nav.path_to(4).is_empty());
         assert_eq!(nav.nearest_reachable((4, 0), 3), Some((1, 0.15)));
         assert_eq!(nav.nearest_reachable((4, 0), 2), None);
+    }
+
+    #[test]
+    fn cheapest_reachable_is_the_robots_own_cell_when_it_is_in_range() {
+        // Robot at x = 0; the goal at x = 3 is reachable, but within radius 3
+        // of it the cheapest cell is where the robot stands: C = 0.
+        let g = grid_from(&["fffff"]);
+        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        assert_eq!(nav.cheapest_reachable((3, 0), 3), Some((0, 0.0)));
+        assert_eq!(nav.nearest_reachable((3, 0), 3).map(|t| t.0), Some(3));
+        let (i, c) = nav.cheapest_reachable((3, 0), 1).unwrap();
+        assert_eq!(i, 2);
+        assert!((c - 0.3).abs() < 1e-12);
+        let g = grid_from(&["ff?ff"]);
+        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        assert_eq!(nav.cheapest_reachable((4, 0), 2), None);
     }
 
     #[test]

@@ -79,7 +79,7 @@ pub fn score_candidates(
     let mut out = Vec::with_capacity(frontiers.len());
     for (k, f) in frontiers.iter().enumerate() {
         let rep = (f.representative[0], f.representative[1]);
-        let Some((target, cost)) = nav.nearest_reachable(rep, radius) else {
+        let Some((target, cost)) = nav.cheapest_reachable(rep, radius) else {
             continue;
         };
         let (tx, ty) = grid.xy(target);

@@ -57,6 +57,11 @@ fn ideal(policy: Policy) -> Config {
     c.epsilon = 0.0;
     c.inflation = 0;
     c.min_frontier_size = 1;
+    // The completeness argument stands the robot *on* a frontier cell
+    // (Step 2). The default target rule (cheapest reachable cell within 4
+    // cells of the representative) may stop it short, which is the
+    // nearest-frontier stall, not a counterexample.
+    c.target_radius = 0;
     c.budget_m = 1e9;
     c.max_steps = 20_000;
     c.max_stall = 100;
