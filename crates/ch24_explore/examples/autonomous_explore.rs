@@ -195,7 +195,7 @@ fn main() {
     println!(
         "w_C sweep (utility, seeds 1–{n}): share of decisions that chose the cheapest candidate"
     );
-    for w_c in [0.0, 0.35, 0.6, 0.9, 1.2, 2.0] {
+    for w_c in [0.0, 0.35, 0.6, 0.9, 1.2, 1.5, 2.0] {
         let (mut agree, mut total, mut reach) = (0usize, 0usize, Vec::new());
         for seed in 1..=n {
             let (a, t, s) = nearest_agreement(seed, w_c);

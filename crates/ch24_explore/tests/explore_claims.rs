@@ -2,7 +2,7 @@
 //! 1–10, w_C = 0.35). Exact figures are printed by the `autonomous_explore`
 //! example; these tests pin only the orderings.
 
-use ch24_explore::explorer::{Config, Explorer, Summary};
+use ch24_explore::explorer::{Config, Explorer, StopReason, Summary};
 use ch24_explore::info_gain::expected_gain;
 use ch24_explore::policy::Policy;
 use ch24_explore::world::World;
@@ -69,7 +69,31 @@ fn ablation_orderings_hold_on_our_floorplan() {
         .count();
     assert!(wins >= 8, "utility beat the lawnmower in {wins}/10 seeds");
 
-    // Nearest frontier is the most efficient per metre travelled.
+    // Nearest frontier stalls: its target is the cheapest reachable cell
+    // within 4 cells of a representative, so once the robot stands that
+    // close the target is the cell under the wheels (C = 0), and a rescan
+    // from there need not see the region. It stands still re-scanning ...
+    let stalls = |r: &[(Summary, usize)]| r.iter().map(|x| x.1).sum::<usize>();
+    assert!(
+        stalls(&near) > 200 && stalls(&near) > 5 * stalls(&util),
+        "stall steps: nearest {}, utility {}",
+        stalls(&near),
+        stalls(&util)
+    );
+    let stalled = near
+        .iter()
+        .filter(|x| x.0.stop_reason == StopReason::Stalled)
+        .count();
+    assert!(stalled >= 7, "{stalled}/10 nearest runs ended stalled");
+    // ... so it reaches the information target in few runs, fewer than utility,
+    assert!(reached(&near) <= 5, "nearest reached {}", reached(&near));
+    assert!(reached(&near) < reached(&util));
+    // ... travels far less, and leaves much of the apartment unmapped.
+    let total = |r: &[(Summary, usize)]| mean(r.iter().map(|x| x.0.total_distance_m));
+    assert!(total(&near) < 0.6 * total(&util));
+    assert!(mean(near.iter().map(|x| x.0.cells_resolved)) < 0.85);
+
+    // Yet it is the most efficient per metre travelled: the metres stop.
     let bpm = |r: &[(Summary, usize)]| mean(r.iter().map(|x| x.0.bits_per_metre));
     assert!(
         bpm(&near) > bpm(&util),
@@ -78,9 +102,32 @@ fn ablation_orderings_hold_on_our_floorplan() {
         bpm(&util)
     );
     assert!(bpm(&near) > bpm(&lawn));
-    // It does stall with its target under the wheels (C = 0), and the runs
-    // still end.
-    assert!(near.iter().map(|x| x.1).sum::<usize>() > 0);
+
+    // Utility reaches 4000 bits in less median distance than both.
+    let m_near = med(&near);
+    assert!(
+        m_util < 0.9 * m_near,
+        "utility {m_util} m vs nearest {m_near} m"
+    );
+}
+
+#[test]
+fn nearest_stalls_with_frontiers_still_on_the_map() {
+    let mut e = Explorer::new(World::apartment(), Config::new(Policy::Nearest), 2).unwrap();
+    let s = e.run_to_end();
+    assert_eq!(s.stop_reason, StopReason::Stalled);
+    assert!(!e.current_frontiers().is_empty());
+    // The last decision chose the cell under the wheels, at C = 0, although
+    // the scan from there is worth almost nothing.
+    let d = e.last_decision().unwrap();
+    let best = &d.candidates[0];
+    assert_eq!(best.target, e.robot_cell());
+    assert_eq!(best.cost_m, 0.0);
+    assert!(best.info_bits < 2.0, "{}", best.info_bits);
+    // The trace ends in a long run of in-place rescans at constant distance.
+    let tail: Vec<_> = e.trace().iter().rev().take(30).collect();
+    assert!(tail.iter().all(|t| t.stalled));
+    assert!(tail.iter().all(|t| t.distance_m == s.total_distance_m));
 }
 
 #[test]
@@ -88,7 +135,7 @@ fn high_cost_weight_makes_utility_choose_like_nearest() {
     // Share of decisions whose choice is also the cheapest candidate.
     let agreement = |w_c: f64| {
         let (mut agree, mut total) = (0usize, 0usize);
-        for seed in 1..=4 {
+        for seed in 1..=10 {
             let mut e = Explorer::new(
                 World::apartment(),
                 Config::new(Policy::Utility).with_w_c(w_c),
@@ -116,10 +163,13 @@ fn high_cost_weight_makes_utility_choose_like_nearest() {
         }
         agree as f64 / total as f64
     };
-    let (low, high) = (agreement(0.35), agreement(2.0));
+    let (low, high, top) = (agreement(0.35), agreement(1.5), agreement(2.0));
+    // At w_C = 1.5 the cheapest candidate wins most decisions: the
+    // information term has been priced out of the argmax.
+    assert!(high > 0.5, "agreement {high} at w_C 1.5");
     assert!(
-        high > low + 0.2,
-        "agreement {low} at w_C 0.35, {high} at w_C 2"
+        high > low + 0.15 && top > high,
+        "agreement {low} at w_C 0.35, {high} at 1.5, {top} at 2"
     );
 }
 
