@@ -1,8 +1,12 @@
 //! Utility: pricing bits against metres.
 //!
 //! Each reachable frontier region yields one candidate action: drive to the
-//! reachable cell nearest the region's representative and scan from there,
-//! facing the region's centroid. The candidate carries
+//! cheapest reachable cell within `radius` cells of the region's
+//! representative (the chapter's `nearest_reachable(representative, 4)`) and
+//! scan from there, facing the region's centroid. A robot already standing
+//! within `radius` of the representative gets its own cell, at `C = 0`: the
+//! candidate nearest-frontier (`w_I = 0`) can never turn down, whatever the
+//! scan from there is worth. The candidate carries
 //! * `I` — expected information gain of that scan, bits;
 //! * `C` — navigation-field path cost to the target, metres;
 //! * `Δ` — the graph-information term (kept for the pose-graph chapter; the
@@ -65,8 +69,9 @@ pub struct Candidate {
 
 /// Scores one candidate per reachable frontier region.
 ///
-/// `radius` is how far (cells) from the representative the target may move
-/// when the representative itself cannot be reached (inflation, say).
+/// The target is the cheapest reachable cell within `radius` cells of the
+/// representative ([`NavField::cheapest_reachable`]), which also covers a
+/// representative that inflation has made unreachable.
 pub fn score_candidates(
     grid: &OccGrid,
     frontiers: &[Frontier],

@@ -1,6 +1,9 @@
 //! The ablation's qualitative claims, as they hold on our apartment (seeds
 //! 1–10, w_C = 0.35). Exact figures are printed by the `autonomous_explore`
-//! example; these tests pin only the orderings.
+//! example; these tests pin only the orderings: the lawnmower reliable but
+//! incomplete; nearest frontier stalling at C = 0 (few runs reach the target,
+//! best bits per metre); utility reaching 4000 bits in less median distance
+//! than both; a high w_C pricing the information term out of the argmax.
 
 use ch24_explore::explorer::{Config, Explorer, StopReason, Summary};
 use ch24_explore::info_gain::expected_gain;
