@@ -6,6 +6,7 @@
 //   widget JavaScript, gzip    ≤ 40 KB   (all of dist/widgets/*.js, each gzipped)
 //   first widget frame         ≤ 300 ms after the page's load event, on localhost
 //   one decision in wasm       ≤ 1.3 × native (same machine, same run of this script)
+//   live ablation table        ≤ 1 s (3 policies × 10 seeds in Web Workers, warm)
 import { readFileSync, readdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { spawn, execFileSync } from 'node:child_process';
@@ -48,6 +49,23 @@ try {
   });
   budget('first widget frame after load', firstFrame, 300, 'ms');
 
+  const tableMs = await page.evaluate(async () => {
+    const table = document.querySelector('ablation-table');
+    table.scrollIntoView();
+    await table.whenReady();
+    const timeAt = async (wC) => {
+      const next = table.nextTable();
+      document.getElementById('chaser').setAttribute('w-c', String(wC));
+      return (await next).wallMs;
+    };
+    await timeAt(0.5); // warm: the workers have loaded their wasm
+    const walls = [];
+    for (const wC of [0.6, 1.2, 0.0, 2.0, 0.35]) walls.push(await timeAt(wC));
+    walls.sort((a, b) => a - b);
+    return walls[2];
+  });
+  budget('live ablation table (median of 5)', tableMs, 1000, 'ms');
+
   // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps.
   const wasmDecision = await page.evaluate(async (repeats) => {
     const core = await import('./widgets/core.js').then((m) => m.loadCore());
@@ -76,6 +94,6 @@ try {
 if (process.argv.includes('--json')) console.log(JSON.stringify(results, null, 2));
 else for (const r of results) {
   const v = r.unit === '×' ? r.value.toFixed(2) : r.value.toFixed(1);
-  console.log(`${r.ok ? 'ok  ' : 'OVER'} ${r.name.padEnd(32)} ${v} ${r.unit} (budget ${r.limit} ${r.unit})${r.detail ? ` — ${r.detail}` : ''}`);
+  console.log(`${r.ok ? 'ok  ' : 'OVER'} ${r.name.padEnd(36)} ${v} ${r.unit} (budget ${r.limit} ${r.unit})${r.detail ? ` — ${r.detail}` : ''}`);
 }
 process.exit(results.every((r) => r.ok) ? 0 : 1);

@@ -1,5 +1,5 @@
 // <frontier-chaser> on the served chapter page: it plays by itself, w_C re-scores the
-// candidates and tips the choice past about 0.9, nearest-frontier chooses the frontier
+// candidates and tips the choice past its crossover, nearest-frontier chooses the frontier
 // under its wheels, runToEnd() is the native run bit for bit, bad attributes are
 // reported, and a frame stays inside 4 ms.
 import { test, expect } from '@playwright/test';
@@ -42,18 +42,33 @@ test('the default run plays by itself: the distance readout grows', async ({ pag
   await expect(shadow(page, 'button.play')).toHaveText('Pause');
 });
 
-test('moving w_C re-scores the same candidates, and past about 0.9 the choice changes', async ({ page }) => {
+/** The w_C at which the argmax of U = I − w_C·C first moves away from `rows`' winner. */
+function crossover(rows, from) {
+  const best = (w) => rows.reduce((b, r, i) => (r.I - w * r.C > rows[b].I - w * rows[b].C ? i : b), 0);
+  const winner = best(from);
+  for (let w = from; w <= 2 + 1e-9; w += 0.05) {
+    const x = Math.round(w * 100) / 100;
+    if (best(x) !== winner) return { w: x, before: rows[winner].target, after: rows[best(x)].target };
+  }
+  return null;
+}
+
+test('moving w_C re-scores the same candidates, and past the crossover the choice changes', async ({ page }) => {
   await page.goto('/');
-  await fresh(page, { seed: 1 });
-  // Seed 1, step 2: the first decision with more than one candidate. Up to here the
-  // run does not depend on w_C, so every w_C replays to this same map.
+  // Seed 3, step 2: the first decision with more than one candidate. Up to here the run
+  // does not depend on w_C (one candidate each time), so every w_C replays to this map.
+  await fresh(page, { seed: 3 });
   await shadow(page, 'button.step').click();
   await shadow(page, 'button.step').click();
   const base = await rows(page);
   expect(base.length).toBeGreaterThan(1);
-  expect(base[0]).toMatchObject({ target: '34,38', chosen: true });
+  const flip = crossover(base, 0.35);
+  expect(flip, 'the cost weight tips this decision somewhere in 0–2').not.toBeNull();
+  // Our apartment's crossover sits higher than the chapter's "about 0.9" (README, ablation).
+  expect(flip.w).toBeGreaterThan(0.9);
+  expect(base.find((r) => r.chosen).target).toBe(flip.before);
 
-  // Keyboard: four notches of 0.05 take w_C to 0.55.
+  // Keyboard: four notches of 0.05 take w_C to 0.55; I and C stay, U is re-scored.
   const slider = shadow(page, 'input[name="w-c"]');
   await slider.focus();
   for (let i = 0; i < 4; i++) await slider.press('ArrowRight');
@@ -67,20 +82,20 @@ test('moving w_C re-scores the same candidates, and past about 0.9 the choice ch
     expect(now.C).toBe(r.C); // same path costs
     expect(now.U).toBeCloseTo(r.I - 0.55 * r.C, 9);
   }
-  expect(at055[0].target).toBe('34,38');
 
-  // Fill: at 0.9 the informative far frontier still wins; at 1.0 the cheap one does.
-  await slider.fill('0.9');
-  await expect.poll(async () => (await rows(page))[0].U).toBeCloseTo(base[0].I - 0.9 * base[0].C, 9);
-  expect((await rows(page))[0].target).toBe('34,38');
-  await slider.fill('1');
-  await expect.poll(async () => (await rows(page))[0].target).toBe('42,32');
-  const cheap = (await rows(page))[0];
-  expect(cheap.C).toBeLessThan(base[0].C);
-  await expect(shadow(page, 'tbody tr.chosen td').nth(1)).toHaveText('42, 32');
+  // Fill: just below the crossover the informative candidate still wins; at it, the cheap one.
+  const below = Math.round((flip.w - 0.05) * 100) / 100;
+  await slider.fill(String(below));
+  await expect.poll(async () => (await rows(page))[0].U).toBeCloseTo(
+    byTarget(base)[flip.before].I - below * byTarget(base)[flip.before].C, 9);
+  expect((await rows(page)).find((r) => r.chosen).target).toBe(flip.before);
+  await slider.fill(String(flip.w));
+  await expect.poll(async () => (await rows(page)).find((r) => r.chosen).target).toBe(flip.after);
+  expect(byTarget(base)[flip.after].C).toBeLessThan(byTarget(base)[flip.before].C);
+  await expect(shadow(page, 'tbody tr.chosen td').nth(1)).toHaveText(flip.after.replace(',', ', '));
   // The slider reached the link.
-  expect(await chaser(page).getAttribute('w-c')).toBe('1');
-  expect(page.url()).toContain('chaser.w-c=1');
+  expect(await chaser(page).getAttribute('w-c')).toBe(String(flip.w));
+  expect(page.url()).toContain(`chaser.w-c=${flip.w}`);
 });
 
 test('switching to nearest: it picks the frontier under its wheels and rescans in place', async ({ page }) => {
