@@ -17,6 +17,8 @@ started=$SECONDS
 stage "format and lint"
 cargo fmt --all -- --check
 cargo clippy -q --workspace --all-targets -- -D warnings
+# The widgets' TypeScript declarations must type-check.
+npx tsc --noEmit --strict --lib es2022,dom widgets/index.d.ts
 # The core must stay free of browser crates: the bindings are the only bridge.
 if cargo tree -p ch24_explore -e normal | grep -E 'wasm-bindgen|js-sys|web-sys'; then
   echo "ch24_explore depends on a browser crate" >&2; exit 1

@@ -1,6 +1,12 @@
 // Type declarations for the chapter's widgets, as an author or a page script sees them.
 // Import `widgets/index.js` once; every element below is then defined.
 
+/** Events of `ChapterWidget`: name → event (listen with addEventListener). */
+export interface ChapterWidgetEvents {
+  ready: CustomEvent<void>;
+  failed: CustomEvent<string>;
+}
+
 /** What every widget shares (widgets/base.js). */
 export declare class ChapterWidget extends HTMLElement {
   /** idle → loading → ready, or failed (the reason is shown inside the widget). */
@@ -9,9 +15,6 @@ export declare class ChapterWidget extends HTMLElement {
   whenReady(): Promise<this>;
   /** Whether the animation wants to run (it still pauses offscreen and in hidden tabs). */
   playing: boolean;
-  addEventListener(type: 'ready', listener: (e: CustomEvent<void>) => void): void;
-  addEventListener(type: 'failed', listener: (e: CustomEvent<string>) => void): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject): void;
 }
 
 export type Policy = 'lawnmower' | 'nearest' | 'utility';
@@ -57,15 +60,18 @@ export interface FrontierDecision {
   number: number;
 }
 
+/** Events of `FrontierChaser`: name → event (listen with addEventListener). */
+export interface FrontierChaserEvents {
+  decision: CustomEvent<{ candidates: FrontierCandidate[]; chosen: number | null }>;
+  done: CustomEvent<{ summary: ExplorationSummary }>;
+}
+
 /** `<frontier-chaser seed policy w-c speed autoplay>` */
 export declare class FrontierChaser extends ChapterWidget {
   runToEnd(): Promise<ExplorationSummary>;
   decision(): FrontierDecision | null;
   step(n?: number): Promise<number>;
   startRun(): void;
-  addEventListener(type: 'decision', listener: (e: CustomEvent<{ candidates: FrontierCandidate[]; chosen: number | null }>) => void): void;
-  addEventListener(type: 'done', listener: (e: CustomEvent<{ summary: ExplorationSummary }>) => void): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject): void;
 }
 
 export interface StopPoint {
@@ -77,21 +83,27 @@ export interface StopPoint {
   reason: StopReason;
 }
 
+/** Events of `StoppingCurve`: name → event (listen with addEventListener). */
+export interface StoppingCurveEvents {
+  stop: CustomEvent<{ epsilon: number; stop: StopPoint }>;
+}
+
 /** `<stopping-curve seed policy w-c epsilon>` */
 export declare class StoppingCurve extends ChapterWidget {
   /** Where the gain-per-cost floor at the current ε stops the run. */
   readonly stop: StopPoint | null;
-  addEventListener(type: 'stop', listener: (e: CustomEvent<{ epsilon: number; stop: StopPoint }>) => void): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject): void;
+}
+
+/** Events of `AblationTable`: name → event (listen with addEventListener). */
+export interface AblationTableEvents {
+  computing: CustomEvent<{ w_c: number }>;
+  computed: CustomEvent<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
 }
 
 /** `<ablation-table for="ID">`: the three policies over seeds 1–10 at the followed element's w-c. */
 export declare class AblationTable extends ChapterWidget {
   /** Resolves with the next table to be computed. */
   nextTable(): Promise<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
-  addEventListener(type: 'computing', listener: (e: CustomEvent<{ w_c: number }>) => void): void;
-  addEventListener(type: 'computed', listener: (e: CustomEvent<{ w_c: number; ms: number; wallMs: number; table: unknown }>) => void): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject): void;
 }
 
 export type DetourPolicy = 'entropy_greedy' | 'goal_greedy';
@@ -112,14 +124,17 @@ export interface DetourTrials {
   policies: { policy: DetourPolicy; noise: number; trials: number; successes: number; success_rate: number; mean_steps: number; digest: string }[];
 }
 
+/** Events of `DisambiguationDetour`: name → event (listen with addEventListener). */
+export interface DisambiguationDetourEvents {
+  step: CustomEvent<Record<string, unknown>>;
+  done: CustomEvent<{ success: boolean; distance_to_goal_m: number }>;
+}
+
 /** `<disambiguation-detour noise policy seed trials>` */
 export declare class DisambiguationDetour extends ChapterWidget {
   /** Both policies over `n` seeded trials in a Web Worker; the native example's figures and digests. */
   runTrials(n?: number): Promise<DetourTrials>;
   candidates(): DetourCandidate[];
-  addEventListener(type: 'step', listener: (e: CustomEvent<Record<string, unknown>>) => void): void;
-  addEventListener(type: 'done', listener: (e: CustomEvent<{ success: boolean; distance_to_goal_m: number }>) => void): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject): void;
 }
 
 /** `<reference-run seed steps>`: the determinism harness's seeded run and its digest. */
