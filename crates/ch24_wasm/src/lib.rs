@@ -11,6 +11,7 @@ mod active_localization;
 mod d_optimality;
 mod exploration;
 
+pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.
@@ -53,7 +54,6 @@ pub(crate) fn to_js_error(e: impl std::fmt::Display) -> JsError {
 }
 
 /// Plain data (summaries, candidates) crosses as ordinary JS objects.
-#[allow(dead_code)] // until the widget modules use it
 pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
     let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
     value.serialize(&serializer).map_err(to_js_error)
