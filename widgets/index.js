@@ -1,3 +1,4 @@
 // The one module an author includes; it defines every widget's custom element.
 //   <script type="module" src="widgets/index.js"></script>
 export { ReferenceRun } from './reference-run.js';
+export { DOptimality } from './d-optimality.js';
