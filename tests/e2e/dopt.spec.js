@@ -1,0 +1,215 @@
+// End-to-end tests of <d-optimality> on the served chapter page.
+import { test, expect } from '@playwright/test';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { golden, field } from './golden.js';
+
+const SUMMARY_KEYS = [
+  'delta_log_det', 'd_opt_before', 'd_opt_after', 'a_opt_after', 'e_opt_after',
+  'error_before_m', 'error_after_m', 'digest',
+];
+
+/** The native example's JSON (`d_optimality --json`), run once per worker. */
+let native = null;
+function nativeJson() {
+  native ??= JSON.parse(
+    execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'd_optimality', '--', '--json'], {
+      encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'],
+    }),
+  );
+  return native;
+}
+
+/** Watches for page errors and CSP refusals; the widget must cause neither. */
+function watch(page) {
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  return problems;
+}
+
+async function openWidget(page) {
+  await page.goto('/');
+  const el = page.locator('#dopt');
+  await el.scrollIntoViewIfNeeded();
+  await page.evaluate(() => document.getElementById('dopt').whenReady());
+  return el;
+}
+
+/** A fresh widget with the given attributes, appended to the page and started. */
+async function freshWidget(page, attrs) {
+  return page.evaluate(async (attrs) => {
+    const el = document.createElement('d-optimality');
+    for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    document.querySelector('main').append(el);
+    await el.whenReady();
+    const root = el.shadowRoot;
+    return {
+      messages: root.querySelector('.messages').textContent,
+      nodes: root.querySelectorAll('.dopt-node').length,
+      bars: root.querySelectorAll('.dopt-metric').length,
+      failed: el.state === 'failed',
+      preview: el.preview('close_loop').digest,
+      values: el.values,
+    };
+  }, attrs);
+}
+
+const num = (el, metric, branch, which) =>
+  el.locator(`.metric-${metric} .dopt-cell.${branch} .num.${which}`);
+
+test('the widget draws the decision graph: nodes, odometry edges, ellipses, truth', async ({ page }) => {
+  const problems = watch(page);
+  const el = await openWidget(page);
+  await expect(el.locator('.dopt-node')).toHaveCount(37);
+  await expect(el.locator('.dopt-edge.odometry')).toHaveCount(36);
+  await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(0);
+  await expect(el.locator('.dopt-ellipse')).toHaveCount(36);
+  await expect(el.locator('.dopt-truth-path')).toHaveCount(1);
+  await expect(el.locator('.dopt-legend')).toContainText(/1σ position ellipse, drawn ×\d/);
+  expect(problems).toEqual([]);
+});
+
+test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it and lowers the error', async ({ page }) => {
+  const el = await openWidget(page);
+  const push = el.locator('button.branch.push_on');
+  const close = el.locator('button.branch.close_loop');
+
+  await push.hover();
+  await expect(el.locator('.dopt-node.branch-node')).toHaveCount(24);
+  await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(0);
+  const dBefore = await num(el, 'd_opt', 'push_on', 'before').textContent();
+  const dAfter = await num(el, 'd_opt', 'push_on', 'after').textContent();
+  expect(dBefore).toBe('1455.97');
+  expect(dAfter).toBe(dBefore);
+  await expect(el.locator('.metric-d_opt .push_on .delta')).toHaveText('Δ +0.00');
+  await expect(el.locator('.digest')).toHaveText(/push_on 4d0d4e1af913b609/);
+
+  await close.focus(); // keyboard focus previews too
+  await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(1);
+  const before = Number(await num(el, 'd_opt', 'close_loop', 'before').textContent());
+  const after = Number(await num(el, 'd_opt', 'close_loop', 'after').textContent());
+  expect(after).toBeGreaterThan(before);
+  expect([before, after]).toEqual([1455.97, 1557.38]);
+  const errBefore = Number(await num(el, 'error', 'close_loop', 'before').textContent());
+  const errAfter = Number(await num(el, 'error', 'close_loop', 'after').textContent());
+  expect(errAfter).toBeLessThan(errBefore);
+  expect([errBefore, errAfter]).toEqual([0.77, 0.36]);
+
+  // Enter takes the branch: the attribute, the pressed state and the event follow.
+  const event = page.evaluate(() => new Promise((resolve) =>
+    document.getElementById('dopt').addEventListener('branch', (e) => resolve(e.detail.branch), { once: true })));
+  await page.keyboard.press('Enter');
+  expect(await event).toBe('close_loop');
+  await expect(close).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.locator('#dopt')).toHaveAttribute('branch', 'close_loop');
+  expect(page.url()).toContain('dopt.branch=close_loop');
+});
+
+test('the JS API returns the native figures and the golden digests', async ({ page }) => {
+  test.setTimeout(300_000); // the first run may build the native example
+  const expected = nativeJson().scenario;
+  await openWidget(page);
+  const got = await page.evaluate(() => {
+    const el = document.getElementById('dopt');
+    const pick = (v) => Object.fromEntries(
+      ['delta_log_det', 'd_opt_before', 'd_opt_after', 'a_opt_after', 'e_opt_after',
+        'error_before_m', 'error_after_m', 'digest'].map((k) => [k, v[k]]));
+    return {
+      scenario: el.scenario(),
+      push_on: pick(el.preview('push_on')),
+      close_loop: pick(el.take('close_loop')),
+    };
+  });
+  // Bit for bit: JSON numbers from serde_json parse to the same doubles the wasm returns.
+  expect(got.scenario).toEqual(expected);
+  for (const b of ['push_on', 'close_loop']) {
+    expect(Object.keys(got[b]).sort()).toEqual([...SUMMARY_KEYS].sort());
+    expect(got[b]).toEqual(expected[b]);
+  }
+
+  for (const { name, digest } of golden('dopt.txt')) {
+    const d = await page.evaluate(async ([seed, branch]) => {
+      const el = document.createElement('d-optimality');
+      el.setAttribute('seed', seed);
+      document.querySelector('main').append(el);
+      await el.whenReady();
+      const viaPreview = el.preview(branch).digest;
+      const viaTake = el.take(branch).digest;
+      el.remove();
+      return { viaPreview, viaTake };
+    }, [field(name, 'seed'), field(name, 'branch')]);
+    expect(d, name).toEqual({ viaPreview: digest, viaTake: digest });
+  }
+});
+
+test('moving a noise slider by keyboard recomputes the figures', async ({ page }) => {
+  const el = await openWidget(page);
+  const slider = el.locator('input[name="odometry-sigma"]');
+  const logDet = num(el, 'log_det', 'close_loop', 'after');
+  const start = await logDet.textContent();
+  await slider.focus();
+  for (let i = 0; i < 4; i += 1) await page.keyboard.press('ArrowRight');
+  await expect(el.locator('.dopt-slider-value').first()).toHaveText('0.05 m');
+  await expect(logDet).not.toHaveText(start);
+  // Still the theorem: identical odometry factors, so pushing on leaves Dopt where it was.
+  const pushBefore = await num(el, 'd_opt', 'push_on', 'before').textContent();
+  await expect(num(el, 'd_opt', 'push_on', 'after')).toHaveText(pushBefore);
+  await expect(page.locator('#dopt')).toHaveAttribute('odometry-sigma', '0.05');
+
+  const loop = el.locator('input[name="loop-sigma-theta"]');
+  const closeD = num(el, 'd_opt', 'close_loop', 'after');
+  const d0 = await closeD.textContent();
+  await loop.focus();
+  await page.keyboard.press('End');
+  await expect(closeD).not.toHaveText(d0);
+});
+
+test('bad attributes get a note or a clear message, and the widget still works', async ({ page }) => {
+  const problems = watch(page);
+  await openWidget(page);
+  const cases = [
+    [{ 'odometry-sigma': 'abc' }, /odometry-sigma="abc" is not a number; using 0\.03/],
+    [{ 'odometry-sigma': '-3' }, /odometry-sigma="-3" is outside .*clamped to 0\.005/],
+    [{ 'odometry-sigma': 'NaN' }, /odometry-sigma="NaN" is not a number/],
+    [{ 'loop-sigma': '7' }, /loop-sigma="7" is outside .*clamped to 1/],
+    [{ branch: 'sideways' }, /branch="sideways" is not one of none, push_on, close_loop/],
+  ];
+  for (const [attrs, message] of cases) {
+    const r = await freshWidget(page, attrs);
+    expect(r.messages, JSON.stringify(attrs)).toMatch(message);
+    expect(r.failed).toBe(false);
+    expect(r.nodes).toBeGreaterThan(36);
+    expect(r.bars).toBe(5);
+    expect(r.preview).toMatch(/^[0-9a-f]{16}$/);
+  }
+  expect(problems).toEqual([]);
+});
+
+test('a malformed g2o upload shows an error naming the line; a good one its criteria', async ({ page }) => {
+  const el = await openWidget(page);
+  await el.locator('.dopt-g2o summary').click();
+  const bad = 'VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 oops 400 0 0 400 0 1111\n';
+  await el.locator('input.g2o-file').setInputFiles({ name: 'bad.g2o', mimeType: 'text/plain', buffer: Buffer.from(bad) });
+  await expect(el.locator('.g2o-result.error')).toContainText('bad.g2o: g2o line 3');
+  await expect(el.locator('.g2o-result')).toHaveAttribute('role', 'alert');
+
+  const good = 'VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 400 0 0 400 0 1111.111111111111\n';
+  await el.locator('textarea.g2o-text').fill(good);
+  await el.getByRole('button', { name: 'Compute criteria' }).click();
+  await expect(el.locator('.g2o-result.ok')).toContainText('2 nodes, 1 edges · log det Ω 18.996 nats');
+});
+
+test('screenshots at 1200 and 390 px, light and dark', async ({ page }) => {
+  mkdirSync('/tmp/shots', { recursive: true });
+  for (const scheme of ['light', 'dark']) {
+    for (const width of [1200, 390]) {
+      await page.emulateMedia({ colorScheme: scheme });
+      await page.setViewportSize({ width, height: 900 });
+      const el = await openWidget(page);
+      await el.locator('button.branch.close_loop').hover();
+      await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(1);
+      await el.screenshot({ path: `/tmp/shots/dopt-${width}-${scheme}.png` });
+    }
+  }
+});
