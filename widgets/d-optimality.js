@@ -19,6 +19,7 @@ const BRANCH_SHORT = { push_on: 'push on', close_loop: 'close the loop' };
 // The ellipse magnification is a "nice" number so that the stated scale reads easily.
 const ELLIPSE_SCALES = [0.1, 0.2, 0.5, 1, 2, 3, 5, 10, 20, 50, 100];
 const LARGEST_DRAWN_SEMI_AXIS_M = 1.4;
+const LOOP_ARC_BULGE_M = 0.9;
 // Room letters for orientation, placed beside the path the core drives (metres).
 const ROOM_LABELS = [['A', 1.0, 0.6], ['B', 6.0, 0.6], ['C', 10.5, 0.6], ['D', 11.4, 6.5], ['E', 6.0, 8.55]];
 
@@ -48,7 +49,12 @@ function s(tag, attrs = {}, ...children) {
 }
 
 const fmt = (x, digits) => x.toFixed(digits);
-const signed = (x, digits) => `${x >= 0 ? '+' : '−'}${Math.abs(x).toFixed(digits)}`;
+/** A change with its sign; one that rounds to zero is "±0", never a rounding-noise "−0". */
+function signed(x, digits) {
+  const magnitude = Math.abs(x).toFixed(digits);
+  if (Number(magnitude) === 0) return `±${magnitude}`;
+  return `${x > 0 ? '+' : '−'}${magnitude}`;
+}
 const round = (x) => Math.round(x * 1000) / 1000;
 
 function schemaFromSigmas() {
@@ -79,6 +85,7 @@ export class DOptimality extends ChapterWidget {
       h('div', { class: 'dopt' },
         this.buildSliders(),
         h('div', { class: 'dopt-layout' }, this.buildMap(), this.buildPanel()),
+        this.bars,
         this.buildWorkedExample(core),
         this.buildG2o(),
         h('p', { class: 'dopt-footer' }, this.copyLinkButton()),
@@ -294,9 +301,27 @@ export class DOptimality extends ChapterWidget {
   edgeLine(graph, e) {
     const a = graph.nodes[e.from].estimate;
     const b = graph.nodes[e.to].estimate;
-    return s('line', {
-      x1: a.x, y1: a.y, x2: b.x, y2: b.y,
-      class: e.kind === 'loop_closure' ? 'dopt-edge loop-closure' : 'dopt-edge odometry',
+    if (e.kind === 'loop_closure') return this.loopArc(a, b);
+    return s('line', { x1: a.x, y1: a.y, x2: b.x, y2: b.y, class: 'dopt-edge odometry' });
+  }
+
+  /**
+   * A loop closure often joins two poses a few centimetres apart; drawn as a lobe
+   * bulging towards the apartment's middle it stays visible beside the chain.
+   */
+  loopArc(a, b) {
+    const len = Math.hypot(b.x - a.x, b.y - a.y) || 1;
+    const t = [(b.x - a.x) / len, (b.y - a.y) / len];
+    const mid = [(a.x + b.x) / 2, (a.y + b.y) / 2];
+    const centre = [this.limits.apartment_width / 2, this.limits.apartment_height / 2];
+    let n = [-t[1], t[0]];
+    if (n[0] * (centre[0] - mid[0]) + n[1] * (centre[1] - mid[1]) < 0) n = [-n[0], -n[1]];
+    const k = LOOP_ARC_BULGE_M;
+    const c1 = [a.x + n[0] * k - t[0] * k * 0.5, a.y + n[1] * k - t[1] * k * 0.5];
+    const c2 = [b.x + n[0] * k + t[0] * k * 0.5, b.y + n[1] * k + t[1] * k * 0.5];
+    return s('path', {
+      d: `M ${a.x} ${a.y} C ${c1.join(' ')} ${c2.join(' ')} ${b.x} ${b.y}`,
+      class: 'dopt-edge loop-closure',
     });
   }
 
@@ -348,10 +373,10 @@ export class DOptimality extends ChapterWidget {
     row.append(this.backButton);
     this.status = h('p', { class: 'dopt-status' });
     this.coreError = h('p', { class: 'dopt-core-error', role: 'alert', hidden: true });
-    this.bars = h('div', { class: 'dopt-bars' });
+    this.bars = h('div', { class: 'dopt-bars', role: 'group', 'aria-label': 'Criteria before and after each branch' });
     this.digestOut = h('output', { class: 'digest', 'data-digest': '' });
     return h('div', { class: 'dopt-panel' },
-      row, this.coreError, this.status, this.bars,
+      row, this.coreError, this.status,
       h('p', { class: 'dopt-digest-line' }, 'Digest of the branch shown: ', this.digestOut));
   }
 

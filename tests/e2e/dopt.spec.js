@@ -82,7 +82,7 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
   const dAfter = await num(el, 'd_opt', 'push_on', 'after').textContent();
   expect(dBefore).toBe('1455.97');
   expect(dAfter).toBe(dBefore);
-  await expect(el.locator('.metric-d_opt .push_on .delta')).toHaveText('Δ +0.00');
+  await expect(el.locator('.metric-d_opt .push_on .delta')).toHaveText('Δ ±0.00');
   await expect(el.locator('.digest')).toHaveText(/push_on 4d0d4e1af913b609/);
 
   await close.focus(); // keyboard focus previews too

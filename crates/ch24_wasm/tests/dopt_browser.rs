@@ -60,8 +60,13 @@ fn field<'a>(name: &'a str, key: &str) -> &'a str {
 
 #[wasm_bindgen_test]
 fn every_golden_branch_digest_is_reproduced_through_the_bindings() {
-    let entries = ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/dopt.txt"));
-    assert_eq!(entries.len(), 6, "dopt.txt lists two branches for three seeds");
+    let entries =
+        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/dopt.txt"));
+    assert_eq!(
+        entries.len(),
+        6,
+        "dopt.txt lists two branches for three seeds"
+    );
     for (name, expected) in entries {
         let seed: f64 = field(&name, "seed").parse().unwrap();
         let branch = field(&name, "branch");
@@ -92,7 +97,11 @@ fn the_phenomenon_survives_the_bindings() {
 fn decision_graph_and_summary_are_plain_objects() {
     let s = scenario(24.0);
     let g: Graph = from_js(s.decision().unwrap());
-    assert_eq!(g.nodes.len(), g.edges.len() + 1, "a tree: one factor per free node");
+    assert_eq!(
+        g.nodes.len(),
+        g.edges.len() + 1,
+        "a tree: one factor per free node"
+    );
     assert_eq!(g.nodes.len(), g.ellipses.len());
     #[derive(Deserialize)]
     struct Summary {
@@ -148,7 +157,10 @@ fn a_bad_sigma_is_an_error_naming_it() {
             }
         }
     }
-    assert!(DOptScenario::new(1.5, 0.03, 0.02, 0.05, 0.02).is_err(), "fractional seed");
+    assert!(
+        DOptScenario::new(1.5, 0.03, 0.02, 0.05, 0.02).is_err(),
+        "fractional seed"
+    );
 }
 
 #[wasm_bindgen_test]
