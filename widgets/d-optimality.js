@@ -397,7 +397,8 @@ export class DOptimality extends ChapterWidget {
 
   renderStatus() {
     const d = this.views.decision;
-    const where = this.taken ? `Took “${BRANCH_SHORT[this.taken]}”.` : 'At the decision point.';
+    let where = this.taken ? `Took “${BRANCH_SHORT[this.taken]}”.` : 'At the decision point.';
+    if (this.previewing && this.previewing !== this.taken) where += ` Previewing “${BRANCH_SHORT[this.previewing]}”.`;
     this.status.textContent =
       `${where} Seed ${this.values.seed}; the decision graph has ${d.nodes.length} nodes, ` +
       `log det ${fmt(d.criteria.log_det, 2)} nats, Dopt ${fmt(d.criteria.d_opt, 2)}, ` +

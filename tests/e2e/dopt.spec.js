@@ -213,3 +213,46 @@ test('screenshots at 1200 and 390 px, light and dark', async ({ page }) => {
     }
   }
 });
+
+test('every slider at either end of its range still computes both branches', async ({ page }) => {
+  const problems = watch(page);
+  await openWidget(page);
+  const results = await page.evaluate(() => {
+    const el = document.getElementById('dopt');
+    const names = ['odometry-sigma', 'odometry-sigma-theta', 'loop-sigma', 'loop-sigma-theta'];
+    const out = [];
+    for (const end of ['min', 'max']) {
+      for (const n of names) {
+        const input = el.shadowRoot.querySelector(`input[name="${n}"]`);
+        el.setAttribute(n, input[end]);
+      }
+      const s = el.scenario();
+      out.push({
+        end,
+        error: el.shadowRoot.querySelector('.dopt-core-error').hidden ? '' : 'shown',
+        push: s.push_on.d_opt_after - s.push_on.d_opt_before,
+        close: s.close_loop.d_opt_after - s.close_loop.d_opt_before,
+      });
+    }
+    return out;
+  });
+  for (const r of results) {
+    expect(r.error, r.end).toBe('');
+    expect(Math.abs(r.push), r.end).toBeLessThan(1e-6 * 1e4);
+    expect(r.close, r.end).toBeGreaterThan(0);
+  }
+  expect(problems).toEqual([]);
+});
+
+test('screenshot: pushing on taken, and a g2o error', async ({ page }) => {
+  mkdirSync('/tmp/shots', { recursive: true });
+  await page.setViewportSize({ width: 1200, height: 900 });
+  const el = await openWidget(page);
+  await el.locator('button.branch.push_on').click();
+  await page.mouse.move(0, 0);
+  await el.locator('.dopt-g2o summary').click();
+  await el.locator('textarea.g2o-text').fill('VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0\n');
+  await el.getByRole('button', { name: 'Compute criteria' }).click();
+  await expect(el.locator('.g2o-result.error')).toContainText('line 2');
+  await el.screenshot({ path: '/tmp/shots/dopt-1200-light-push-on-taken.png' });
+});
