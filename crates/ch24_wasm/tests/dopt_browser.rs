@@ -174,9 +174,16 @@ fn an_unknown_branch_is_an_error() {
 #[wasm_bindgen_test]
 fn a_malformed_g2o_file_is_an_error_naming_the_line() {
     let text = "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 zero 100 0 0 100 0 400\n";
-    let e = g2o_criteria(text).err().expect("malformed edge");
+    let e = g2o_criteria(text).expect_err("malformed edge");
     let message = error_text(e);
     assert!(message.contains("line 3"), "{message}");
+}
+
+#[wasm_bindgen_test]
+fn a_disconnected_g2o_graph_is_an_error_naming_the_node() {
+    let text = "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nVERTEX_SE2 7 2 0 0\nEDGE_SE2 0 1 1 0 0 400 0 0 400 0 400\n";
+    let message = error_text(g2o_criteria(text).expect_err("node 7 is unreachable"));
+    assert!(message.contains("node 7"), "{message}");
 }
 
 #[wasm_bindgen_test]
