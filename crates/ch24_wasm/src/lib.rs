@@ -11,6 +11,9 @@ mod active_localization;
 mod d_optimality;
 mod exploration;
 
+pub use active_localization::{
+    detour_flip_noise, detour_start_candidates, detour_trials, DetourSession,
+};
 pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
 pub use panic::take_panic_message;
 
