@@ -244,12 +244,15 @@ test('every slider at either end of its range still computes both branches', asy
   expect(problems).toEqual([]);
 });
 
-test('screenshot: pushing on taken, and a g2o error', async ({ page }) => {
+test('screenshot: pushing on taken, the chain table and a g2o error', async ({ page }) => {
   mkdirSync('/tmp/shots', { recursive: true });
   await page.setViewportSize({ width: 1200, height: 900 });
   const el = await openWidget(page);
   await el.locator('button.branch.push_on').click();
   await page.mouse.move(0, 0);
+  await el.locator('.dopt-worked summary').click();
+  await expect(el.locator('.dopt-chains tbody tr')).toHaveCount(4);
+  await expect(el.locator('.dopt-worked')).toContainText('adds 9.607 nats');
   await el.locator('.dopt-g2o summary').click();
   await el.locator('textarea.g2o-text').fill('VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0\n');
   await el.getByRole('button', { name: 'Compute criteria' }).click();
