@@ -10,11 +10,15 @@ mod panic;
 mod active_localization;
 mod d_optimality;
 mod exploration;
+mod exploration_batch;
 
 pub use active_localization::{
     detour_flip_noise, detour_start_candidates, detour_trials, DetourSession,
 };
 pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
+pub use exploration::ExplorationRun;
+
+pub use exploration_batch::{ablation_row, ablation_table, stop_at, stopping_curve};
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.
