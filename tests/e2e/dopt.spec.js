@@ -97,10 +97,14 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
   expect([errBefore, errAfter]).toEqual([0.77, 0.36]);
 
   // Enter takes the branch: the attribute, the pressed state and the event follow.
-  const event = page.evaluate(() => new Promise((resolve) =>
-    document.getElementById('dopt').addEventListener('branch', (e) => resolve(e.detail.branch), { once: true })));
+  // The listener is in place before the key goes down.
+  await page.evaluate(() => {
+    window.doptBranch = new Promise((resolve) =>
+      document.getElementById('dopt').addEventListener('branch', (e) => resolve(e.detail.branch), { once: true }));
+  });
+  await expect(close).toBeFocused();
   await page.keyboard.press('Enter');
-  expect(await event).toBe('close_loop');
+  expect(await page.evaluate(() => window.doptBranch)).toBe('close_loop');
   await expect(close).toHaveAttribute('aria-pressed', 'true');
   await expect(page.locator('#dopt')).toHaveAttribute('branch', 'close_loop');
   expect(page.url()).toContain('dopt.branch=close_loop');
