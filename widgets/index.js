@@ -5,3 +5,4 @@ export { FrontierChaser } from './frontier-chaser.js';
 export { DisambiguationDetour } from './disambiguation-detour.js';
 export { StoppingCurve } from './stopping-curve.js';
 export { AblationTable } from './ablation-table.js';
+export { DOptimality } from './d-optimality.js';

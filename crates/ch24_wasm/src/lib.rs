@@ -15,6 +15,7 @@ mod exploration_batch;
 pub use active_localization::{
     detour_flip_noise, detour_start_candidates, detour_trials, DetourSession,
 };
+pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
 pub use exploration::ExplorationRun;
 
 pub use exploration_batch::{ablation_row, ablation_table, stop_at, stopping_curve};
