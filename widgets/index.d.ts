@@ -137,6 +137,33 @@ export declare class DisambiguationDetour extends ChapterWidget {
   candidates(): DetourCandidate[];
 }
 
+export type Branch = 'push_on' | 'close_loop';
+
+/** One branch at the decision point; the fields of `d_optimality --json`'s scenario entries. */
+export interface BranchSummary {
+  delta_log_det: number;
+  d_opt_before: number;
+  d_opt_after: number;
+  a_opt_after: number;
+  e_opt_after: number;
+  error_before_m: number;
+  error_after_m: number;
+  digest: string;
+  [more: string]: unknown;
+}
+
+/** Events of `DOptimality`: name → event (listen with addEventListener). */
+export interface DOptimalityEvents {
+  branch: CustomEvent<{ branch: Branch | 'none'; view: unknown }>;
+}
+
+/** `<d-optimality seed odometry-sigma odometry-sigma-theta loop-sigma loop-sigma-theta branch>` */
+export declare class DOptimality extends ChapterWidget {
+  preview(branch: Branch): BranchSummary;
+  take(branch: Branch | 'none'): BranchSummary | null;
+  scenario(): { push_on: BranchSummary; close_loop: BranchSummary };
+}
+
 /** `<reference-run seed steps>`: the determinism harness's seeded run and its digest. */
 export declare class ReferenceRun extends ChapterWidget {
   readonly digest: string;
@@ -148,6 +175,7 @@ declare global {
     'stopping-curve': StoppingCurve;
     'ablation-table': AblationTable;
     'disambiguation-detour': DisambiguationDetour;
+    'd-optimality': DOptimality;
     'reference-run': ReferenceRun;
   }
 }
