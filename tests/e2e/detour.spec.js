@@ -131,6 +131,8 @@ test('runTrials(200) reproduces the golden digests and the native example', asyn
 test('the page keeps drawing frames while a trial batch runs', async ({ page }) => {
   const { el } = await openDetour(page);
   const r = await el.evaluate(async (e) => {
+    // Warm the worker first: its start-up (fetching and compiling the wasm) is not the batch.
+    await e.runTrials(1);
     const stamps = [];
     let on = true;
     const loop = (t) => { stamps.push(t); if (on) requestAnimationFrame(loop); };

@@ -166,3 +166,31 @@ proptest! {
         }
     }
 }
+
+/// A case the property test once shrank to (it reached CI's attention as a flake):
+/// pinned so that it runs every time, not only when proptest happens to draw it.
+#[test]
+fn ideal_sensor_completeness_case_w11_h10() {
+    let Some(world) = random_world(11, 10, 4_433_691_537_485_110_236, 4) else {
+        return;
+    };
+    let reachable = world.reachable_from_start();
+    let mut e = Explorer::new(world, ideal(Policy::ALL[1]), 4_433_691_537_485_110_236).unwrap();
+    let s = e.run_to_end();
+    assert!(
+        matches!(s.stop_reason, StopReason::NoFrontiers | StopReason::Stalled),
+        "{:?}",
+        s.stop_reason
+    );
+    let th = Thresholds::default();
+    for (i, &r) in reachable.iter().enumerate() {
+        if r {
+            assert_ne!(
+                e.grid().classify(i, &th),
+                CellClass::Unknown,
+                "cell {:?}",
+                e.grid().xy(i)
+            );
+        }
+    }
+}
