@@ -8,11 +8,22 @@ WASM_BINDGEN_VERSION=0.2.130   # must equal the wasm-bindgen crate pinned in cra
 WASM_PACK_VERSION=0.15.1
 
 say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
+apt_install() {
+  export DEBIAN_FRONTEND=noninteractive
+  [ -n "${APT_UPDATED:-}" ] || { apt-get update -qq; APT_UPDATED=1; }
+  apt-get install -y -qq "$@" >/dev/null
+}
+
+# The machine's own Rust toolchain (rustup) is a prerequisite; everything else is installed here.
+command -v cargo >/dev/null && command -v rustup >/dev/null || {
+  echo "[setup] cargo and rustup are needed (https://rustup.rs); install them, then run this again" >&2
+  exit 1; }
+command -v cc >/dev/null || { say "installing a C toolchain (apt)"; apt_install build-essential pkg-config; }
+command -v node >/dev/null && command -v npm >/dev/null || { say "installing Node.js and npm (apt)"; apt_install nodejs npm; }
 
 if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
   say "installing Chromium and ChromeDriver (apt)"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq && apt-get install -y -qq chromium chromium-driver >/dev/null
+  apt_install chromium chromium-driver
 fi
 
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then

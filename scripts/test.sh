@@ -33,8 +33,9 @@ wasm-pack test --headless --chrome --mode no-install crates/ch24_wasm 2>&1 | tee
 stage "widget unit tests"
 node --test tests/unit/ 2>&1 | tee "$log/unit.txt"
 
-stage "build the page"
+stage "build the page and the native examples the page is compared with"
 bash scripts/build.sh
+cargo build -q --release -p ch24_explore --examples
 
 stage "end-to-end tests in Chromium"
 npx playwright test 2>&1 | tee "$log/e2e.txt"
@@ -43,4 +44,5 @@ passed=$(( $(grep -ho 'test result: ok\. [0-9]* passed' "$log/native.txt" "$log/
   + $(awk '/^# pass/ {s+=$3} END {print s+0}' "$log/unit.txt") \
   + $(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}') ))
 printf '\nall stages green in %d s\n' $(( SECONDS - started ))
+# set -e stopped at the first failing stage, so reaching here means none failed.
 echo "tests: $passed passed, 0 failed"

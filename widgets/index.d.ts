@@ -55,7 +55,7 @@ export interface FrontierDecision {
   chosen: number | null;
   target: [number, number] | null;
   path: [number, number][];
-  best_rate: number;
+  best_rate: number | null;
   stop: StopReason | null;
   number: number;
 }
@@ -72,15 +72,21 @@ export declare class FrontierChaser extends ChapterWidget {
   decision(): FrontierDecision | null;
   step(n?: number): Promise<number>;
   startRun(): void;
+  /** The underlying wasm handle (read from it; stepping it directly bypasses the drawing). */
+  readonly run: unknown;
 }
 
 export interface StopPoint {
+  /** Index of the trace point where the run stops. */
+  point: number;
   distance_m: number;
-  bits: number;
+  cleared_bits: number;
   share: number;
   remaining_m: number;
   remaining_share: number;
   reason: StopReason;
+  /** The best I/C of the decision that fired the floor (null if the run ended otherwise). */
+  decision_rate: number | null;
 }
 
 /** Events of `StoppingCurve`: name → event (listen with addEventListener). */
@@ -92,6 +98,8 @@ export interface StoppingCurveEvents {
 export declare class StoppingCurve extends ChapterWidget {
   /** Where the gain-per-cost floor at the current ε stops the run. */
   readonly stop: StopPoint | null;
+  /** The core's stoppingCurve result: points, decisions, bands. */
+  readonly chart: unknown;
 }
 
 /** Events of `AblationTable`: name → event (listen with addEventListener). */
@@ -104,6 +112,10 @@ export interface AblationTableEvents {
 export declare class AblationTable extends ChapterWidget {
   /** Resolves with the next table to be computed. */
   nextTable(): Promise<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
+  /** The last table: rows per policy and runs (each an ExplorationSummary with more fields). */
+  readonly table: { rows: unknown[]; runs: unknown[] } | null;
+  /** Time the last table took in the workers, in milliseconds. */
+  readonly ms: number | null;
 }
 
 export type DetourPolicy = 'entropy_greedy' | 'goal_greedy';
@@ -111,6 +123,7 @@ export type DetourPolicy = 'entropy_greedy' | 'goal_greedy';
 export interface DetourCandidate {
   name: string;
   displacement_m: number;
+  whole_spacings: boolean;
   info_bits: number;
   net_bits: number;
   cost_m: number;
@@ -161,7 +174,8 @@ export interface DOptimalityEvents {
 export declare class DOptimality extends ChapterWidget {
   preview(branch: Branch): BranchSummary;
   take(branch: Branch | 'none'): BranchSummary | null;
-  scenario(): { push_on: BranchSummary; close_loop: BranchSummary };
+  /** The native `d_optimality --json` scenario object. */
+  scenario(): { seed: number; odometry_sigma: unknown; loop_closure_sigma: unknown; push_on: BranchSummary; close_loop: BranchSummary };
 }
 
 /** `<reference-run seed steps>`: the determinism harness's seeded run and its digest. */

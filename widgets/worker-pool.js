@@ -1,8 +1,8 @@
 // A few Web Workers, each with its own wasm core (widgets/core-worker.js), for batches
 // that split into independent parts: the live ablation table runs one policy per
 // worker, so on a multi-core machine it takes the time of its slowest policy rather
-// than of all three. Same protocol as core.js's runInWorker; the pool is created on
-// first use and sized by the machine (at most `MAX_WORKERS`).
+// than of all three. The pool is created on first use and sized by the machine (at most
+// `MAX_WORKERS`); core.js's runInWorker is this pool too.
 const MAX_WORKERS = 3;
 const workers = [];
 const pending = new Map();
@@ -13,14 +13,17 @@ function spawn() {
   const worker = new Worker(new URL('./core-worker.js', import.meta.url), { type: 'module' });
   worker.onmessage = ({ data }) => {
     const job = pending.get(data.id);
+    if (!job) return; // its pool was torn down after a failure; the job was already rejected
     pending.delete(data.id);
     if (data.error) job.reject(new Error(data.error));
     else job.resolve({ result: data.result, ms: data.ms });
   };
   worker.onerror = (e) => {
-    // A worker that fails to start (or crashes) takes its jobs with it; the next
-    // call spawns a fresh pool.
-    for (const [id, job] of pending) if (job.worker === worker) { job.reject(new Error(e.message || 'a worker failed')); pending.delete(id); }
+    // A worker that fails to start (or crashes) brings the pool down: every job still
+    // waiting is rejected (their workers are terminated too), and the next call
+    // spawns a fresh pool.
+    for (const job of pending.values()) job.reject(new Error(e.message || 'a worker failed'));
+    pending.clear();
     workers.splice(0, workers.length).forEach((w) => w.terminate());
   };
   return worker;

@@ -39,6 +39,9 @@ pub const DEFAULT_NOISE: f64 = 0.1;
 pub const MAX_NOISE: f64 = 0.5;
 /// Seed of the first trial in the chapter's batches (trial `i` uses `base + i`).
 pub const DEFAULT_BASE_SEED: u64 = 24;
+/// The largest trial batch: enough for any success rate to a tenth of a percent, small
+/// enough that a batch ends in well under a second in the browser.
+pub const MAX_TRIALS: usize = 10_000;
 /// Information below zero by less than this is floating-point roundoff in a
 /// difference of two equal entropies (the whole-spacing moves); it is reported
 /// as exactly 0. Anything more negative is left alone, so a real bug shows.
@@ -55,6 +58,7 @@ pub enum DetourError {
     BadTolerance(f64),
     ZeroStepCap,
     ZeroTrials,
+    TooManyTrials(usize),
     StartOutOfRange { index: usize, hypotheses: usize },
     Corridor(String),
     Nan(NanInDigest),
@@ -83,6 +87,9 @@ impl fmt::Display for DetourError {
             }
             Self::ZeroStepCap => write!(f, "the step cap must be at least one decision"),
             Self::ZeroTrials => write!(f, "a trial batch needs at least one trial"),
+            Self::TooManyTrials(n) => {
+                write!(f, "a trial batch runs at most {MAX_TRIALS} trials, got {n}")
+            }
             Self::StartOutOfRange { index, hypotheses } => write!(
                 f,
                 "start hypothesis {index} does not exist (there are {hypotheses})"
@@ -773,6 +780,9 @@ pub fn run_trials(
 ) -> Result<TrialSummary, DetourError> {
     if n == 0 {
         return Err(DetourError::ZeroTrials);
+    }
+    if n > MAX_TRIALS {
+        return Err(DetourError::TooManyTrials(n));
     }
     config.validate()?;
     let mut digest = Digest::new();

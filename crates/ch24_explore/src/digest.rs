@@ -117,12 +117,17 @@ pub fn to_hex(hash: u64) -> String {
     format!("{hash:016x}")
 }
 
+/// The longest reference walk; longer requests are cut to this many steps.
+pub const REFERENCE_WALK_MAX_STEPS: usize = 1_000_000;
+
 /// The harness's own seeded run: a random walk that exercises each known trap
 /// (the generator, `libm`'s transcendental functions, nalgebra's products and
 /// Cholesky at a size where a runtime-dispatched kernel would kick in). Its
 /// digest is in `tests/golden/foundation.txt` and is checked on every target.
 pub fn reference_walk(seed: u64, steps: usize) -> Result<String, NanInDigest> {
     use nalgebra::DMatrix;
+    // A walk longer than a page would ever ask for is cut, not left to run for minutes.
+    let steps = steps.min(REFERENCE_WALK_MAX_STEPS);
     let mut rng = crate::rng::SeededRng::new(seed);
     let mut d = Digest::new();
     let (mut x, mut y, mut heading) = (0.0f64, 0.0f64, 0.0f64);

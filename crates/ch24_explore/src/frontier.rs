@@ -129,22 +129,7 @@ fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
 mod tests {
     use super::*;
 
-    fn grid_from(rows: &[&str]) -> OccGrid {
-        // 'f' free, '#' occupied, '?' unknown.
-        let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
-        for (y, r) in rows.iter().enumerate() {
-            for (x, c) in r.chars().enumerate() {
-                let l = match c {
-                    'f' => -4.0,
-                    '#' => 4.0,
-                    _ => 0.0,
-                };
-                let i = g.index(x, y);
-                g.set_log_odds(i, l);
-            }
-        }
-        g
-    }
+    use crate::grid::sketch as grid_from;
 
     #[test]
     fn frontier_cells_are_free_with_an_unknown_4_neighbour() {

@@ -125,6 +125,18 @@ pub fn read_g2o(text: &str) -> Result<PoseGraph, G2oError> {
     if graph.node_count() == 0 {
         return Err(err(0, "the file has no VERTEX_SE2 records"));
     }
+    // The factorisation stores the envelope of Ω; refuse a graph whose envelope would not
+    // fit in a browser tab rather than run out of memory halfway through it.
+    let entries = crate::optimality::envelope_entries(&graph.envelope_first_blocks());
+    if entries > crate::optimality::MAX_ENVELOPE_ENTRIES {
+        return Err(err(
+            0,
+            format!(
+                "the graph is too large to factor here: its information matrix envelope has {entries} entries (at most {})",
+                crate::optimality::MAX_ENVELOPE_ENTRIES
+            ),
+        ));
+    }
     Ok(graph)
 }
 

@@ -384,6 +384,25 @@ pub fn bresenham(from: (i64, i64), to: (i64, i64)) -> Bresenham {
     Bresenham::new(from, to)
 }
 
+/// A small grid drawn in text, for tests: `f` free, `#` occupied, anything else unknown;
+/// one string per row, 0.15 m cells.
+#[cfg(test)]
+pub(crate) fn sketch(rows: &[&str]) -> OccGrid {
+    let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
+    for (y, r) in rows.iter().enumerate() {
+        for (x, c) in r.chars().enumerate() {
+            let l = match c {
+                'f' => -4.0,
+                '#' => 4.0,
+                _ => 0.0,
+            };
+            let i = g.index(x, y);
+            g.set_log_odds(i, l);
+        }
+    }
+    g
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -274,21 +274,7 @@ pub fn inflated(grid: &OccGrid, th: &Thresholds, r: usize) -> Vec<bool> {
 mod tests {
     use super::*;
 
-    fn grid_from(rows: &[&str]) -> OccGrid {
-        let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
-        for (y, r) in rows.iter().enumerate() {
-            for (x, c) in r.chars().enumerate() {
-                let l = match c {
-                    'f' => -4.0,
-                    '#' => 4.0,
-                    _ => 0.0,
-                };
-                let i = g.index(x, y);
-                g.set_log_odds(i, l);
-            }
-        }
-        g
-    }
+    use crate::grid::sketch as grid_from;
 
     #[test]
     fn cost_goes_round_the_wall_not_through_it() {

@@ -26,6 +26,20 @@ use crate::pose_graph::{GraphError, Information, PoseGraph};
 
 const COMPONENT: [&str; 3] = ["x", "y", "theta"];
 
+/// The largest envelope a loaded graph may have (16 M entries, 128 MB of `f64`): chains with
+/// loop closures stay far below it; only graphs with many long-range factors reach it.
+pub const MAX_ENVELOPE_ENTRIES: usize = 1 << 24;
+
+/// How many entries [`Envelope::for_blocks`] would store for this block profile.
+pub fn envelope_entries(first_blocks: &[usize]) -> usize {
+    // Block row b spans columns 3·first ..= 3b + r for its rows r = 0, 1, 2.
+    first_blocks
+        .iter()
+        .enumerate()
+        .map(|(b, &f)| 3 * 3 * (b - f) + 6)
+        .sum()
+}
+
 /// A symmetric matrix stored by its lower envelope: row i holds columns
 /// `first[i] ..= i`.
 #[derive(Clone, Debug)]
@@ -494,4 +508,19 @@ pub fn covariance_ellipses(graph: &PoseGraph) -> Result<Vec<CovarianceEllipse>, 
 pub fn factor_log_det(information: &Information) -> Option<f64> {
     let l = information.cholesky()?.l();
     Some(2.0 * l.diagonal().iter().map(|v| libm::log(*v)).sum::<f64>())
+}
+
+#[cfg(test)]
+mod envelope_size_tests {
+    use super::*;
+
+    #[test]
+    fn envelope_entries_counts_what_for_blocks_stores() {
+        for first in [vec![0, 0, 1, 0], vec![0, 1, 2], vec![0, 0, 0, 0, 2]] {
+            assert_eq!(
+                envelope_entries(&first),
+                Envelope::for_blocks(&first).stored()
+            );
+        }
+    }
 }

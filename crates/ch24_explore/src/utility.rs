@@ -140,21 +140,7 @@ mod tests {
     use crate::frontier::detect_frontiers;
     use crate::grid::Thresholds;
 
-    fn grid_from(rows: &[&str]) -> OccGrid {
-        let mut g = OccGrid::new(rows[0].len(), rows.len(), 0.15);
-        for (y, r) in rows.iter().enumerate() {
-            for (x, c) in r.chars().enumerate() {
-                let l = match c {
-                    'f' => -4.0,
-                    '#' => 4.0,
-                    _ => 0.0,
-                };
-                let i = g.index(x, y);
-                g.set_log_odds(i, l);
-            }
-        }
-        g
-    }
+    use crate::grid::sketch as grid_from;
 
     #[test]
     fn unreachable_frontiers_are_skipped_not_fatal() {

@@ -218,3 +218,16 @@ fn goal_greedy_from_the_other_door_arrives_confident_and_wrong() {
     assert!(outcome.arrived && !outcome.success);
     assert!((outcome.true_position_m - 20.0).abs() <= 0.5);
 }
+
+#[test]
+fn a_batch_beyond_the_cap_is_refused_not_run() {
+    use ch24_explore::active_localization::MAX_TRIALS;
+    let err = run_trials(
+        &DetourConfig::default(),
+        MAX_TRIALS + 1,
+        Policy::EntropyGreedy,
+        1,
+    )
+    .unwrap_err();
+    assert_eq!(err, DetourError::TooManyTrials(MAX_TRIALS + 1));
+}

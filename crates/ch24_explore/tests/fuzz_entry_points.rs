@@ -83,3 +83,22 @@ proptest! {
         let _ = Corridor::from_layout(&layout);
     }
 }
+
+#[test]
+fn a_g2o_graph_too_large_to_factor_is_refused_with_a_message() {
+    // 2000 poses, every one tied back to the second (the first is the gauge, whose rows
+    // are deleted): a dense envelope of ~18 M entries.
+    let mut text = String::new();
+    for i in 0..2000 {
+        text.push_str(&format!("VERTEX_SE2 {i} {} 0 0\n", i as f64 * 0.1));
+    }
+    text.push_str("EDGE_SE2 0 1 0.1 0 0 400 0 0 400 0 1111\n");
+    for i in 2..2000 {
+        text.push_str(&format!(
+            "EDGE_SE2 1 {i} {} 0 0 400 0 0 400 0 1111\n",
+            (i - 1) as f64 * 0.1
+        ));
+    }
+    let err = read_g2o(&text).unwrap_err();
+    assert!(err.to_string().contains("too large"), "{err}");
+}
