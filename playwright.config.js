@@ -9,7 +9,9 @@ export default defineConfig({
   testDir: 'tests/e2e',
   outputDir: 'test-results',
   timeout: 60_000,
-  workers: 2,
+  // One test at a time in CI: several tests measure that the page stays responsive, and two
+  // browsers sharing two cores with their Web Workers would starve each other's main thread.
+  workers: process.env.CI ? 1 : 2,
   reporter: [['list']],
   use: {
     baseURL: `http://127.0.0.1:${PORT}`,
