@@ -62,7 +62,6 @@ export class FrontierChaser extends ChapterWidget {
     // A reader who only scrolls should still see the point, but not a moving
     // picture if they asked the system for less motion.
     this.playing = values.autoplay && !this.reducedMotion;
-    this.syncPlayButton();
   }
 
   buildControls() {
@@ -228,10 +227,7 @@ export class FrontierChaser extends ChapterWidget {
       this.stepCredit -= n;
       this.stepBy(Math.min(n, 50));
     }
-    if (this.run.isDone()) {
-      this.playing = false;
-      this.syncPlayButton();
-    }
+    if (this.run.isDone()) this.playing = false;
   }
 
   /** Pull what changed from the run, update the DOM, fire events, draw. */
@@ -326,7 +322,6 @@ export class FrontierChaser extends ChapterWidget {
   togglePlay() {
     if (this.run.isDone()) this.startRun();
     this.playing = !this.playing;
-    this.syncPlayButton();
   }
 
   // The play button follows `playing` however it changes (controls, the end of a run, the API).
@@ -590,7 +585,6 @@ export class FrontierChaser extends ChapterWidget {
     await this.whenReady();
     const generation = this.generation;
     this.playing = false;
-    this.syncPlayButton();
     while (!this.run.isDone()) {
       if (generation !== this.generation) throw new Error('the run was restarted before it finished');
       this.guard(() => this.stepBy(100));

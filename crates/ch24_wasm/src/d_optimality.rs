@@ -184,7 +184,7 @@ impl DOptScenario {
         to_js(&branch_view(self.scenario.branch(kind)))
     }
 
-    /// Takes a branch: from now on `current()` is its graph.
+    /// Takes a branch (recorded in `taken`, so a page can ask which one is in force).
     pub fn take(&mut self, branch: &str) -> Result<JsValue, JsError> {
         let kind = branch_kind(branch)?;
         self.taken = Some(kind);
