@@ -166,34 +166,35 @@ impl NavField {
         self.cost(i).is_finite()
     }
 
+    /// Every reachable cell within `radius` cells (Euclidean, in cells) of `goal`,
+    /// as `(cell, path cost, squared distance to goal)`, in index order.
+    fn reachable_within(
+        &self,
+        goal: (usize, usize),
+        radius: usize,
+    ) -> impl Iterator<Item = (usize, f64, i64)> + '_ {
+        let r = radius as i64;
+        let (gx, gy) = (goal.0 as i64, goal.1 as i64);
+        let rows = (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1);
+        rows.flat_map(move |y| {
+            let cols = (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1);
+            cols.map(move |x| (x, y))
+        })
+        .filter_map(move |(x, y)| {
+            let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
+            let i = y as usize * self.width + x as usize;
+            let c = self.cost[i];
+            (d2 <= r * r && c.is_finite()).then_some((i, c, d2))
+        })
+    }
+
     /// The reachable cell nearest to `goal` (squared cell distance), within
     /// `radius` cells of it; ties go to the cheaper cell, then the lower index.
     /// Returns the cell and its path cost.
     pub fn nearest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        let r = radius as i64;
-        let (gx, gy) = (goal.0 as i64, goal.1 as i64);
-        let mut best: Option<(i64, f64, usize)> = None;
-        for y in (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1) {
-            for x in (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1) {
-                let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
-                if d2 > r * r {
-                    continue;
-                }
-                let i = y as usize * self.width + x as usize;
-                let c = self.cost[i];
-                if !c.is_finite() {
-                    continue;
-                }
-                let better = match best {
-                    None => true,
-                    Some((bd, bc, bi)) => (d2, c, i) < (bd, bc, bi),
-                };
-                if better {
-                    best = Some((d2, c, i));
-                }
-            }
-        }
-        best.map(|(_, c, i)| (i, c))
+        self.reachable_within(goal, radius)
+            .min_by(|a, b| a.2.cmp(&b.2).then(a.1.total_cmp(&b.1)).then(a.0.cmp(&b.0)))
+            .map(|(i, c, _)| (i, c))
     }
 
     /// The cheapest reachable cell (path cost from the source) within `radius`
@@ -204,32 +205,9 @@ impl NavField {
     /// within `radius` of a frontier's representative, the target is the
     /// robot's own cell and its cost is 0.
     pub fn cheapest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        let r = radius as i64;
-        let (gx, gy) = (goal.0 as i64, goal.1 as i64);
-        let mut best: Option<(f64, i64, usize)> = None;
-        for y in (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1) {
-            for x in (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1) {
-                let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
-                if d2 > r * r {
-                    continue;
-                }
-                let i = y as usize * self.width + x as usize;
-                let c = self.cost[i];
-                if !c.is_finite() {
-                    continue;
-                }
-                let better = match best {
-                    None => true,
-                    Some((bc, bd, bi)) => {
-                        c.total_cmp(&bc).then(d2.cmp(&bd)).then(i.cmp(&bi)).is_lt()
-                    }
-                };
-                if better {
-                    best = Some((c, d2, i));
-                }
-            }
-        }
-        best.map(|(c, _, i)| (i, c))
+        self.reachable_within(goal, radius)
+            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)).then(a.0.cmp(&b.0)))
+            .map(|(i, c, _)| (i, c))
     }
 
     /// Cells from the source to `goal`, both included; empty when unreachable.
