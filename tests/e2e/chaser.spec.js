@@ -254,31 +254,35 @@ test('hovering a candidate target on the map shows its I, C, U', async ({ page }
   await expect(shadow(page, '.tooltip')).toBeHidden();
 });
 
-test('a frame (steps + draw) takes at most 4 ms', async ({ page }) => {
-  await page.goto('/');
-  await chaser(page).scrollIntoViewIfNeeded();
-  const stats = await page.evaluate(async () => {
-    const el = document.querySelector('#chaser');
-    await el.whenReady();
-    el.setAttribute('speed', '60');
-    el.startRun();
-    const times = [];
-    const tick = el.tick.bind(el);
-    el.tick = (dt) => {
-      const t0 = performance.now();
-      tick(dt);
-      times.push(performance.now() - t0);
-    };
-    el.playing = true;
-    while (times.length < 300 && !el.run.isDone()) await new Promise((r) => requestAnimationFrame(r));
-    el.playing = false;
-    times.sort((a, b) => a - b);
-    return { n: times.length, median: times[times.length >> 1], p95: times[Math.floor(times.length * 0.95)] };
+// A frame is the steps the speed asks for plus the draw; 60 steps/s is a brisk default,
+// 200 the top of the speed slider.
+for (const speed of [60, 200]) {
+  test(`a frame (steps + draw) at ${speed} steps/s takes at most 4 ms`, async ({ page }) => {
+    await page.goto('/');
+    await chaser(page).scrollIntoViewIfNeeded();
+    const stats = await page.evaluate(async (stepsPerSecond) => {
+      const el = document.querySelector('#chaser');
+      await el.whenReady();
+      el.setAttribute('speed', String(stepsPerSecond));
+      el.startRun();
+      const times = [];
+      const tick = el.tick.bind(el);
+      el.tick = (dt) => {
+        const t0 = performance.now();
+        tick(dt);
+        times.push(performance.now() - t0);
+      };
+      el.playing = true;
+      while (times.length < 300 && !el.run.isDone()) await new Promise((r) => requestAnimationFrame(r));
+      el.playing = false;
+      times.sort((a, b) => a - b);
+      return { n: times.length, median: times[times.length >> 1], p95: times[Math.floor(times.length * 0.95)] };
+    }, speed);
+    console.log(`[chaser] frame at ${speed} steps/s: ${stats.n} frames, median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms`);
+    expect(stats.n).toBeGreaterThan(100);
+    expect(stats.median).toBeLessThanOrEqual(4);
   });
-  console.log(`[chaser] frame: ${stats.n} frames, median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms`);
-  expect(stats.n).toBeGreaterThan(100);
-  expect(stats.median).toBeLessThanOrEqual(4);
-});
+}
 
 test('one mid-run decision in wasm (timing for the closing note)', async ({ page }) => {
   await page.goto('/');
@@ -338,31 +342,6 @@ test('the map view is rebuilt after wasm memory grows', async ({ page }) => {
   expect(result.length).toBe(80 * 60);
   expect(result.same).toBe(true);
   expect(result.known).toBeGreaterThan(100);
-});
-
-test('a frame at the top speed (200 steps/s) also stays inside 4 ms', async ({ page }) => {
-  await page.goto('/');
-  await chaser(page).scrollIntoViewIfNeeded();
-  const stats = await page.evaluate(async () => {
-    const el = document.querySelector('#chaser');
-    await el.whenReady();
-    el.setAttribute('speed', '200');
-    el.startRun();
-    const times = [];
-    const tick = el.tick.bind(el);
-    el.tick = (dt) => {
-      const t0 = performance.now();
-      tick(dt);
-      times.push(performance.now() - t0);
-    };
-    el.playing = true;
-    while (times.length < 300 && !el.run.isDone()) await new Promise((r) => requestAnimationFrame(r));
-    el.playing = false;
-    times.sort((a, b) => a - b);
-    return { n: times.length, median: times[times.length >> 1], p95: times[Math.floor(times.length * 0.95)] };
-  });
-  console.log(`[chaser] frame at 200 steps/s: ${stats.n} frames, median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms`);
-  expect(stats.median).toBeLessThanOrEqual(4);
 });
 
 for (const width of [1200, 390]) {
