@@ -65,3 +65,28 @@ test('without JavaScript every figure still says something', async ({ browser, b
   }
   await context.close();
 });
+
+test('the built package works from another static file server too', async ({ browser }) => {
+  // Python's http.server: no CSP header, its own MIME table, no knowledge of the project.
+  const { spawn } = await import('node:child_process');
+  const port = 8400 + Math.floor(Math.random() * 400);
+  const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', 'dist'], { stdio: 'ignore' });
+  try {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    for (let i = 0; i < 50; i++) {
+      try { await page.goto(`http://127.0.0.1:${port}/`); break; } catch { await page.waitForTimeout(100); }
+    }
+    const states = await page.evaluate(() => Promise.all(
+      [...document.querySelectorAll('frontier-chaser, stopping-curve, disambiguation-detour, d-optimality, reference-run')]
+        .map((el) => el.whenReady().then(() => el.state, (e) => e.message)),
+    ));
+    expect(states.length).toBe(5);
+    expect(states.every((s) => s === 'ready'), states.join(', ')).toBe(true);
+    expect(errors).toEqual([]);
+    await page.close();
+  } finally {
+    server.kill();
+  }
+});
