@@ -338,13 +338,7 @@ impl Explorer {
     }
     /// The robot's pose (cell centre, heading).
     pub fn pose(&self) -> Pose {
-        let (x, y) = self.grid.xy(self.cell);
-        let c = self.grid.cell_center(x, y);
-        Pose {
-            x: c[0],
-            y: c[1],
-            heading: self.heading,
-        }
+        Pose::at_cell(&self.grid, self.grid.xy(self.cell), self.heading)
     }
     /// The robot's cell `[x, y]`.
     pub fn robot_cell(&self) -> [usize; 2] {

@@ -283,12 +283,7 @@ mod tests {
         for i in 0..grid.len() {
             grid.set_log_odds(i, -1e9); // clamped to −6.9: p = 0.001, not 0
         }
-        let c = grid.cell_center(15, 15);
-        let pose = Pose {
-            x: c[0],
-            y: c[1],
-            heading: 0.0,
-        };
+        let pose = Pose::at_cell(&grid, (15, 15), 0.0);
         let g = expected_gain(&grid, &pose, &PlannerSensor::default());
         assert!(g > 0.0 && g < 1.0, "{g}");
     }
@@ -296,12 +291,7 @@ mod tests {
     #[test]
     fn visited_set_scores_each_cell_once_but_occlusion_still_applies() {
         let grid = OccGrid::new(30, 30, 0.15);
-        let c = grid.cell_center(15, 15);
-        let pose = Pose {
-            x: c[0],
-            y: c[1],
-            heading: 0.0,
-        };
+        let pose = Pose::at_cell(&grid, (15, 15), 0.0);
         let one = PlannerSensor {
             n_beams: 1,
             fov: 0.01,

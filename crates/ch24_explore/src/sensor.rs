@@ -27,6 +27,14 @@ pub struct Pose {
     pub heading: f64,
 }
 
+impl Pose {
+    /// Standing at the centre of grid cell `(x, y)`, facing `heading`.
+    pub fn at_cell(grid: &OccGrid, (x, y): (usize, usize), heading: f64) -> Self {
+        let [x, y] = grid.cell_center(x, y);
+        Self { x, y, heading }
+    }
+}
+
 /// The simulated range finder.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct RangeSensor {
@@ -373,12 +381,7 @@ mod tests {
     fn beam_down_a_corridor_marks_free_then_wall() {
         let world = corridor();
         let mut grid = world.blank_grid();
-        let c = grid.cell_center(1, 1);
-        let pose = Pose {
-            x: c[0],
-            y: c[1],
-            heading: 0.0,
-        };
+        let pose = Pose::at_cell(&grid, (1, 1), 0.0);
         let sensor = RangeSensor {
             n_beams: 1,
             fov: 0.1,
@@ -419,12 +422,7 @@ mod tests {
         )
         .unwrap();
         let mut grid = world.blank_grid();
-        let c = grid.cell_center(1, 1);
-        let pose = Pose {
-            x: c[0],
-            y: c[1],
-            heading: 0.0,
-        };
+        let pose = Pose::at_cell(&grid, (1, 1), 0.0);
         let sensor = RangeSensor {
             n_beams: 1,
             fov: 0.1,
@@ -447,12 +445,7 @@ mod tests {
         let world = World::apartment();
         let grid = world.blank_grid();
         let s = world.start();
-        let c = grid.cell_center(s.0, s.1);
-        let pose = Pose {
-            x: c[0],
-            y: c[1],
-            heading: 0.3,
-        };
+        let pose = Pose::at_cell(&grid, (s.0, s.1), 0.3);
         let sensor = RangeSensor::default();
         let a = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));
         let b = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));

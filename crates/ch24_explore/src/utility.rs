@@ -88,18 +88,13 @@ pub fn score_candidates(
             continue;
         };
         let (tx, ty) = grid.xy(target);
-        let centre = grid.cell_center(tx, ty);
         let (dx, dy) = (f.centroid[0] - tx as f64, f.centroid[1] - ty as f64);
         let heading = if dx == 0.0 && dy == 0.0 {
             0.0
         } else {
             libm::atan2(dy, dx)
         };
-        let pose = Pose {
-            x: centre[0],
-            y: centre[1],
-            heading,
-        };
+        let pose = Pose::at_cell(grid, (tx, ty), heading);
         let info = gain.expected_gain(grid, &pose, sensor);
         let graph_gain = 0.0;
         let utility = weights.w_i * info + weights.w_g * graph_gain - weights.w_c * cost;
