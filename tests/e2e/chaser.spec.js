@@ -73,7 +73,10 @@ test('moving w_C re-scores the same candidates, and past the crossover the choic
   await slider.focus();
   for (let i = 0; i < 4; i++) await slider.press('ArrowRight');
   await expect(shadow(page, 'output.wc-value')).toHaveText('0.55');
-  await expect.poll(async () => (await rows(page))[0].U).not.toBe(base[0].U);
+  // The slider's re-score is queued, so intermediate notches may land first: wait for the
+  // table to show the 0.55 weights (every U re-scored), then check every row exactly.
+  const scoredAt = (list, w) => list.every((r) => Math.abs(r.U - (r.I - w * r.C)) < 1e-9);
+  await expect.poll(async () => scoredAt(await rows(page), 0.55)).toBe(true);
   const at055 = await rows(page);
   const byTarget = (list) => Object.fromEntries(list.map((r) => [r.target, r]));
   for (const r of base) {
