@@ -5,6 +5,7 @@
 
 use wasm_bindgen::prelude::*;
 
+mod allocation_meter;
 mod panic;
 
 mod active_localization;
@@ -15,6 +16,7 @@ mod exploration_batch;
 pub use active_localization::{
     detour_flip_noise, detour_start_candidates, detour_trials, DetourSession,
 };
+pub use allocation_meter::live_heap_bytes;
 pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
 pub use exploration::ExplorationRun;
 
