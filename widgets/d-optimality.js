@@ -8,8 +8,9 @@
 //
 // Attributes: seed, odometry-sigma, odometry-sigma-theta, loop-sigma, loop-sigma-theta,
 // branch (none | push_on | close_loop). JS API (after `await el.whenReady()`):
-// preview(branch), take(branch), scenario(). Event: `branch` when the taken branch changes.
+// preview(branch), take(branch), scenario(), loadG2o(text, name). Event: `branch` when the taken branch changes.
 import { ChapterWidget, h } from './base.js';
+import { runInWorker } from './core.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 const STYLESHEET = new URL('./d-optimality.css', import.meta.url).href;
@@ -56,6 +57,8 @@ function signed(x, digits) {
   return `${x > 0 ? '+' : '−'}${magnitude}`;
 }
 const round = (x) => Math.round(x * 1000) / 1000;
+/** Four decimals, or four significant digits for a value they would print as 0.0000. */
+const fmtSmall = (x) => (x !== 0 && Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
 
 function schemaFromSigmas() {
   const out = {};
@@ -500,39 +503,100 @@ export class DOptimality extends ChapterWidget {
     });
     const run = h('button', { type: 'button', text: 'Compute criteria' });
     this.g2oOut = h('output', { class: 'g2o-result' });
+    this.g2oShape = s('svg', { class: 'g2o-shape', role: 'img', 'aria-label': 'The loaded pose graph' });
+    const key = (cls, text) => h('span', { class: `key ${cls}` }, h('span', { class: 'swatch', 'aria-hidden': 'true' }), text);
+    this.g2oFigure = h('figure', { class: 'g2o-figure', hidden: true }, this.g2oShape,
+      h('figcaption', { class: 'g2o-legend' },
+        key('odometry', 'edge between consecutive ids'), key('loop-closure', 'any other edge'),
+        key('g2o-node', 'vertex estimate'), key('g2o-gauge', 'first vertex (the gauge)')));
+    // A file goes straight to the reader: laying out a 200 KB file in the text area
+    // alone would hold the page for a quarter of a second.
     file.addEventListener('change', async () => {
       const f = file.files?.[0];
-      if (!f) return;
-      text.value = await f.text();
-      this.guard(() => this.showG2o(text.value, f.name));
+      if (f) this.loadG2o(await f.text(), f.name);
     });
-    run.addEventListener('click', () => this.guard(() => this.showG2o(text.value, 'pasted text')));
+    run.addEventListener('click', () => this.loadG2o(text.value, 'pasted text'));
     return h('details', { class: 'dopt-g2o' },
       h('summary', { text: 'Load a pose graph of your own (g2o)' }),
       h('p', { text: 'VERTEX_SE2 and EDGE_SE2 lines; the first vertex is the gauge, and the graph is linearised at its vertex estimates.' }),
       h('div', { class: 'controls' }, h('label', {}, 'File ', file)),
       h('label', { class: 'g2o-paste' }, h('span', { text: 'or paste it' }), text),
       h('div', { class: 'controls' }, run),
-      this.g2oOut);
+      this.g2oOut, this.g2oFigure);
   }
 
-  showG2o(text, source) {
+  /**
+   * Reads the file here (fast, and a bad line is named at once), draws it, then
+   * factors Ω in a worker: a graph of thousands of nodes takes a second or two,
+   * during which the page keeps scrolling. The newest file wins. Resolves to the
+   * criteria shown, or null when the file was refused (the reason is shown) or
+   * superseded.
+   */
+  async loadG2o(text, source = 'pasted text') {
+    const ticket = (this.g2oTicket = (this.g2oTicket ?? 0) + 1);
+    const shape = this.guard(() => {
+      try {
+        return this.core.g2oGraph(text);
+      } catch (err) {
+        if (this.core.takePanicMessage?.()) throw err;
+        this.g2oResult(`${source}: ${err.message}`, true);
+        return null;
+      }
+    });
+    this.g2oFigure.hidden = !shape;
+    if (!shape) return null;
+    this.drawG2o(shape);
+    const counts = `${source}: ${shape.nodes.length} nodes, ${shape.edges.length} edges`;
+    this.g2oResult(`${counts} · computing the criteria…`, false);
+    this.g2oOut.classList.add('busy');
     let c;
     try {
-      c = this.core.g2oCriteria(text);
+      c = (await runInWorker('g2oCriteria', text)).result;
     } catch (err) {
-      if (this.core.takePanicMessage?.()) throw err;
-      this.g2oOut.className = 'g2o-result error';
-      this.g2oOut.setAttribute('role', 'alert');
-      this.g2oOut.textContent = `${source}: ${err.message}`;
-      return;
+      if (ticket === this.g2oTicket) this.g2oResult(`${source}: ${err.message}`, true);
+      return null;
     }
-    this.g2oOut.className = 'g2o-result ok';
-    this.g2oOut.removeAttribute('role');
-    this.g2oOut.textContent =
-      `${source}: ${c.nodes} nodes, ${c.edges} edges · log det Ω ${fmt(c.log_det, 3)} nats · ` +
-      `Dopt ${fmt(c.d_opt, 3)} · A-opt ${fmt(c.a_opt, 3)} · E-opt ${fmt(c.e_opt, 4)}`;
+    if (ticket !== this.g2oTicket) return null;
+    this.g2oResult(
+      `${counts} · log det Ω ${fmt(c.log_det, 3)} nats · ` +
+        `Dopt ${fmt(c.d_opt, 3)} · A-opt ${fmt(c.a_opt, 3)} · E-opt ${fmtSmall(c.e_opt)}`,
+      false,
+    );
     this.announce(this.g2oOut.textContent, true);
+    return c;
+  }
+
+  g2oResult(message, isError) {
+    this.g2oOut.className = `g2o-result ${isError ? 'error' : 'ok'}`;
+    if (isError) this.g2oOut.setAttribute('role', 'alert');
+    else this.g2oOut.removeAttribute('role');
+    this.g2oOut.textContent = message;
+    if (isError) this.g2oFigure.hidden = true;
+  }
+
+  /** The loaded graph at its own scale: one path per edge kind, one for the nodes. */
+  drawG2o({ nodes, edges }) {
+    const xs = nodes.map((n) => n.x);
+    const ys = nodes.map((n) => -n.y); // y up in the file, down in SVG
+    // The bounding box, padded, and widened so that a straight chain is not a sliver.
+    const size = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 1e-9);
+    const span = (v) => {
+      const [lo, hi] = [Math.min(...v), Math.max(...v)];
+      const half = Math.max(hi - lo, 0.25 * size) / 2 + 0.05 * size;
+      return [(lo + hi) / 2 - half, 2 * half];
+    };
+    const [[x0, w], [y0, ht]] = [span(xs), span(ys)];
+    this.g2oShape.setAttribute('viewBox', `${x0} ${y0} ${w} ${ht}`);
+    const at = (i) => `${xs[i]} ${ys[i]}`;
+    const path = (kind) => edges.filter((e) => e.kind === kind).map((e) => `M${at(e.from)}L${at(e.to)}`).join('');
+    // A zero-length segment with a round cap is a dot whose size does not scale.
+    const dots = nodes.map((_, i) => `M${at(i)}h0`).join('');
+    this.g2oShape.replaceChildren(
+      s('path', { d: path('odometry'), class: 'dopt-edge odometry' }),
+      s('path', { d: path('loop_closure'), class: 'dopt-edge loop-closure' }),
+      s('path', { d: dots, class: 'g2o-nodes' }),
+      s('path', { d: `M${at(0)}h0`, class: 'g2o-gauge' }),
+    );
   }
 }
 

@@ -176,6 +176,22 @@ export declare class DOptimality extends ChapterWidget {
   take(branch: Branch | 'none'): BranchSummary | null;
   /** The native `d_optimality --json` scenario object. */
   scenario(): { seed: number; odometry_sigma: unknown; loop_closure_sigma: unknown; push_on: BranchSummary; close_loop: BranchSummary };
+  /**
+   * Draws a g2o pose graph and computes its criteria in a worker (the fields of
+   * `d_optimality --g2o FILE --json`); null when the file is refused (the widget shows
+   * the line) or a newer one was loaded meanwhile.
+   */
+  loadG2o(text: string, name?: string): Promise<G2oCriteria | null>;
+}
+
+/** The criteria of a g2o graph, gauge = its first vertex. */
+export interface G2oCriteria {
+  nodes: number;
+  edges: number;
+  log_det: number;
+  d_opt: number;
+  a_opt: number;
+  e_opt: number;
 }
 
 /** `<reference-run seed steps>`: the determinism harness's seeded run and its digest. */

@@ -1,7 +1,7 @@
 // End-to-end tests of <d-optimality> on the served chapter page.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { golden, field } from './golden.js';
 
 const SUMMARY_KEYS = [
@@ -202,6 +202,85 @@ test('a malformed g2o upload shows an error naming the line; a good one its crit
   await el.locator('textarea.g2o-text').fill(good);
   await el.getByRole('button', { name: 'Compute criteria' }).click();
   await expect(el.locator('.g2o-result.ok')).toContainText('2 nodes, 1 edges · log det Ω 18.996 nats');
+  await expect(el.locator('svg.g2o-shape')).toBeVisible();
+  await expect(el.locator('.g2o-figure figcaption')).toContainText('first vertex (the gauge)');
+  await expect(el.locator('svg.g2o-shape path.dopt-edge.odometry')).toHaveAttribute('d', 'M0 0L1 0');
+});
+
+/** A g2o file of `n` poses on a square spiral, closing a loop 100 poses back every `every` poses. */
+function spiralG2o(n, every) {
+  const lines = [];
+  const info = '400 0 0 400 0 1111.111111111111';
+  let [x, y, theta] = [0, 0, 0];
+  for (let i = 0; i < n; i++) {
+    lines.push(`VERTEX_SE2 ${i} ${x.toFixed(6)} ${y.toFixed(6)} ${theta.toFixed(6)}`);
+    if (i % 25 === 24) theta += Math.PI / 2;
+    x += 0.4 * Math.cos(theta);
+    y += 0.4 * Math.sin(theta);
+  }
+  for (let i = 0; i + 1 < n; i++) lines.push(`EDGE_SE2 ${i} ${i + 1} 0.4 0 0 ${info}`);
+  for (let i = 100; i < n; i += every) lines.push(`EDGE_SE2 ${i - 100} ${i} 0 0.4 0 ${info}`);
+  return `${lines.join('\n')}\n`;
+}
+
+test('a graph of thousands of nodes is drawn at once and its criteria, equal to native, computed off the main thread', async ({ page }, testInfo) => {
+  const text = spiralG2o(3000, 40);
+  const file = testInfo.outputPath('spiral.g2o');
+  mkdirSync(testInfo.outputDir, { recursive: true });
+  writeFileSync(file, text);
+  const want = JSON.parse(execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'd_optimality', '--', '--g2o', file, '--json'], {
+    encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'],
+  }));
+  const el = await openWidget(page);
+  await el.locator('.dopt-g2o summary').click();
+  // Watch the main thread (a 10 ms timer) and every text the result line shows.
+  await page.evaluate(() => {
+    const out = document.getElementById('dopt').shadowRoot.querySelector('.g2o-result');
+    const watch = { texts: [], maxGap: 0, last: performance.now(), started: performance.now() };
+    watch.timer = setInterval(() => {
+      const now = performance.now();
+      watch.maxGap = Math.max(watch.maxGap, now - watch.last);
+      watch.last = now;
+    }, 10);
+    new MutationObserver(() => watch.texts.push(out.textContent)).observe(out, { childList: true, characterData: true, subtree: true });
+    window.g2oWatch = watch;
+  });
+  await el.locator('input.g2o-file').setInputFiles({ name: 'spiral.g2o', mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await expect(el.locator('.g2o-result.ok:not(.busy)')).toContainText('log det', { timeout: 20_000 });
+  const r = await page.evaluate(() => {
+    const watch = window.g2oWatch;
+    clearInterval(watch.timer);
+    const root = document.getElementById('dopt').shadowRoot;
+    return {
+      texts: watch.texts,
+      maxGap: watch.maxGap,
+      ms: performance.now() - watch.started,
+      dots: root.querySelector('path.g2o-nodes').getAttribute('d').split('M').length - 1,
+      final: root.querySelector('.g2o-result').textContent,
+    };
+  });
+  console.log(`[dopt] 3000-node g2o: criteria in ${r.ms.toFixed(0)} ms, longest main-thread gap ${r.maxGap.toFixed(0)} ms`);
+  // The widget prints E-opt to four decimals, or four significant digits when that would read 0.
+  const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
+  expect(r.texts[0]).toBe('spiral.g2o: 3000 nodes, 3072 edges · computing the criteria…');
+  expect(r.dots).toBe(3000);
+  expect(r.final).toBe(
+    `spiral.g2o: ${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
+      `Dopt ${want.d_opt.toFixed(3)} · A-opt ${want.a_opt.toFixed(3)} · E-opt ${small(want.e_opt)}`,
+  );
+  expect(r.maxGap).toBeLessThan(250); // the page never froze
+});
+
+test('the newest g2o wins: a small graph pasted while a large one computes is the one shown', async ({ page }) => {
+  const el = await openWidget(page);
+  await el.locator('.dopt-g2o summary').click();
+  const final = await page.evaluate(async ([big, small]) => {
+    const widget = document.getElementById('dopt');
+    // Both jobs finish (in different workers) before the result is read.
+    await Promise.all([widget.loadG2o(big, 'big.g2o'), widget.loadG2o(small, 'small.g2o')]);
+    return widget.shadowRoot.querySelector('.g2o-result').textContent;
+  }, [spiralG2o(3000, 40), 'VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 400 0 0 400 0 1111.111111111111\n']);
+  expect(final).toContain('small.g2o: 2 nodes, 1 edges · log det Ω 18.996 nats');
 });
 
 test('screenshots at 1200 and 390 px, light and dark', async ({ page }) => {

@@ -7,9 +7,9 @@
 //! `d_optimality --json` example, so a page can compare them key for key.
 
 use ch24_explore::active_slam::{
-    worked_example, Branch, BranchKind, EdgeView, LoopClosure, Scenario, ScenarioConfig,
-    APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, CHAIN_SEED, LOOP_SIGMA_THETA_MAX,
-    LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
+    edge_views, worked_example, Branch, BranchKind, EdgeView, LoopClosure, Scenario,
+    ScenarioConfig, APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, CHAIN_SEED,
+    LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
 };
 use ch24_explore::g2o::read_g2o;
 use ch24_explore::optimality::{criteria, CovarianceEllipse, Criteria};
@@ -283,5 +283,25 @@ pub fn g2o_criteria(text: &str) -> Result<JsValue, JsError> {
         d_opt: c.d_opt,
         a_opt: c.a_opt,
         e_opt: c.e_opt,
+    })
+}
+
+/// A user's g2o graph for drawing: each vertex's estimate, in file order, and each
+/// edge by kind.
+#[derive(Serialize)]
+struct G2oGraph {
+    nodes: Vec<Pose2>,
+    edges: Vec<EdgeView>,
+}
+
+/// Reads a g2o file for drawing. Reading is linear in the file, so the page draws
+/// at once and leaves [`g2o_criteria`], which factors Ω, to a worker. A bad line
+/// is a `JsError` naming it, as there.
+#[wasm_bindgen(js_name = g2oGraph)]
+pub fn g2o_graph(text: &str) -> Result<JsValue, JsError> {
+    let graph = read_g2o(text).map_err(to_js_error)?;
+    to_js(&G2oGraph {
+        nodes: graph.estimates(),
+        edges: edge_views(&graph),
     })
 }

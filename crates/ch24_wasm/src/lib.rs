@@ -17,7 +17,7 @@ pub use active_localization::{
     detour_flip_noise, detour_start_candidates, detour_trials, DetourSession,
 };
 pub use allocation_meter::live_heap_bytes;
-pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
+pub use d_optimality::{d_opt_limits, d_opt_worked_example, g2o_criteria, g2o_graph, DOptScenario};
 pub use exploration::ExplorationRun;
 
 pub use exploration_batch::{ablation_row, ablation_table, stop_at, stopping_curve};

@@ -4,7 +4,7 @@
 //!
 //! Run with `wasm-pack test --headless --chrome --mode no-install crates/ch24_wasm`.
 
-use ch24_wasm::{d_opt_limits, d_opt_worked_example, g2o_criteria, DOptScenario};
+use ch24_wasm::{d_opt_limits, d_opt_worked_example, g2o_criteria, g2o_graph, DOptScenario};
 use serde::Deserialize;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -198,4 +198,33 @@ fn a_good_g2o_file_gives_its_criteria() {
     let out: Out = from_js(g2o_criteria(text).unwrap());
     assert_eq!((out.nodes, out.edges), (2, 1));
     assert!((out.log_det - 18.996).abs() < 1e-3);
+}
+
+#[wasm_bindgen_test]
+fn a_g2o_graph_is_drawn_from_its_estimates_with_edges_by_kind() {
+    let text = "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nVERTEX_SE2 2 1 1 1.5\n\
+                EDGE_SE2 0 1 1 0 0 400 0 0 400 0 400\nEDGE_SE2 1 2 0 1 1.5 400 0 0 400 0 400\n\
+                EDGE_SE2 0 2 1 1 1.5 400 0 0 400 0 400\n";
+    #[derive(Deserialize)]
+    struct Node {
+        x: f64,
+        y: f64,
+        theta: f64,
+    }
+    #[derive(Deserialize)]
+    struct Shape {
+        nodes: Vec<Node>,
+        edges: Vec<Edge>,
+    }
+    let shape: Shape = from_js(g2o_graph(text).unwrap());
+    let last = &shape.nodes[2];
+    assert_eq!(
+        (shape.nodes.len(), last.x, last.y, last.theta),
+        (3, 1.0, 1.0, 1.5)
+    );
+    let kinds: Vec<&str> = shape.edges.iter().map(|e| e.kind.as_str()).collect();
+    assert_eq!(kinds, ["odometry", "odometry", "loop_closure"]);
+    let bad =
+        error_text(g2o_graph("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0\n").expect_err("short vertex"));
+    assert!(bad.contains("line 2"), "{bad}");
 }
