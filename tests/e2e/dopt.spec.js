@@ -83,7 +83,7 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
   expect(dBefore).toBe('1455.97');
   expect(dAfter).toBe(dBefore);
   await expect(el.locator('.metric-d_opt .push_on .delta')).toHaveText('Δ ±0.00');
-  await expect(el.locator('.digest')).toHaveText(/push_on 4d0d4e1af913b609/);
+  await expect(el.locator('.digest')).toHaveText(/push_on c5339a51b3ca54b8/);
 
   await close.focus(); // keyboard focus previews too
   await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(1);

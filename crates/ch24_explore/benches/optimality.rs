@@ -1,10 +1,12 @@
 //! log det Ω by the envelope Cholesky: a 300-dimensional graph (100 free
 //! nodes) and a 3000-node graph, both odometry chains with a few loop closures.
 //! Each iteration assembles Ω and factors it, as scoring a candidate would.
+//! Then A-optimality of the 3000-node graph, whose trace of Ω⁻¹ comes from the
+//! selected inverse (Takahashi's recurrence) on top of that factorisation.
 //!
 //! cargo bench -p ch24_explore --bench optimality -- --warm-up-time 1 --measurement-time 3
 
-use ch24_explore::optimality::log_det;
+use ch24_explore::optimality::{a_optimality, log_det};
 use ch24_explore::pose_graph::{
     information_from_sigmas, random_odometry_chain, FactorKind, PoseGraph,
 };
@@ -38,6 +40,9 @@ fn bench_log_det(c: &mut Criterion) {
     assert_eq!(large.node_count(), 3000);
     c.bench_function("log_det/nodes=3000", |b| {
         b.iter(|| log_det(black_box(&large)).unwrap())
+    });
+    c.bench_function("a_opt/nodes=3000", |b| {
+        b.iter(|| a_optimality(black_box(&large)).unwrap())
     });
 }
 

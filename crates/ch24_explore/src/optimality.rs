@@ -108,6 +108,18 @@ impl Envelope {
         }
     }
 
+    /// Whether entry (i, j) of the symmetric matrix lies inside the envelope.
+    pub fn contains(&self, i: usize, j: usize) -> bool {
+        let (i, j) = if j > i { (j, i) } else { (i, j) };
+        j >= self.first[i]
+    }
+
+    /// Sets entry (i, j), j ≤ i, which must lie inside the envelope.
+    fn set(&mut self, i: usize, j: usize, v: f64) {
+        let k = self.start[i] + (j - self.first[i]);
+        self.values[k] = v;
+    }
+
     /// In-place row-oriented Cholesky; fill-in stays inside the envelope.
     /// A pivot that is not clearly positive returns its row.
     pub fn cholesky(mut self) -> Result<EnvelopeFactor, usize> {
@@ -191,19 +203,46 @@ impl EnvelopeFactor {
         self.backward(b);
     }
 
-    /// L⁻¹ e_i: non-zero only from row i on, which keeps marginals cheap.
-    fn inverse_column(&self, i: usize) -> Vec<f64> {
-        let mut w = vec![0.0; self.dim()];
-        w[i] = 1.0;
-        self.forward(&mut w, i);
-        w
-    }
-
-    /// The 3×3 block of Ω⁻¹ for free block `b`: entries ⟨L⁻¹e_p, L⁻¹e_q⟩.
-    pub fn covariance_block(&self, b: usize) -> Matrix3<f64> {
-        let cols: Vec<Vec<f64>> = (0..3).map(|r| self.inverse_column(3 * b + r)).collect();
-        let from = 3 * b;
-        Matrix3::from_fn(|p, q| dot(&cols[p][from..], &cols[q][from..]))
+    /// Ω⁻¹ at every position of Ω's envelope — every marginal block, and its
+    /// trace — by Takahashi's recurrence on `Lᵀ Ω⁻¹ = L⁻¹`: for i ≤ j,
+    /// `Z_ij = (δ_ij / L_ii − Σ_{k>i} L_ki Z_kj) / L_ii`, taken for i from the
+    /// last row up. The sum only reaches rows k with `L_ki ≠ 0`, and the `Z_kj` it
+    /// needs lie in the envelope again, so the work is that of the factorisation
+    /// itself rather than one triangular solve per column.
+    pub fn selected_inverse(&self) -> Envelope {
+        let l = &self.l;
+        let n = self.dim();
+        // below[b]: the block rows B > b whose envelope reaches block column b.
+        let mut below: Vec<Vec<usize>> = vec![Vec::new(); n / 3];
+        for block in 0..n / 3 {
+            for column in &mut below[l.first[3 * block] / 3..block] {
+                column.push(block);
+            }
+        }
+        let mut z = Envelope {
+            first: l.first.clone(),
+            start: l.start.clone(),
+            values: vec![0.0; l.values.len()],
+        };
+        let mut reach = Vec::new();
+        for i in (0..n).rev() {
+            // The rows k > i of L's column i: the rest of i's own block, then the blocks below.
+            let b = i / 3;
+            reach.clear();
+            reach.extend(i + 1..3 * b + 3);
+            reach.extend(below[b].iter().flat_map(|&block| 3 * block..3 * block + 3));
+            let lii = self.diag(i);
+            let weighted = |z: &Envelope, j: usize| -> f64 {
+                reach.iter().map(|&k| l.get(k, i) * z.get(k, j)).sum()
+            };
+            for &j in &reach {
+                let v = -weighted(&z, j) / lii;
+                z.set(j, i, v);
+            }
+            let v = (1.0 / lii - weighted(&z, i)) / lii;
+            z.set(i, i, v);
+        }
+        z
     }
 }
 
@@ -257,26 +296,25 @@ pub fn marginal_covariances(graph: &PoseGraph) -> Result<Vec<Matrix3<f64>>, Grap
 }
 
 fn marginals_from(graph: &PoseGraph, factor: &EnvelopeFactor) -> Vec<Matrix3<f64>> {
+    let z = factor.selected_inverse();
     (0..graph.node_count())
         .map(|node| match graph.free_index(node) {
-            Some(b) => factor.covariance_block(b),
+            Some(b) => Matrix3::from_fn(|p, q| z.get(3 * b + p, 3 * b + q)),
             None => Matrix3::zeros(),
         })
         .collect()
 }
 
-/// A-optimality, n / trace(Ω⁻¹). The trace comes from the 3×3 marginal
-/// blocks, one sparse forward solve per column: O(n · |L|), instant at widget
-/// size and about half a second for a 3000-node chain.
+/// A-optimality, n / trace(Ω⁻¹). The trace is the diagonal of the selected
+/// inverse, which costs about as much as the factorisation.
 pub fn a_optimality(graph: &PoseGraph) -> Result<f64, GraphError> {
     let factor = information_factor(graph)?;
     Ok(a_opt_from(&factor))
 }
 
 fn a_opt_from(factor: &EnvelopeFactor) -> f64 {
-    let trace: f64 = (0..factor.dim() / 3)
-        .map(|b| factor.covariance_block(b).trace())
-        .sum();
+    let z = factor.selected_inverse();
+    let trace: f64 = (0..factor.dim()).map(|i| z.get(i, i)).sum();
     factor.dim() as f64 / trace
 }
 

@@ -3,8 +3,8 @@
 use ch24_explore::g2o::{read_g2o, write_g2o};
 use ch24_explore::graph_optimizer::{chi2, optimize, GaussNewton};
 use ch24_explore::optimality::{
-    criteria, factor_log_det, log_det, log_det_with_factor, loop_closure_increment,
-    marginal_covariances,
+    criteria, factor_log_det, information_factor, log_det, log_det_with_factor,
+    loop_closure_increment, marginal_covariances,
 };
 use ch24_explore::pose_graph::{
     information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information, PoseGraph,
@@ -120,6 +120,24 @@ proptest! {
             let diff: Matrix3<f64> = dense - marginal;
             prop_assert!(diff.abs().max() <= 1e-9 * dense.abs().max().max(1e-12));
         }
+    }
+
+    #[test]
+    fn the_selected_inverse_is_the_dense_inverse_inside_the_envelope(seed in any::<u64>(), free in 1usize..9, extra in 0usize..4) {
+        let g = random_graph(seed, free, extra);
+        let inv = g.information_dense().unwrap().try_inverse().unwrap();
+        let z = information_factor(&g).unwrap().selected_inverse();
+        let scale = inv.abs().max();
+        let mut inside = 0;
+        for i in 0..z.dim() {
+            for j in 0..=i {
+                if z.contains(i, j) {
+                    inside += 1;
+                    prop_assert!((z.get(i, j) - inv[(i, j)]).abs() <= 1e-9 * scale, "({}, {})", i, j);
+                }
+            }
+        }
+        prop_assert!(inside >= 6 * z.dim() / 3, "every diagonal block is inside");
     }
 
     #[test]

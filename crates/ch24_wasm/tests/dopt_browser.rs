@@ -115,8 +115,8 @@ fn decision_graph_and_summary_are_plain_objects() {
     }
     let summary: Summary = from_js(s.summary().unwrap());
     assert_eq!(summary.seed, 24);
-    assert_eq!(summary.push_on.digest, "4d0d4e1af913b609");
-    assert_eq!(summary.close_loop.digest, "f082a439ee609d9d");
+    assert_eq!(summary.push_on.digest, "c5339a51b3ca54b8");
+    assert_eq!(summary.close_loop.digest, "b000c4bf5cf69e3b");
 }
 
 #[wasm_bindgen_test]
