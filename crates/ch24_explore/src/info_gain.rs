@@ -63,10 +63,17 @@ pub fn cell_mutual_information(p: f64, q: f64) -> f64 {
     if !(p > 0.0 && p < 1.0 && (0.0..=1.0).contains(&q)) {
         return 0.0;
     }
+    // Gibbs' inequality makes the difference non-negative; the floor only
+    // removes rounding below zero (a few ulps, tested below).
+    entropy_drop(p, q).max(0.0)
+}
+
+/// H(mᵢ) − E_z[H(mᵢ | z)], as computed, before the floor at zero.
+fn entropy_drop(p: f64, q: f64) -> f64 {
     let o = observe(p, q);
     let expected = o.p_reads_occupied * binary_entropy(o.posterior_if_occupied)
         + (1.0 - o.p_reads_occupied) * binary_entropy(o.posterior_if_free);
-    (binary_entropy(p) - expected).max(0.0)
+    binary_entropy(p) - expected
 }
 
 /// One cell's share of a beam.
@@ -267,13 +274,40 @@ mod tests {
     }
 
     #[test]
-    fn gains_are_never_negative() {
-        for a in 0..=200 {
+    fn gains_are_non_negative_before_the_floor_and_zero_only_for_a_useless_sensor() {
+        for a in 1..200 {
             for b in 0..=20 {
                 let p = a as f64 / 200.0;
                 let q = 0.5 + b as f64 / 40.0;
-                assert!(cell_mutual_information(p, q) >= 0.0, "p {p} q {q}");
+                let drop = entropy_drop(p, q);
+                // The floor in cell_mutual_information hides rounding, not a sign error.
+                assert!(drop >= -1e-15, "p {p} q {q}: {drop}");
+                if b > 0 {
+                    assert!(
+                        drop > 0.0,
+                        "an informative sensor teaches something: p {p} q {q}"
+                    );
+                } else {
+                    assert!(drop.abs() < 1e-15, "q = 1/2 teaches nothing: p {p}");
+                }
             }
+        }
+    }
+
+    #[test]
+    fn a_nearly_certain_cell_is_worth_nearly_nothing() {
+        // The limit p → 0 (and 1), approached rather than fed to the guard.
+        for p in [1e-3, 1e-6, 1e-9] {
+            let near_free = cell_mutual_information(p, 0.9);
+            let near_occupied = cell_mutual_information(1.0 - p, 0.9);
+            assert!(
+                near_free > 0.0 && near_free < 20.0 * p,
+                "p {p}: {near_free}"
+            );
+            assert!(
+                near_occupied > 0.0 && near_occupied < 20.0 * p,
+                "1 − p {p}: {near_occupied}"
+            );
         }
     }
 

@@ -1,0 +1,76 @@
+//! The figures the README sets beside the chapter's are the ones the core
+//! computes: its ablation table (seeds 1–10, w_C = 0.35) and its stopping
+//! table (utility, seed 1), checked cell by cell as the README rounds them.
+//! A change that moves a figure fails here until the README says so.
+
+use ch24_explore::ablation::{ablation, AblationRow};
+use ch24_explore::policy::Policy;
+use ch24_explore::stopping::StoppingCurve;
+use ch24_explore::world::World;
+
+const README: &str = include_str!("../../../README.md");
+
+/// The cells of the first table row that starts with `| label`, each cut at
+/// its first " (" (where the README puts the chapter's figure).
+fn ours(label: &str, after: &str) -> Vec<String> {
+    let start = README
+        .find(after)
+        .unwrap_or_else(|| panic!("README has no {after:?}"));
+    let line = README[start..]
+        .lines()
+        .find(|l| l.starts_with(&format!("| {label}")))
+        .unwrap_or_else(|| panic!("README has no row {label:?} after {after:?}"));
+    line.trim_matches('|')
+        .split('|')
+        .skip(1)
+        .map(|cell| cell.split(" (").next().unwrap().trim().to_string())
+        .collect()
+}
+
+fn row_cells(row: &AblationRow) -> Vec<String> {
+    let median = row
+        .median_distance_to_target_m
+        .map_or("—".to_string(), |m| format!("{m:.1} m"));
+    vec![
+        format!("{}/{}", row.reached, row.runs),
+        median,
+        format!("{:.1} m", row.mean_total_distance_m),
+        format!("{:.0} b", row.mean_final_entropy_bits),
+        format!("{:.1} %", 100.0 * row.mean_cells_resolved),
+        format!("{:.1}", row.mean_bits_per_metre),
+    ]
+}
+
+#[test]
+fn the_ablation_table_is_the_one_the_core_computes() {
+    let table = ablation(&World::apartment(), 0.35, 10).unwrap();
+    let header = "| policy | runs reaching 4000 of 4800 bits";
+    for (row, label) in table
+        .rows
+        .iter()
+        .zip(["lawnmower", "nearest frontier", "utility"])
+    {
+        assert_eq!(ours(label, header), row_cells(row), "{label}");
+    }
+}
+
+#[test]
+fn the_stopping_table_is_the_one_the_core_computes() {
+    let curve = StoppingCurve::new(&World::apartment(), Policy::Utility, 1, 0.35).unwrap();
+    let header = "| ε (b/m) | stops after";
+    for eps in ["15", "6", "4", "2", "0.5"] {
+        let s = curve.stop_at(eps.parse().unwrap()).unwrap();
+        let want = vec![
+            format!("{:.1} m", s.distance_m),
+            format!("{:.1} %", 100.0 * s.share),
+            format!("{:.1} m", s.remaining_m),
+            format!("{:.1} %", 100.0 * s.remaining_share),
+        ];
+        assert_eq!(ours(&format!("{eps} |"), header), want, "ε = {eps}");
+    }
+    let full = format!(
+        "the full run with the floor off drives\n{:.1} m, clears {:.0} bits",
+        curve.total_distance_m, curve.full_cleared_bits
+    );
+    assert!(README.contains(&full), "README should say: {full}");
+}
