@@ -4,6 +4,8 @@
 //! incomplete; nearest frontier stalling at C = 0 (few runs reach the target,
 //! best bits per metre); utility reaching 4000 bits in less median distance
 //! than both; a high w_C pricing the information term out of the argmax.
+//! And the completeness caveat: one cell too much inflation closes a 0.9 m
+//! doorway, and the run reports completion with a wing unmapped.
 
 use ch24_explore::explorer::{Config, Explorer, StopReason, Summary};
 use ch24_explore::info_gain::expected_gain;
@@ -222,4 +224,52 @@ fn candidate_gains_are_never_negative_along_a_run() {
             assert!(c.info_bits >= 0.0 && c.cost_m >= 0.0);
         }
     }
+}
+
+/// Two rooms joined by a 0.9 m doorway (six cells at 15 cm), the robot in the west one.
+fn two_rooms_and_a_doorway() -> World {
+    let (w, h, wall_x) = (41, 22, 20);
+    let mut text = String::new();
+    for y in 0..h {
+        for x in 0..w {
+            let border = x == 0 || y == 0 || x == w - 1 || y == h - 1;
+            let door = (8..14).contains(&y);
+            text.push(match (x, y) {
+                (5, 10) => 'R',
+                _ if border || (x == wall_x && !door) => '#',
+                _ => '.',
+            });
+        }
+        text.push('\n');
+    }
+    World::from_ascii(&text, 0.15).unwrap()
+}
+
+#[test]
+fn one_cell_too_much_inflation_closes_a_doorway_and_the_run_reports_completion_early() {
+    let run = |inflation: usize| {
+        let mut config = Config::new(Policy::Utility);
+        config.inflation = inflation;
+        let mut e = Explorer::new(two_rooms_and_a_doorway(), config, 1).unwrap();
+        let summary = e.run_to_end();
+        (summary, e.frontiers().len())
+    };
+    // Inflated by two cells the doorway keeps a two-cell lane and both rooms get mapped.
+    let (open, _) = run(2);
+    // By three it closes: the east room's frontiers are still on the map, but none is
+    // reachable, so the explorer stops as if there were nothing left to explore.
+    let (closed, frontiers_left) = run(3);
+    assert!(
+        open.cells_resolved > 0.9,
+        "open doorway: {}",
+        open.cells_resolved
+    );
+    assert_eq!(closed.stop_reason, StopReason::NoFrontiers);
+    assert!(frontiers_left > 0, "the east room's frontiers stay drawn");
+    assert!(
+        closed.cells_resolved < 0.75 && closed.cells_resolved < open.cells_resolved - 0.2,
+        "closed doorway resolved {} of the map (open: {})",
+        closed.cells_resolved,
+        open.cells_resolved
+    );
 }
