@@ -225,9 +225,14 @@ mod tests {
         assert!(close(p_free, 0.18, 1e-12));
         assert!(close(o.posterior_if_free, 0.5, 1e-12));
         assert!(close(o.posterior_if_occupied, 0.9878, 5e-5));
-        // The free reading raises this cell's entropy from 0.469 to 1 bit...
-        assert!(binary_entropy(o.posterior_if_free) > binary_entropy(0.9));
-        // ...yet on average the reading is worth 0.2111 bits.
+        // The free reading raises this cell's entropy by 0.531 bits, from 0.469 to 1 ...
+        let rise = binary_entropy(o.posterior_if_free) - binary_entropy(0.9);
+        assert!(close(rise, 0.531, 5e-4), "{rise}");
+        // ... the occupied one lowers it to 0.0950, so E_z[H] = 0.18 · 1 + 0.82 · 0.0950 ...
+        assert!(close(binary_entropy(o.posterior_if_occupied), 0.0950, 5e-5));
+        let expected = p_free * 1.0 + o.p_reads_occupied * binary_entropy(o.posterior_if_occupied);
+        assert!(close(expected, 0.2579, 5e-5), "{expected}");
+        // ... and on average the reading is worth 0.4690 − 0.2579 = 0.2111 bits.
         let i = cell_mutual_information(0.9, 0.9);
         assert!(close(i, 0.2111, 5e-5), "{i}");
     }
@@ -257,6 +262,9 @@ mod tests {
     fn worse_sensor_q_0_7_gives_0_2300_bits() {
         let r = ray_info_gain(&[0.5; 5], 0.7, MIN_REACH);
         assert!(close(r.total, 0.2300, 1e-4), "{}", r.total);
+        // Exercise 2: a factor of 4.5 for a sensor only 22 % less reliable.
+        let ratio = ray_info_gain(&[0.5; 5], 0.9, MIN_REACH).total / r.total;
+        assert!(close(ratio, 4.5, 0.05), "{ratio}");
     }
 
     #[test]
