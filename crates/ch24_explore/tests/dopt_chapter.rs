@@ -84,12 +84,19 @@ fn closing_the_loop_raises_d_opt_and_lowers_the_error() {
     // The golden seeds; see the next test for why not every seed.
     for seed in [1, 24, 2026] {
         let s = run(seed);
-        let (push, close) = (s.push_on.summary(), s.close_loop.summary());
+        let close = s.close_loop.summary();
         assert!(close.d_opt_after > close.d_opt_before * 1.01, "seed {seed}");
         assert!(close.error_after_m < close.error_before_m, "seed {seed}");
-        // The raw determinant barely separates the branches; Dopt does.
-        let raw = (close.delta_log_det - push.delta_log_det) / push.delta_log_det;
-        assert!(raw.abs() < 0.1, "seed {seed}: {raw}");
+        // The raw determinant puts the branches within 2 % of each other (it mostly
+        // counts nodes); Dopt separates them several times more clearly.
+        let (push_after, close_after) = (&s.push_on.after, &s.close_loop.after);
+        let raw = (close_after.log_det - push_after.log_det) / push_after.log_det;
+        assert!(raw > 0.0 && raw < 0.02, "seed {seed}: log det {raw}");
+        let normalised = close_after.d_opt / push_after.d_opt - 1.0;
+        assert!(
+            normalised > 5.0 * raw,
+            "seed {seed}: Dopt {normalised} vs log det {raw}"
+        );
     }
 }
 
