@@ -54,7 +54,7 @@ try {
     table.scrollIntoView();
     await table.whenReady();
     const timeAt = async (wC) => {
-      const next = table.nextTable();
+      const next = table.nextTable(wC);
       document.getElementById('chaser').setAttribute('w-c', String(wC));
       return (await next).wallMs;
     };

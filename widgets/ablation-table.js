@@ -169,10 +169,20 @@ export class AblationTable extends ChapterWidget {
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, ms, wallMs, table } }));
   }
 
-  /** Resolves the next table computed (JS API; also what the tests wait on). */
-  nextTable() {
-    return new Promise((resolve) =>
-      this.addEventListener('computed', (e) => resolve(e.detail), { once: true }));
+  /**
+   * Resolves the next table computed (JS API; also what the tests wait on), or with
+   * `wC`, the next one computed for that w_C: a table already on its way for an
+   * earlier value may land first.
+   */
+  nextTable(wC) {
+    return new Promise((resolve) => {
+      const take = (e) => {
+        if (wC !== undefined && e.detail.w_c !== wC) return;
+        this.removeEventListener('computed', take);
+        resolve(e.detail);
+      };
+      this.addEventListener('computed', take);
+    });
   }
 }
 

@@ -52,7 +52,7 @@ async function tableCells(page) {
 async function followWc(page, wC) {
   return page.evaluate(async (value) => {
     const table = document.querySelector('ablation-table');
-    const next = table.nextTable();
+    const next = table.nextTable(value);
     document.getElementById('chaser').setAttribute('w-c', String(value));
     const { w_c, ms, wallMs, table: result } = await next;
     return { w_c, ms, wallMs, runs: result.runs };
@@ -175,7 +175,7 @@ test.describe('live ablation table', () => {
         last = now;
         ticks++;
       }, 16);
-      const next = table.nextTable();
+      const next = table.nextTable(value);
       document.getElementById('chaser').setAttribute('w-c', String(value));
       const { ms, wallMs } = await next;
       clearInterval(timer);
