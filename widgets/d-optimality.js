@@ -21,6 +21,9 @@ const BRANCH_SHORT = { push_on: 'push on', close_loop: 'close the loop' };
 const ELLIPSE_SCALES = [0.1, 0.2, 0.5, 1, 2, 3, 5, 10, 20, 50, 100];
 const LARGEST_DRAWN_SEMI_AXIS_M = 1.4;
 const LOOP_ARC_BULGE_M = 0.9;
+// A loaded g2o graph larger than this gets its criteria but no drawing: its path data
+// alone would run to megabytes.
+const MAX_DRAWN_NODES = 20_000;
 // Room letters for orientation, placed beside the path the core drives (metres).
 const ROOM_LABELS = [['A', 1.0, 0.6], ['B', 6.0, 0.6], ['C', 10.5, 0.6], ['D', 11.4, 6.5], ['E', 6.0, 8.55]];
 
@@ -543,10 +546,15 @@ export class DOptimality extends ChapterWidget {
         return null;
       }
     });
-    this.g2oFigure.hidden = !shape;
-    if (!shape) return null;
-    this.drawG2o(shape);
-    const counts = `${source}: ${shape.nodes.length} nodes, ${shape.edges.length} edges`;
+    if (!shape) {
+      this.g2oFigure.hidden = true;
+      return null;
+    }
+    const drawn = shape.nodes.length <= MAX_DRAWN_NODES;
+    if (drawn) this.drawG2o(shape);
+    this.g2oFigure.hidden = !drawn;
+    const counts = `${source}: ${shape.nodes.length} nodes, ${shape.edges.length} edges` +
+      (drawn ? '' : ` (not drawn: more than ${MAX_DRAWN_NODES} nodes)`);
     this.g2oResult(`${counts} · computing the criteria…`, false);
     this.g2oOut.classList.add('busy');
     let c;
@@ -579,13 +587,14 @@ export class DOptimality extends ChapterWidget {
     const xs = nodes.map((n) => n.x);
     const ys = nodes.map((n) => -n.y); // y up in the file, down in SVG
     // The bounding box, padded, and widened so that a straight chain is not a sliver.
-    const size = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 1e-9);
-    const span = (v) => {
-      const [lo, hi] = [Math.min(...v), Math.max(...v)];
+    const range = (v) => v.reduce(([lo, hi], x) => [Math.min(lo, x), Math.max(hi, x)], [Infinity, -Infinity]);
+    const [rx, ry] = [range(xs), range(ys)];
+    const size = Math.max(rx[1] - rx[0], ry[1] - ry[0], 1e-9);
+    const span = ([lo, hi]) => {
       const half = Math.max(hi - lo, 0.25 * size) / 2 + 0.05 * size;
       return [(lo + hi) / 2 - half, 2 * half];
     };
-    const [[x0, w], [y0, ht]] = [span(xs), span(ys)];
+    const [[x0, w], [y0, ht]] = [span(rx), span(ry)];
     this.g2oShape.setAttribute('viewBox', `${x0} ${y0} ${w} ${ht}`);
     const at = (i) => `${xs[i]} ${ys[i]}`;
     const path = (kind) => edges.filter((e) => e.kind === kind).map((e) => `M${at(e.from)}L${at(e.to)}`).join('');

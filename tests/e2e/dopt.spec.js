@@ -271,6 +271,16 @@ test('a graph of thousands of nodes is drawn at once and its criteria, equal to 
   expect(r.maxGap).toBeLessThan(250); // the page never froze
 });
 
+test('a graph too large to draw still gets its criteria, and says why it is not drawn', async ({ page }) => {
+  const el = await openWidget(page);
+  await el.locator('.dopt-g2o summary').click();
+  const text = spiralG2o(25_000, 5_000);
+  await el.locator('input.g2o-file').setInputFiles({ name: 'long.g2o', mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await expect(el.locator('.g2o-result.ok:not(.busy)')).toContainText('log det', { timeout: 30_000 });
+  await expect(el.locator('.g2o-result')).toContainText('long.g2o: 25000 nodes, 25004 edges (not drawn: more than 20000 nodes)');
+  await expect(el.locator('.g2o-figure')).toBeHidden();
+});
+
 test('the newest g2o wins: a small graph pasted while a large one computes is the one shown', async ({ page }) => {
   const el = await openWidget(page);
   await el.locator('.dopt-g2o summary').click();
