@@ -4,6 +4,7 @@
 //! A change that moves a figure fails here until the README says so.
 
 use ch24_explore::ablation::{ablation, AblationRow};
+use ch24_explore::explorer::{Config, Explorer};
 use ch24_explore::policy::Policy;
 use ch24_explore::stopping::StoppingCurve;
 use ch24_explore::world::World;
@@ -73,4 +74,35 @@ fn the_stopping_table_is_the_one_the_core_computes() {
         curve.total_distance_m, curve.full_cleared_bits
     );
     assert!(README.contains(&full), "README should say: {full}");
+}
+
+#[test]
+fn the_w_c_example_flips_where_the_readme_says() {
+    // Seed 1, step 35: the runs at w_C = 0.9 and 1.0 are identical up to this
+    // decision, which each scores over the same candidates and settles differently.
+    let decision_at = |w_c: f64| {
+        let config = Config::new(Policy::Utility).with_w_c(w_c);
+        let mut e = Explorer::new(World::apartment(), config, 1).unwrap();
+        e.decide(); // as the widget does, so that its decision count matches
+        for _ in 0..35 {
+            e.step();
+        }
+        assert_eq!(e.decisions(), 10);
+        e.last_decision().unwrap().clone()
+    };
+    let (low, high) = (decision_at(0.9), decision_at(1.0));
+    assert_eq!(low.target, Some([9, 30]));
+    assert_eq!(high.target, Some([43, 9]));
+    let by_target = |t: [usize; 2]| low.candidates.iter().find(|c| c.target == t).unwrap();
+    let (far, cheap) = (by_target([9, 30]), by_target([43, 9]));
+    let tie = (far.info_bits - cheap.info_bits) / (far.cost_m - cheap.cost_m);
+    let text = format!(
+        "the far frontier at (9, 30), {:.1} bits for {:.1} m, wins up to `w_C = 0.9`; the cheap one \
+         at (43, 9), {:.1} bits for {:.1} m, from 1.0; they tie at {tie:.2}",
+        far.info_bits, far.cost_m, cheap.info_bits, cheap.cost_m
+    );
+    assert!(
+        README.replace('\n', " ").contains(&text),
+        "README should say: {text}"
+    );
 }
