@@ -53,6 +53,13 @@ fn the_ablation_table_is_the_one_the_core_computes() {
     {
         assert_eq!(ours(label, header), row_cells(row), "{label}");
     }
+    // Nearest frontier's stall, as the paragraph under the table counts it.
+    let nearest = &table.rows[1];
+    let stall = format!("({} of its {} steps)", nearest.stall_steps, nearest.steps);
+    assert!(
+        README.replace('\n', " ").contains(&stall),
+        "README should say: {stall}"
+    );
 }
 
 #[test]
