@@ -1,7 +1,10 @@
 //! The figures the README sets beside the chapter's are the ones the core
-//! computes: its ablation table (seeds 1–10, w_C = 0.35) and its stopping
-//! table (utility, seed 1), checked cell by cell as the README rounds them.
-//! A change that moves a figure fails here until the README says so.
+//! computes: the Frontier Chaser's ablation table (seeds 1–10, w_C = 0.35),
+//! stopping table (utility, seed 1) and w_C example; the Disambiguation
+//! Detour's success rates, digests, alcove gain and flip noise; the
+//! D-optimality scenario rows and loop-closure check. Each is checked as the
+//! README rounds it, so a change that moves a figure fails here until the
+//! README says so.
 
 use ch24_explore::ablation::{ablation, AblationRow};
 use ch24_explore::explorer::{Config, Explorer};
@@ -112,4 +115,62 @@ fn the_w_c_example_flips_where_the_readme_says() {
         README.replace('\n', " ").contains(&text),
         "README should say: {text}"
     );
+}
+
+#[test]
+fn the_detour_figures_are_the_ones_the_core_computes() {
+    use ch24_explore::active_localization::{
+        flip_noise, run_trials, start_candidates, DetourConfig, Policy, DEFAULT_BASE_SEED,
+    };
+    let config = DetourConfig::with_noise(0.1);
+    for (policy, label) in [
+        (Policy::EntropyGreedy, "entropy-greedy"),
+        (Policy::GoalGreedy, "goal-greedy"),
+    ] {
+        let s = run_trials(&config, 200, policy, DEFAULT_BASE_SEED).unwrap();
+        let want = vec![
+            format!("{:.1} %", 100.0 * s.success_rate),
+            format!("`{}`", s.digest),
+        ];
+        assert_eq!(
+            ours(label, "| policy | success | digest |"),
+            want,
+            "{label}"
+        );
+    }
+    let alcove = start_candidates(&config)
+        .unwrap()
+        .into_iter()
+        .find(|c| c.name == "alcove_detour")
+        .unwrap();
+    let flip = flip_noise(&config).unwrap().unwrap();
+    let text = format!(
+        "The alcove detour is worth {:.3} bits at the start; above noise ≈ {flip:.4}",
+        alcove.info_bits
+    );
+    assert!(README.contains(&text), "README should say: {text}");
+}
+
+#[test]
+fn the_d_optimality_figures_are_the_ones_the_core_computes() {
+    use ch24_explore::active_slam::{worked_example, Scenario, ScenarioConfig, CHAIN_SEED};
+    let s = Scenario::run(&ScenarioConfig::default()).unwrap();
+    for (branch, after) in [
+        (&s.push_on, "| push on |"),
+        (&s.close_loop, "| close the loop |"),
+    ] {
+        let b = branch.summary();
+        let want = [
+            format!("+{:.2}", b.delta_log_det),
+            format!("{:.2} → {:.2}", b.d_opt_before, b.d_opt_after),
+            format!("{:.2} → {:.2} m", b.error_before_m, b.error_after_m),
+        ];
+        assert_eq!(ours("| ours", after)[1..], want, "{after}");
+    }
+    let closure = worked_example(CHAIN_SEED).unwrap().loop_closure;
+    let text = format!(
+        "{:.2} / {:.2} (**+{:.3}** nats; determinant lemma {:.3})",
+        closure.log_det_after, closure.d_opt_after, closure.increment, closure.closed_form
+    );
+    assert!(README.contains(&text), "README should say: {text}");
 }
