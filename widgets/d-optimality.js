@@ -60,6 +60,8 @@ function signed(x, digits) {
   return `${x > 0 ? '+' : '−'}${magnitude}`;
 }
 const round = (x) => Math.round(x * 1000) / 1000;
+/** One entry of a legend: a swatch styled by `cls`, then its label. */
+const key = (cls, text) => h('span', { class: `key ${cls}` }, h('span', { class: 'swatch', 'aria-hidden': 'true' }), text);
 /** Four decimals, or four significant digits for a value they would print as 0.0000. */
 const fmtSmall = (x) => (x !== 0 && Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
 
@@ -347,7 +349,6 @@ export class DOptimality extends ChapterWidget {
 
   renderLegend(graph) {
     const loops = graph.edges.filter((e) => e.kind === 'loop_closure').length;
-    const key = (cls, text) => h('span', { class: `key ${cls}` }, h('span', { class: 'swatch', 'aria-hidden': 'true' }), text);
     this.legend.replaceChildren(
       key('odometry', 'odometry factor'),
       key('loop-closure', `loop closure${loops ? '' : ' (none yet)'}`),
@@ -507,7 +508,6 @@ export class DOptimality extends ChapterWidget {
     const run = h('button', { type: 'button', text: 'Compute criteria' });
     this.g2oOut = h('output', { class: 'g2o-result' });
     this.g2oShape = s('svg', { class: 'g2o-shape', role: 'img', 'aria-label': 'The loaded pose graph' });
-    const key = (cls, text) => h('span', { class: `key ${cls}` }, h('span', { class: 'swatch', 'aria-hidden': 'true' }), text);
     this.g2oFigure = h('figure', { class: 'g2o-figure', hidden: true }, this.g2oShape,
       h('figcaption', { class: 'g2o-legend' },
         key('odometry', 'edge between consecutive ids'), key('loop-closure', 'any other edge'),
@@ -551,20 +551,25 @@ export class DOptimality extends ChapterWidget {
       return null;
     }
     const drawn = shape.nodes.length <= MAX_DRAWN_NODES;
-    if (drawn) this.drawG2o(shape);
-    this.g2oFigure.hidden = !drawn;
     const counts = `${source}: ${shape.nodes.length} nodes, ${shape.edges.length} edges` +
       (drawn ? '' : ` (not drawn: more than ${MAX_DRAWN_NODES} nodes)`);
     this.g2oResult(`${counts} · computing the criteria…`, false);
     this.g2oOut.classList.add('busy');
-    let c;
-    try {
-      c = (await runInWorker('g2oCriteria', text)).result;
-    } catch (err) {
-      if (ticket === this.g2oTicket) this.g2oResult(`${source}: ${err.message}`, true);
+    // Settled at once into a value, so that a refusal landing before it is awaited
+    // (or after a newer file took over) is never an unhandled rejection.
+    const job = runInWorker('g2oCriteria', text).then(({ result }) => ({ result }), (error) => ({ error }));
+    // Draw in a task of its own: reading and drawing a large graph in one would
+    // hold the page twice as long.
+    await new Promise((resolve) => setTimeout(resolve));
+    if (ticket !== this.g2oTicket) return null;
+    if (drawn) this.drawG2o(shape);
+    this.g2oFigure.hidden = !drawn;
+    const { result: c, error } = await job;
+    if (ticket !== this.g2oTicket) return null;
+    if (error) {
+      this.g2oResult(`${source}: ${error.message}`, true);
       return null;
     }
-    if (ticket !== this.g2oTicket) return null;
     this.g2oResult(
       `${counts} · log det Ω ${fmt(c.log_det, 3)} nats · ` +
         `Dopt ${fmt(c.d_opt, 3)} · A-opt ${fmt(c.a_opt, 3)} · E-opt ${fmtSmall(c.e_opt)}`,

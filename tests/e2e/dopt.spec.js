@@ -205,6 +205,14 @@ test('a malformed g2o upload shows an error naming the line; a good one its crit
   await expect(el.locator('svg.g2o-shape')).toBeVisible();
   await expect(el.locator('.g2o-figure figcaption')).toContainText('first vertex (the gauge)');
   await expect(el.locator('svg.g2o-shape path.dopt-edge.odometry')).toHaveAttribute('d', 'M0 0L1 0');
+
+  // A disconnected graph reads fine; the worker's refusal names the node and hides the drawing.
+  const disconnected = 'VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nVERTEX_SE2 7 2 0 0\nEDGE_SE2 0 1 1 0 0 400 0 0 400 0 400\n';
+  const got = await page.evaluate((t) => document.getElementById('dopt').loadG2o(t, 'split.g2o'), disconnected);
+  expect(got).toBeNull();
+  await expect(el.locator('.g2o-result.error')).toContainText('split.g2o:');
+  await expect(el.locator('.g2o-result.error')).toContainText('node 7');
+  await expect(el.locator('.g2o-figure')).toBeHidden();
 });
 
 /** A g2o file of `n` poses on a square spiral, closing a loop 100 poses back every `every` poses. */
