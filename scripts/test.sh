@@ -10,6 +10,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 
+# Property tests draw from a fixed seed, so a commit passes or fails the same way
+# every time; the README's hunting command draws fresh worlds instead.
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-24}"
+
 log=$(mktemp -d)
 stage() { printf '\n\033[1m== %s\033[0m\n' "$1"; }
 started=$SECONDS

@@ -69,7 +69,14 @@ test('without JavaScript every figure still says something', async ({ browser, b
 test('the built package works from another static file server too', async ({ browser }) => {
   // Python's http.server: no CSP header, its own MIME table, no knowledge of the project.
   const { spawn } = await import('node:child_process');
-  const port = 8400 + Math.floor(Math.random() * 400);
+  // A port the system has just handed out, not a random draw that might be taken.
+  const net = await import('node:net');
+  const port = await new Promise((resolve) => {
+    const probe = net.createServer().listen(0, '127.0.0.1', () => {
+      const { port: p } = probe.address();
+      probe.close(() => resolve(p));
+    });
+  });
   const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', 'dist'], { stdio: 'ignore' });
   try {
     const page = await browser.newPage();

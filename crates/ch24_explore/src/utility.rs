@@ -69,9 +69,8 @@ pub struct Candidate {
 
 /// Scores one candidate per reachable frontier region.
 ///
-/// The target is the cheapest reachable cell within `radius` cells of the
-/// representative ([`NavField::cheapest_reachable`]), which also covers a
-/// representative that inflation has made unreachable.
+/// The target is given by [`region_target`]; a region none of whose cells is
+/// reachable has no candidate.
 pub fn score_candidates(
     grid: &OccGrid,
     frontiers: &[Frontier],
@@ -83,8 +82,7 @@ pub fn score_candidates(
 ) -> Vec<Candidate> {
     let mut out = Vec::with_capacity(frontiers.len());
     for (k, f) in frontiers.iter().enumerate() {
-        let rep = (f.representative[0], f.representative[1]);
-        let Some((target, cost)) = nav.cheapest_reachable(rep, radius) else {
+        let Some((target, cost)) = region_target(grid, f, nav, radius) else {
             continue;
         };
         let (tx, ty) = grid.xy(target);
@@ -110,6 +108,42 @@ pub fn score_candidates(
     }
     sort_candidates(&mut out);
     out
+}
+
+/// Where the robot goes to look at region `f`: the cheapest reachable cell
+/// within `radius` cells of the representative
+/// ([`NavField::cheapest_reachable`], the chapter's target rule, which also
+/// covers a representative that inflation has made unreachable).
+///
+/// Regions are 8-connected but the robot never cuts a wall corner, so a
+/// region can straddle a corner: its representative is then walled off from
+/// the robot while other members are not. When nothing within `radius` of the
+/// representative is reachable, the rule is applied to the reachable member
+/// nearest the representative instead (ties to the cheaper, then the lower
+/// index). A region is skipped only when none of its cells is reachable, so a
+/// map is never declared finished while a reachable frontier cell is left.
+pub fn region_target(
+    grid: &OccGrid,
+    f: &Frontier,
+    nav: &NavField,
+    radius: usize,
+) -> Option<(usize, f64)> {
+    let rep = (f.representative[0], f.representative[1]);
+    if let Some(t) = nav.cheapest_reachable(rep, radius) {
+        return Some(t);
+    }
+    let d2 = |c: &[usize; 2]| {
+        let (dx, dy) = (c[0] as i64 - rep.0 as i64, c[1] as i64 - rep.1 as i64);
+        dx * dx + dy * dy
+    };
+    let member = f
+        .cells
+        .iter()
+        .map(|c| (d2(c), nav.cost(grid.index(c[0], c[1])), c))
+        .filter(|m| m.1.is_finite())
+        .min_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)))?
+        .2;
+    nav.cheapest_reachable((member[0], member[1]), radius)
 }
 
 /// Best first: utility descending, then cost ascending, then frontier index.

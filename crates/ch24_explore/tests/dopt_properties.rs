@@ -1,5 +1,7 @@
 //! Property tests of the pose graph's information matrix and criteria.
 
+mod common;
+
 use ch24_explore::g2o::{read_g2o, write_g2o};
 use ch24_explore::graph_optimizer::{chi2, optimize, GaussNewton};
 use ch24_explore::optimality::{
@@ -13,11 +15,6 @@ use ch24_explore::rng::SeededRng;
 use ch24_explore::se2::Pose2;
 use nalgebra::Matrix3;
 use proptest::prelude::*;
-
-fn config() -> ProptestConfig {
-    // The machine is shared: a few dozen cases per property is plenty here.
-    ProptestConfig::with_cases(32)
-}
 
 fn random_information(rng: &mut SeededRng) -> Information {
     information_from_sigmas(
@@ -62,7 +59,7 @@ fn random_graph(seed: u64, free: usize, extra: usize) -> PoseGraph {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(common::cases(32))]
 
     #[test]
     fn tree_identity_holds_for_random_trees(seed in any::<u64>(), free in 1usize..25) {

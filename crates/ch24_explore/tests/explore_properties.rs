@@ -1,6 +1,8 @@
 //! Property tests on random floorplans, and the completeness argument with an
 //! ideal sensor.
 
+mod common;
+
 use ch24_explore::explorer::{Config, Explorer, StopReason};
 use ch24_explore::frontier::detect_frontiers;
 use ch24_explore::grid::{CellClass, Thresholds};
@@ -69,7 +71,7 @@ fn ideal(policy: Policy) -> Config {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    #![proptest_config(common::cases(32))]
 
     #[test]
     fn random_floorplans_never_panic_and_frontiers_are_frontiers(
@@ -147,50 +149,61 @@ proptest! {
         w in 5usize..16, h in 5usize..12, seed in any::<u64>(), blocks in 0usize..8, policy in 1usize..3,
     ) {
         let Some(world) = random_world(w, h, seed, blocks) else { return Ok(()); };
-        let reachable = world.reachable_from_start();
-        let mut e = Explorer::new(world, ideal(Policy::ALL[policy]), seed).unwrap();
-        let s = e.run_to_end();
-        // Termination. `Stalled` is the one legitimate alternative: beams pass
-        // diagonally between two walls that touch at a corner, which the
-        // robot cannot, so it may see a frontier it can only look at from a
-        // proxy cell that never resolves it (the chapter's blacklist case).
-        prop_assert!(
-            matches!(s.stop_reason, StopReason::NoFrontiers | StopReason::Stalled),
-            "{:?}", s.stop_reason
-        );
-        let th = Thresholds::default();
-        for (i, &r) in reachable.iter().enumerate() {
-            if r {
-                prop_assert_ne!(e.grid().classify(i, &th), CellClass::Unknown, "cell {:?}", e.grid().xy(i));
-            }
-        }
+        check_completeness(world, seed, policy).map_err(TestCaseError::fail)?;
     }
 }
 
-/// A case the property test once shrank to (it reached CI's attention as a flake):
-/// pinned so that it runs every time, not only when proptest happens to draw it.
-#[test]
-fn ideal_sensor_completeness_case_w11_h10() {
-    let Some(world) = random_world(11, 10, 4_433_691_537_485_110_236, 4) else {
-        return;
-    };
+/// The chapter's completeness theorem, with its hypotheses made true of the
+/// generated worlds: a noise-free 360° sensor, a complete planner (every
+/// frontier region with a reachable cell yields a candidate, and "reachable"
+/// means the same 4-connected-without-corner-cutting moves for the world,
+/// the planner and the robot), and a positive-range guarantee (standing on a
+/// frontier cell, the scan resolves its unknown 4-neighbour). The run must
+/// then stop because no frontier is left — not stall — with every cell
+/// reachable from the start classified.
+fn check_completeness(world: World, seed: u64, policy: usize) -> Result<(), String> {
     let reachable = world.reachable_from_start();
-    let mut e = Explorer::new(world, ideal(Policy::ALL[1]), 4_433_691_537_485_110_236).unwrap();
+    let mut e =
+        Explorer::new(world, ideal(Policy::ALL[policy]), seed).map_err(|e| e.to_string())?;
     let s = e.run_to_end();
-    assert!(
-        matches!(s.stop_reason, StopReason::NoFrontiers | StopReason::Stalled),
-        "{:?}",
-        s.stop_reason
-    );
+    if s.stop_reason != StopReason::NoFrontiers {
+        return Err(format!("stopped with {:?}", s.stop_reason));
+    }
     let th = Thresholds::default();
     for (i, &r) in reachable.iter().enumerate() {
-        if r {
-            assert_ne!(
-                e.grid().classify(i, &th),
-                CellClass::Unknown,
-                "cell {:?}",
-                e.grid().xy(i)
-            );
+        if r && e.grid().classify(i, &th) == CellClass::Unknown {
+            return Err(format!("reachable cell {:?} still unknown", e.grid().xy(i)));
         }
     }
+    Ok(())
+}
+
+fn completeness_case(w: usize, h: usize, seed: u64, blocks: usize, policy: usize) {
+    let world = random_world(w, h, seed, blocks).expect("the case has a free cell");
+    if let Err(why) = check_completeness(world, seed, policy) {
+        panic!("{w} x {h}, seed {seed}, {blocks} blocks, policy {policy}: {why}");
+    }
+}
+
+/// The region {(3, 2), (4, 3), (5, 3)} straddles a wall corner: its
+/// representative (4, 3) is walled off from the robot, (3, 2) is not. The
+/// explorer used to drop the region with its representative and declare the
+/// map finished from the pocket at (1, 1); it now drives to (3, 2).
+#[test]
+fn a_region_whose_representative_is_walled_off_is_reached_by_another_member_8x10() {
+    completeness_case(8, 10, 86_325_423_098_045_681, 6, 1);
+}
+
+/// The same cause in a longer region: {(1, 6), (2, 7), (3, 7), (4, 6)} has its
+/// representative (2, 7) walled in, while (1, 6) and (4, 6) are reachable.
+#[test]
+fn a_region_whose_representative_is_walled_off_is_reached_by_another_member_11x9() {
+    completeness_case(11, 9, 1_162_585_486_663_065_199, 3, 1);
+}
+
+/// A case the property test once shrank to, fixed by an earlier change to the
+/// target rule; kept so that it runs every time, not only when drawn.
+#[test]
+fn ideal_sensor_completeness_case_w11_h10() {
+    completeness_case(11, 10, 4_433_691_537_485_110_236, 4, 1);
 }

@@ -2,6 +2,8 @@
 //! answer with a value or an error, never a panic. (The Frontier Chaser's parsers
 //! and explorer configuration have their own property tests beside the engine.)
 
+mod common;
+
 use ch24_explore::active_localization::{run_trials, DetourConfig, Policy};
 use ch24_explore::active_slam::{Scenario, ScenarioConfig};
 use ch24_explore::corridor::{Corridor, CorridorLayout};
@@ -40,7 +42,7 @@ fn g2o_text() -> impl Strategy<Value = String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+    #![proptest_config(common::cases(200))]
 
     #[test]
     fn g2o_reader_never_panics(text in g2o_text()) {
