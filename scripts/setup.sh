@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 
 WASM_BINDGEN_VERSION=0.2.130   # must equal the wasm-bindgen crate pinned in crates/ch24_wasm
 WASM_PACK_VERSION=0.15.1
+GECKODRIVER_VERSION=0.37.0
 
 say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
 apt_install() {
@@ -26,6 +27,13 @@ if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; the
   apt_install chromium chromium-driver
 fi
 
+# The other two engines readers use: Firefox (geckodriver) and WebKit (WebKitGTK's driver and
+# MiniBrowser, which need an X display: Xvfb).
+if ! command -v firefox-esr >/dev/null || ! command -v WebKitWebDriver >/dev/null || ! command -v xvfb-run >/dev/null; then
+  say "installing Firefox ESR, WebKitGTK's WebDriver and Xvfb (apt)"
+  apt_install firefox-esr webkit2gtk-driver xvfb xauth
+fi
+
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   say "adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown
@@ -43,6 +51,12 @@ fi
 if [ "$(wasm-pack --version 2>/dev/null)" != "wasm-pack $WASM_PACK_VERSION" ]; then
   say "installing wasm-pack $WASM_PACK_VERSION"
   cargo install -q wasm-pack --version "$WASM_PACK_VERSION" --locked
+fi
+
+if [ "$(geckodriver --version 2>/dev/null | head -n1 | cut -d' ' -f2)" != "$GECKODRIVER_VERSION" ]; then
+  say "installing geckodriver $GECKODRIVER_VERSION"
+  # From crates.io: npm's geckodriver downloads a prebuilt binary, which this machine cannot.
+  cargo install -q geckodriver --version "$GECKODRIVER_VERSION" --locked
 fi
 
 if [ -f package.json ] && { [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; }; then

@@ -2,21 +2,32 @@
 # Runs every test: installs what is missing, then
 #   1. formatting and lints (cargo fmt, clippy with the determinism guard);
 #   2. native tests of the core and bindings, including the golden digests;
-#   3. the bindings' tests compiled to wasm32, in headless Chromium (same golden digests);
+#   3. the bindings' tests compiled to wasm32, in Chromium, Firefox and WebKit (same golden digests);
 #   4. the widgets' pure-JS unit tests (node --test);
-#   5. end-to-end tests of the served page in Chromium (Playwright).
+#   5. end-to-end tests of the served page in Chromium (Playwright);
+#   6. the page's seeded results in Firefox and WebKit (W3C WebDriver).
+# Prints each stage's time.
 # Ends with one line "tests: N passed, M failed".
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
 
 # Property tests draw from a fixed seed, so a commit passes or fails the same way
 # every time; the README's hunting command draws fresh worlds instead.
 export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-24}"
 
 log=$(mktemp -d)
-stage() { printf '\n\033[1m== %s\033[0m\n' "$1"; }
 started=$SECONDS
+stage_started=$SECONDS
+times=()
+stage() {
+  [ -z "${stage_name:-}" ] || times+=("$(printf '%5d s  %s' $(( SECONDS - stage_started )) "$stage_name")")
+  stage_name=$1
+  stage_started=$SECONDS
+  printf '\n\033[1m== %s\033[0m\n' "$1"
+}
+
+stage "setup"
+bash scripts/setup.sh
 
 stage "format and lint"
 cargo fmt --all -- --check
@@ -31,8 +42,18 @@ fi
 stage "native tests"
 cargo test --workspace 2>&1 | tee "$log/native.txt"
 
+# wasm-bindgen-test-runner (the cargo runner for wasm32) picks the browser from the driver
+# named in its environment; WebKitGTK is not headless, so it gets a virtual display.
+wasm_in() {
+  env "$@" cargo test --target wasm32-unknown-unknown -p ch24_wasm 2>&1
+}
 stage "wasm tests in headless Chromium"
-wasm-pack test --headless --chrome --mode no-install crates/ch24_wasm 2>&1 | tee "$log/wasm.txt"
+wasm_in CHROMEDRIVER="$(command -v chromedriver)" | tee "$log/wasm-chromium.txt"
+stage "wasm tests in headless Firefox"
+wasm_in GECKODRIVER="$(command -v geckodriver)" | tee "$log/wasm-firefox.txt"
+stage "wasm tests in WebKit (WebKitGTK, under Xvfb)"
+xvfb-run -a env SAFARIDRIVER="$(command -v WebKitWebDriver)" cargo test --target wasm32-unknown-unknown -p ch24_wasm 2>&1 \
+  | tee "$log/wasm-webkit.txt"
 
 stage "widget unit tests"
 node --test tests/unit/ 2>&1 | tee "$log/unit.txt"
@@ -44,8 +65,21 @@ cargo build -q --release -p ch24_explore --examples
 stage "end-to-end tests in Chromium"
 npx playwright test 2>&1 | tee "$log/e2e.txt"
 
-passed=$(( $(grep -ho 'test result: ok\. [0-9]* passed' "$log/native.txt" "$log/wasm.txt" | awk '{s+=$4} END {print s+0}') \
-  + $(awk '/^# pass/ {s+=$3} END {print s+0}' "$log/unit.txt") \
+stage "the page in Firefox (WebDriver)"
+CH24_ENGINE=firefox node --test tests/engines/ 2>&1 | tee "$log/engine-firefox.txt"
+stage "the page in WebKit (WebDriver, under Xvfb)"
+CH24_ENGINE=webkit xvfb-run -a node --test tests/engines/ 2>&1 | tee "$log/engine-webkit.txt"
+stage "done"
+
+cargo_passed() { grep -ho 'test result: ok\. [0-9]* passed' "$@" | awk '{s+=$4} END {print s+0}'; }
+node_passed() { awk '/^# pass/ {s+=$3} END {print s+0}' "$@"; }
+printf '\n%s\n' "${times[@]}"
+printf 'by engine: wasm tests Chromium %d, Firefox %d, WebKit %d; page tests Chromium %d, Firefox %d, WebKit %d\n' \
+  "$(cargo_passed "$log/wasm-chromium.txt")" "$(cargo_passed "$log/wasm-firefox.txt")" "$(cargo_passed "$log/wasm-webkit.txt")" \
+  "$(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}')" \
+  "$(node_passed "$log/engine-firefox.txt")" "$(node_passed "$log/engine-webkit.txt")"
+passed=$(( $(cargo_passed "$log/native.txt" "$log"/wasm-*.txt) \
+  + $(node_passed "$log/unit.txt" "$log"/engine-*.txt) \
   + $(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}') ))
 printf '\nall stages green in %d s\n' $(( SECONDS - started ))
 # set -e stopped at the first failing stage, so reaching here means none failed.

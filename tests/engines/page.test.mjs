@@ -1,0 +1,181 @@
+// The served page in another engine than Chromium (CH24_ENGINE = firefox | webkit), over W3C
+// WebDriver: each widget's seeded JS API gives the native example's figures and the golden
+// digests, a permalink restores, nothing is logged as an error, and a screenshot is kept for a
+// person to look at (test-results/engines/ENGINE.png).
+//
+// `scripts/test.sh` builds dist/ and the native examples first.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync, spawn } from 'node:child_process';
+import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { golden, field } from '../e2e/golden.js';
+import { freePort, launch } from './webdriver.mjs';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const ENGINE = process.env.CH24_ENGINE ?? 'firefox';
+const SITE = `${ROOT}target/engines-site-${ENGINE}`;
+const SHOTS = `${ROOT}test-results/engines`;
+
+/** The native example's output (already built by the test command). */
+function native(example, ...args) {
+  return execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', example, '--', ...args], {
+    cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'],
+  });
+}
+
+let browser;
+let server;
+let origin;
+
+before(async () => {
+  // dist/ as built, plus one classic script run before the modules that records every error
+  // and console.error on the page (WebDriver has no portable console log).
+  rmSync(SITE, { recursive: true, force: true });
+  cpSync(`${ROOT}dist`, SITE, { recursive: true });
+  cpSync(`${ROOT}tests/engines/record-errors.js`, `${SITE}/record-errors.js`);
+  const html = readFileSync(`${SITE}/index.html`, 'utf8');
+  writeFileSync(`${SITE}/index.html`, html.replace('<head>', '<head>\n  <script src="record-errors.js"></script>'));
+  const port = await freePort();
+  server = spawn('node', [`${ROOT}scripts/static-server.mjs`, SITE, String(port)], { stdio: 'ignore' });
+  origin = `http://127.0.0.1:${port}`;
+  browser = await launch(ENGINE);
+  await browser.timeouts(300_000);
+  for (let i = 0; ; i++) {
+    try {
+      await browser.goto(`${origin}/`);
+      break;
+    } catch (e) {
+      if (i > 50) throw e;
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  }
+  console.log(`# engine: ${browser.version}`);
+});
+
+after(async () => {
+  await browser?.close();
+  server?.kill();
+});
+
+/** Opens the page (optionally at a fragment) and starts every widget at once. */
+async function open(fragment = '') {
+  // A fragment-only change would not reload the page: start from a blank one.
+  await browser.goto('about:blank');
+  await browser.goto(`${origin}/${fragment}`);
+  await browser.run(async () => {
+    const tags = ['frontier-chaser', 'stopping-curve', 'disambiguation-detour', 'd-optimality', 'reference-run'];
+    // The module script may still be loading when navigation returns.
+    await Promise.all(tags.map((t) => customElements.whenDefined(t)));
+    await Promise.all([...document.querySelectorAll(tags.join(', '))].map((el) => el.whenReady()));
+  });
+}
+
+const pageErrors = () => browser.run(() => window.ch24Errors);
+
+test('the reference run gives every golden digest', async () => {
+  await open();
+  const shown = await browser.run(() => document.querySelector('reference-run').digest);
+  assert.equal(shown, golden('foundation.txt').find((g) => g.name === 'reference_walk/seed=24/steps=1000').digest);
+  for (const { name, digest } of golden('foundation.txt')) {
+    const got = await browser.run(async (seed, steps) => {
+      const el = document.createElement('reference-run');
+      el.setAttribute('seed', seed);
+      el.setAttribute('steps', steps);
+      document.body.append(el);
+      await el.whenReady();
+      const d = el.digest;
+      el.remove();
+      return d;
+    }, field(name, 'seed'), field(name, 'steps'));
+    assert.equal(got, digest, name);
+  }
+});
+
+test('<frontier-chaser> runToEnd() is the native run, golden digests included', async () => {
+  const rows = native('autonomous_explore', '--seeds', '3', '--json').trim().split('\n').map((l) => JSON.parse(l));
+  await open();
+  for (const { name, digest } of golden('explore.txt')) {
+    const [policy, seed, wc] = [field(name, 'policy'), field(name, 'seed'), field(name, 'w_c')];
+    const summary = await browser.run(async (seed, policy, wc) => {
+      const el = document.querySelector('#chaser');
+      el.playing = false;
+      el.setAttribute('seed', seed);
+      el.setAttribute('policy', policy);
+      el.setAttribute('w-c', wc);
+      el.startRun();
+      return el.runToEnd();
+    }, seed, policy, wc);
+    assert.equal(summary.digest, digest, name);
+    const row = rows.find((r) => r.policy === policy && r.seed === Number(seed) && String(r.w_c) === wc);
+    if (row) assert.deepEqual(summary, row, name);
+  }
+});
+
+test('<disambiguation-detour> runTrials(200) is the native example', async () => {
+  const want = JSON.parse(native('disambiguation_detour', '--trials', '200', '--noise', '0.1', '--json'));
+  await open();
+  const got = await browser.run(() => document.querySelector('#detour').runTrials(200));
+  assert.equal(got.noise, want.noise);
+  for (const n of want.policies) {
+    const p = got.policies.find((x) => x.policy === n.policy);
+    assert.deepEqual([p.trials, p.success_rate, p.digest, p.mean_steps], [n.trials, n.success_rate, n.digest, n.mean_steps], n.policy);
+  }
+  for (const g of golden('detour.txt').filter((x) => field(x.name, 'noise') === '0.1')) {
+    assert.equal(got.policies.find((p) => p.policy === field(g.name, 'policy')).digest, g.digest, g.name);
+  }
+});
+
+test('<d-optimality> scenario() and a loaded g2o file are the native figures', async () => {
+  const want = JSON.parse(native('d_optimality', '--json'));
+  await open();
+  const scenario = await browser.run(() => document.getElementById('dopt').scenario());
+  assert.deepEqual(scenario, want.scenario);
+  for (const { name, digest } of golden('dopt.txt')) {
+    const d = await browser.run(async (seed, branch) => {
+      const el = document.createElement('d-optimality');
+      el.setAttribute('seed', seed);
+      document.querySelector('main').append(el);
+      await el.whenReady();
+      const r = el.preview(branch).digest;
+      el.remove();
+      return r;
+    }, field(name, 'seed'), field(name, 'branch'));
+    assert.equal(d, digest, name);
+  }
+  // A small square with one loop closure, as an author's file would come.
+  const lines = [];
+  for (let i = 0; i < 40; i++) lines.push(`VERTEX_SE2 ${i} ${0.5 * (i % 10)} ${0.5 * Math.floor(i / 10)} 0`);
+  for (let i = 0; i + 1 < 40; i++) lines.push(`EDGE_SE2 ${i} ${i + 1} 0.5 0 0 400 0 0 400 0 1111.111111111111`);
+  lines.push('EDGE_SE2 0 39 4.5 1.5 0 100 0 0 100 0 400');
+  const text = `${lines.join('\n')}\n`;
+  mkdirSync(SITE, { recursive: true });
+  const file = `${SITE}/square.g2o`;
+  writeFileSync(file, text);
+  const wantG2o = JSON.parse(native('d_optimality', '--g2o', file, '--json'));
+  const gotG2o = await browser.run((t) => document.getElementById('dopt').loadG2o(t, 'square.g2o'), text);
+  // Every figure the native example prints, bit for bit.
+  assert.deepEqual(Object.fromEntries(Object.keys(wantG2o).map((k) => [k, gotG2o?.[k]])), wantG2o);
+});
+
+test('a permalink restores every widget\'s settings', async () => {
+  await open('#v1&chaser.policy=nearest&chaser.w-c=1.2&detour.noise=0.2&stopping.epsilon=6&dopt.branch=close_loop');
+  const got = await browser.run(() => ({
+    policy: document.querySelector('#chaser').getAttribute('policy'),
+    wc: document.querySelector('#chaser').getAttribute('w-c'),
+    wcInput: document.querySelector('#chaser').shadowRoot?.querySelector('input[name="w-c"]')?.value
+      ?? document.querySelector('#chaser input[name="w-c"]')?.value,
+    noise: document.querySelector('#detour').getAttribute('noise'),
+    epsilon: document.querySelector('#stopping').getAttribute('epsilon'),
+    branch: document.querySelector('#dopt').getAttribute('branch'),
+  }));
+  assert.deepEqual(got, { policy: 'nearest', wc: '1.2', wcInput: '1.2', noise: '0.2', epsilon: '6', branch: 'close_loop' });
+});
+
+test('no error is logged, and a screenshot is kept', async () => {
+  await open();
+  await browser.run(() => new Promise((r) => setTimeout(r, 1500)));
+  mkdirSync(SHOTS, { recursive: true });
+  writeFileSync(`${SHOTS}/${ENGINE}.png`, await browser.screenshot());
+  assert.deepEqual(await pageErrors(), []);
+});
