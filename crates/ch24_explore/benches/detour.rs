@@ -1,7 +1,7 @@
 //! 200 seeded trials of each policy at the default noise: the batch the widget's
 //! trial runner and the example run. Target: under 0.1 s native.
 
-use ch24_explore::active_localization::{run_trials, DetourConfig, Policy, DEFAULT_BASE_SEED};
+use ch24_explore::detour::{run_trials, DetourConfig, Policy, DEFAULT_BASE_SEED};
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn both_policies_200_trials(c: &mut Criterion) {

@@ -8,12 +8,12 @@
 
 use std::hint::black_box;
 
-use ch24_explore::explorer::{Config, Explorer};
-use ch24_explore::frontier::detect_frontiers;
-use ch24_explore::grid::{OccGrid, Thresholds};
-use ch24_explore::policy::Policy;
+use ch24_explore::explore::detect_frontiers;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{Config, Explorer};
+use ch24_explore::explore::{OccGrid, Thresholds};
 use ch24_explore::rng::SeededRng;
-use ch24_explore::world::World;
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn mid_run_decision(c: &mut Criterion) {

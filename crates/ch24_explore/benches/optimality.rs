@@ -6,10 +6,8 @@
 //!
 //! cargo bench -p ch24_explore --bench optimality -- --warm-up-time 1 --measurement-time 3
 
-use ch24_explore::optimality::{a_optimality, log_det};
-use ch24_explore::pose_graph::{
-    information_from_sigmas, random_odometry_chain, FactorKind, PoseGraph,
-};
+use ch24_explore::dopt::{a_optimality, log_det};
+use ch24_explore::dopt::{information_from_sigmas, random_odometry_chain, FactorKind, PoseGraph};
 use ch24_explore::rng::SeededRng;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 

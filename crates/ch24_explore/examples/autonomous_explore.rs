@@ -10,11 +10,11 @@
 //! (cost weight of the utility and nearest policies, default 0.35), `--json`,
 //! `--golden` (digests for seeds 1–3 at w_C = 0.35, golden-file format).
 
-use ch24_explore::ablation::{ablation, median, run_one};
-use ch24_explore::explorer::{Config, Explorer, Summary};
-use ch24_explore::policy::Policy;
-use ch24_explore::stopping::StoppingCurve;
-use ch24_explore::world::World;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::StoppingCurve;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{ablation, median, run_one};
+use ch24_explore::explore::{Config, Explorer, Summary};
 
 struct Args {
     seeds: u64,

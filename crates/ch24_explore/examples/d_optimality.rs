@@ -10,11 +10,11 @@
 
 use std::process::ExitCode;
 
-use ch24_explore::active_slam::{
+use ch24_explore::dopt::criteria;
+use ch24_explore::dopt::read_g2o;
+use ch24_explore::dopt::{
     worked_example, BranchKind, Scenario, ScenarioConfig, WorkedExample, CHAIN_SEED,
 };
-use ch24_explore::g2o::read_g2o;
-use ch24_explore::optimality::criteria;
 use serde_json::json;
 
 /// Seeds in the golden file.

@@ -8,9 +8,9 @@
 //! Prints the median time of one decision in milliseconds. The state is the
 //! one the page measures: seed 1, utility policy, w_C = 0.35, after 150 steps.
 
-use ch24_explore::explorer::{Config, Explorer};
-use ch24_explore::policy::Policy;
-use ch24_explore::world::World;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{Config, Explorer};
 use std::time::Instant;
 
 fn main() {

@@ -9,7 +9,7 @@
 //! Flags: `--trials N` (default 200), `--noise X` (default 0.1, in 0..=0.5),
 //! `--seed S` (first trial's seed, default 24), `--json`, `--golden`.
 
-use ch24_explore::active_localization::{
+use ch24_explore::detour::{
     flip_noise, run_trials, start_candidates, CandidateScore, DetourConfig, Policy, TrialSummary,
     DEFAULT_BASE_SEED, DEFAULT_NOISE,
 };
@@ -67,7 +67,7 @@ struct Report {
 
 fn report(args: &Args) -> Result<Report, String> {
     let config = DetourConfig::with_noise(args.noise);
-    let err = |e: ch24_explore::active_localization::DetourError| e.to_string();
+    let err = |e: ch24_explore::detour::DetourError| e.to_string();
     let candidates = start_candidates(&config).map_err(err)?;
     let policies = Policy::ALL
         .iter()

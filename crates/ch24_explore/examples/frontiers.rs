@@ -15,9 +15,9 @@
 //! the mean `[x, y]` of the region's cells in the same units; `representative`
 //! is the member cell nearest that centroid.
 
-use ch24_explore::frontier::detect_frontiers;
-use ch24_explore::grid::Thresholds;
-use ch24_explore::world::belief_from_pgm;
+use ch24_explore::explore::belief_from_pgm;
+use ch24_explore::explore::detect_frontiers;
+use ch24_explore::explore::Thresholds;
 
 fn main() {
     if let Err(e) = run() {

@@ -1,7 +1,7 @@
 //! # Chapter 24 — Exploration and Active SLAM
 //!
-//! The computational core behind the chapter's three widgets. Every module is one
-//! concept of the chapter, named for it. The crate is plain Rust: it knows nothing
+//! The computational core behind the chapter's three widgets: one folder per widget
+//! (`explore`, `detour`, `dopt`), one file per concept of the chapter, named for it. The crate is plain Rust: it knows nothing
 //! of the browser, and the same code compiled to wasm32 produces the same bits.
 //!
 //! Determinism rules that every module follows:
@@ -11,32 +11,18 @@
 //! * no hash-map iteration order reaches a result;
 //! * every seeded run folds its state into a [`digest::Digest`].
 
-// The determinism harness.
+// The determinism harness, shared by the three widgets.
 pub mod digest;
 pub mod rng;
 
-// Frontier Chaser: mapping an unknown apartment.
-pub mod ablation;
-pub mod explorer;
-pub mod frontier;
-pub mod grid;
-pub mod info_gain;
-pub mod nav_field;
-pub mod policy;
-pub mod sensor;
-pub mod stopping;
-pub mod utility;
-pub mod world;
+/// Frontier Chaser (with its ablation table and stopping curve): mapping an unknown apartment.
+pub mod explore;
 
-// Disambiguation Detour: active Markov localization.
-pub mod active_localization;
-pub mod belief;
-pub mod corridor;
+/// Disambiguation Detour: active Markov localization in a symmetric corridor.
+pub mod detour;
 
-// D-optimality: the pose graph's information matrix as a decision variable.
-pub mod active_slam;
-pub mod g2o;
-pub mod graph_optimizer;
-pub mod optimality;
-pub mod pose_graph;
-pub mod se2;
+/// D-optimality: the pose graph's information matrix as a decision variable.
+pub mod dopt;
+
+/// Every widget's ranges, defaults and vocabularies, from the constants the checks use.
+pub mod limits;

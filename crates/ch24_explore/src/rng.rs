@@ -8,6 +8,10 @@
 use rand_chacha::ChaCha8Rng;
 use rand_core::{Rng, SeedableRng};
 
+/// The largest seed a widget may pass: JavaScript numbers carry whole numbers
+/// exactly only up to 2^53 − 1.
+pub const SEED_MAX: u64 = (1 << 53) - 1;
+
 #[derive(Clone, Debug)]
 pub struct SeededRng {
     inner: ChaCha8Rng,

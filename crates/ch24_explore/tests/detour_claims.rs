@@ -1,6 +1,6 @@
 //! The chapter's claims about the Disambiguation Detour, one test per claim.
 
-use ch24_explore::active_localization::{
+use ch24_explore::detour::{
     flip_noise, run_trials, start_candidates, CandidateKind, CandidateScore, Detour, DetourConfig,
     DetourError, Policy, DEFAULT_BASE_SEED, DEFAULT_NOISE,
 };
@@ -221,7 +221,7 @@ fn goal_greedy_from_the_other_door_arrives_confident_and_wrong() {
 
 #[test]
 fn a_batch_beyond_the_cap_is_refused_not_run() {
-    use ch24_explore::active_localization::MAX_TRIALS;
+    use ch24_explore::detour::MAX_TRIALS;
     let err = run_trials(
         &DetourConfig::default(),
         MAX_TRIALS + 1,

@@ -1,8 +1,8 @@
 //! The chapter's worked numbers and the scenario's phenomenon.
 
-use ch24_explore::active_slam::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
-use ch24_explore::optimality::{criteria, factor_log_det, log_det};
-use ch24_explore::pose_graph::{information_from_sigmas, random_odometry_chain, Sigmas};
+use ch24_explore::dopt::{criteria, factor_log_det, log_det};
+use ch24_explore::dopt::{information_from_sigmas, random_odometry_chain, Sigmas};
+use ch24_explore::dopt::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
 use ch24_explore::rng::SeededRng;
 
 #[test]
@@ -129,7 +129,7 @@ fn determinant_lemma_predicts_the_scenario_closure() {
     assert!(lc.predicted_increment > 0.0);
     assert!(lc.from < lc.to);
     let kind = s.close_loop.graph.factors().last().unwrap().kind;
-    assert_eq!(kind, ch24_explore::pose_graph::FactorKind::LoopClosure);
+    assert_eq!(kind, ch24_explore::dopt::FactorKind::LoopClosure);
 }
 
 #[test]
@@ -223,7 +223,7 @@ fn criteria_of_a_chain_report_its_dimension() {
 
 #[test]
 fn slider_extremes_still_give_finite_figures() {
-    use ch24_explore::active_slam::{
+    use ch24_explore::dopt::{
         LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
     };
     let corners = [

@@ -2,17 +2,17 @@
 
 mod common;
 
-use ch24_explore::g2o::{read_g2o, write_g2o};
-use ch24_explore::graph_optimizer::{chi2, optimize, GaussNewton};
-use ch24_explore::optimality::{
+use ch24_explore::dopt::Pose2;
+use ch24_explore::dopt::{chi2, optimize, GaussNewton};
+use ch24_explore::dopt::{
     criteria, factor_log_det, information_factor, log_det, log_det_with_factor,
     loop_closure_increment, marginal_covariances,
 };
-use ch24_explore::pose_graph::{
+use ch24_explore::dopt::{
     information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information, PoseGraph,
 };
+use ch24_explore::dopt::{read_g2o, write_g2o};
 use ch24_explore::rng::SeededRng;
-use ch24_explore::se2::Pose2;
 use nalgebra::Matrix3;
 use proptest::prelude::*;
 

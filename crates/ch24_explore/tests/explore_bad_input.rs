@@ -1,8 +1,8 @@
 //! Bad input is an error with a message, never a panic.
 
-use ch24_explore::explorer::{Config, Explorer};
-use ch24_explore::policy::Policy;
-use ch24_explore::world::{belief_from_pgm, World};
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::{belief_from_pgm, World};
+use ch24_explore::explore::{Config, Explorer};
 
 #[test]
 fn malformed_floorplans_are_errors_naming_the_problem() {

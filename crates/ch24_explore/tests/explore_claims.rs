@@ -7,10 +7,10 @@
 //! And the completeness caveat: one cell too much inflation closes a 0.9 m
 //! doorway, and the run reports completion with a wing unmapped.
 
-use ch24_explore::explorer::{Config, Explorer, StopReason, Summary};
-use ch24_explore::info_gain::expected_gain;
-use ch24_explore::policy::Policy;
-use ch24_explore::world::World;
+use ch24_explore::explore::expected_gain;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{Config, Explorer, StopReason, Summary};
 
 fn runs(policy: Policy, w_c: f64, seeds: u64) -> Vec<(Summary, usize)> {
     (1..=seeds)
@@ -183,7 +183,7 @@ fn trace_shows_diminishing_returns_and_the_gain_rate_floor_trades_bits_for_metre
     let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
     let full = e.run_to_end();
     let trace = e.trace();
-    let cleared = |t: &ch24_explore::explorer::TracePoint| 4800.0 - t.entropy_bits;
+    let cleared = |t: &ch24_explore::explore::TracePoint| 4800.0 - t.entropy_bits;
     let half = full.total_distance_m / 2.0;
     let mid = trace.iter().find(|t| t.distance_m >= half).unwrap();
     let first_half = cleared(mid);

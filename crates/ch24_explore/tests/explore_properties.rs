@@ -3,14 +3,14 @@
 
 mod common;
 
-use ch24_explore::explorer::{Config, Explorer, StopReason};
-use ch24_explore::frontier::detect_frontiers;
-use ch24_explore::grid::{CellClass, Thresholds};
-use ch24_explore::nav_field::NavField;
-use ch24_explore::policy::Policy;
+use ch24_explore::explore::detect_frontiers;
+use ch24_explore::explore::NavField;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{CellClass, Thresholds};
+use ch24_explore::explore::{Config, Explorer, StopReason};
+use ch24_explore::explore::{InverseModel, PlannerSensor, RangeSensor};
 use ch24_explore::rng::SeededRng;
-use ch24_explore::sensor::{InverseModel, PlannerSensor, RangeSensor};
-use ch24_explore::world::World;
 use proptest::prelude::*;
 
 /// A bordered random floorplan: rectangles of wall dropped on open floor.

@@ -4,12 +4,12 @@
 
 mod common;
 
-use ch24_explore::active_localization::{run_trials, DetourConfig, Policy};
-use ch24_explore::active_slam::{Scenario, ScenarioConfig};
-use ch24_explore::corridor::{Corridor, CorridorLayout};
-use ch24_explore::g2o::read_g2o;
-use ch24_explore::optimality::criteria;
-use ch24_explore::pose_graph::Sigmas;
+use ch24_explore::detour::{run_trials, DetourConfig, Policy};
+use ch24_explore::detour::{Corridor, CorridorLayout};
+use ch24_explore::dopt::criteria;
+use ch24_explore::dopt::read_g2o;
+use ch24_explore::dopt::Sigmas;
+use ch24_explore::dopt::{Scenario, ScenarioConfig};
 use proptest::prelude::*;
 
 /// Floats that include the awkward ones: NaN, infinities, negatives, zero, huge.

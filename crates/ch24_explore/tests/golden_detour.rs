@@ -1,7 +1,7 @@
 //! The seeded trial batches reproduce the digests in `tests/golden/detour.txt`
 //! (the wasm build is checked against the same file).
 
-use ch24_explore::active_localization::{run_trials, DetourConfig, Policy, DEFAULT_BASE_SEED};
+use ch24_explore::detour::{run_trials, DetourConfig, Policy, DEFAULT_BASE_SEED};
 use ch24_explore::digest::parse_golden;
 
 /// Reads a `key=value` field out of a name like

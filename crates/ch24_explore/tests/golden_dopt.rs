@@ -1,8 +1,8 @@
 //! The scenario's branch digests against tests/golden/dopt.txt (the wasm
 //! build checks the same file).
 
-use ch24_explore::active_slam::{BranchKind, Scenario, ScenarioConfig};
 use ch24_explore::digest::parse_golden;
+use ch24_explore::dopt::{BranchKind, Scenario, ScenarioConfig};
 
 fn field<'a>(name: &'a str, key: &str) -> &'a str {
     name.split('/')

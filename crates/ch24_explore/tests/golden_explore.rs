@@ -2,9 +2,9 @@
 //! `tests/golden/explore.txt` (the wasm build checks the same file).
 
 use ch24_explore::digest::parse_golden;
-use ch24_explore::explorer::{Config, Explorer};
-use ch24_explore::policy::Policy;
-use ch24_explore::world::World;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{Config, Explorer};
 
 fn field<'a>(name: &'a str, key: &str) -> &'a str {
     name.split('/')

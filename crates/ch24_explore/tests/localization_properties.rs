@@ -3,8 +3,8 @@
 
 mod common;
 
-use ch24_explore::active_localization::{score_candidates, DetourConfig, Model};
-use ch24_explore::belief::Belief;
+use ch24_explore::detour::Belief;
+use ch24_explore::detour::{score_candidates, DetourConfig, Model};
 use proptest::prelude::*;
 
 proptest! {
@@ -44,7 +44,7 @@ proptest! {
         shift in -5i64..=5,
         weights in proptest::collection::vec(0.0f64..1.0, 20),
     ) {
-        use ch24_explore::belief::MotionKernel;
+        use ch24_explore::detour::MotionKernel;
         // Pad with empty cells so no mass reaches an end wall.
         let mut padded = vec![0.0; 10];
         padded.extend(weights);

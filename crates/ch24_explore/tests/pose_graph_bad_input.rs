@@ -1,13 +1,13 @@
 //! Bad input gives an error that names the line or the node, never a panic.
 
-use ch24_explore::g2o::read_g2o;
-use ch24_explore::graph_optimizer::{optimize, GaussNewton};
-use ch24_explore::optimality::{criteria, log_det, loop_closure_increment};
-use ch24_explore::pose_graph::{
+use ch24_explore::dopt::read_g2o;
+use ch24_explore::dopt::Pose2;
+use ch24_explore::dopt::{criteria, log_det, loop_closure_increment};
+use ch24_explore::dopt::{
     information_from_sigmas, random_odometry_chain, FactorKind, GraphError, PoseGraph,
 };
+use ch24_explore::dopt::{optimize, GaussNewton};
 use ch24_explore::rng::SeededRng;
-use ch24_explore::se2::Pose2;
 use nalgebra::Matrix3;
 
 const GOOD: &str = "\

@@ -6,11 +6,11 @@
 //! README rounds it, so a change that moves a figure fails here until the
 //! README says so.
 
-use ch24_explore::ablation::{ablation, AblationRow};
-use ch24_explore::explorer::{Config, Explorer};
-use ch24_explore::policy::Policy;
-use ch24_explore::stopping::StoppingCurve;
-use ch24_explore::world::World;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::StoppingCurve;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{ablation, AblationRow};
+use ch24_explore::explore::{Config, Explorer};
 
 const README: &str = include_str!("../../../README.md");
 
@@ -119,7 +119,7 @@ fn the_w_c_example_flips_where_the_readme_says() {
 
 #[test]
 fn the_detour_figures_are_the_ones_the_core_computes() {
-    use ch24_explore::active_localization::{
+    use ch24_explore::detour::{
         flip_noise, run_trials, start_candidates, DetourConfig, Policy, DEFAULT_BASE_SEED,
     };
     let config = DetourConfig::with_noise(0.1);
@@ -153,7 +153,7 @@ fn the_detour_figures_are_the_ones_the_core_computes() {
 
 #[test]
 fn the_d_optimality_figures_are_the_ones_the_core_computes() {
-    use ch24_explore::active_slam::{worked_example, Scenario, ScenarioConfig, CHAIN_SEED};
+    use ch24_explore::dopt::{worked_example, Scenario, ScenarioConfig, CHAIN_SEED};
     let s = Scenario::run(&ScenarioConfig::default()).unwrap();
     for (branch, after) in [
         (&s.push_on, "| push on |"),

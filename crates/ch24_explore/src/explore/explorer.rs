@@ -45,205 +45,16 @@
 //!   and rescanning does not clear it);
 //! * `SweepDone` — the lawnmower ran out of waypoints.
 
-use serde::Serialize;
-
-use crate::digest::Digest;
-use crate::frontier::{detect_frontiers, Frontier};
-use crate::grid::{bresenham, CellClass, OccGrid, Thresholds};
-use crate::info_gain::GainEstimator;
-use crate::nav_field::NavField;
-use crate::policy::{boustrophedon, Policy};
+use crate::explore::frontier::frontier_near;
+use crate::explore::lawnmower::Lawnmower;
+use crate::explore::GainEstimator;
+use crate::explore::NavField;
+use crate::explore::World;
+use crate::explore::{detect_frontiers, Frontier};
+use crate::explore::{gain_rate, score_candidates, Candidate};
+use crate::explore::{integrate_scan, simulate_scan, Pose, ScanScratch};
+use crate::explore::{Config, Decision, OccGrid, Policy, StopReason, Summary, TracePoint};
 use crate::rng::SeededRng;
-use crate::sensor::{
-    integrate_scan, simulate_scan, InverseModel, PlannerSensor, Pose, RangeSensor, ScanScratch,
-};
-use crate::utility::{gain_rate, score_candidates, Candidate, Weights};
-use crate::world::World;
-
-/// Why a run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StopReason {
-    NoFrontiers,
-    GainRate,
-    Budget,
-    StepCap,
-    Stalled,
-    SweepDone,
-}
-
-impl StopReason {
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            StopReason::NoFrontiers => "no_frontiers",
-            StopReason::GainRate => "gain_rate",
-            StopReason::Budget => "budget",
-            StopReason::StepCap => "step_cap",
-            StopReason::Stalled => "stalled",
-            StopReason::SweepDone => "sweep_done",
-        }
-    }
-}
-
-/// Everything a run is parameterised by, apart from the world and the seed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Config {
-    pub policy: Policy,
-    /// `w_I` (set from the policy by [`Config::new`]), `w_G`, `w_C` (0–2).
-    pub weights: Weights,
-    /// Gain-per-cost floor ε, bits per metre.
-    pub epsilon: f64,
-    /// Distance budget, metres.
-    pub budget_m: f64,
-    pub max_steps: usize,
-    pub max_stall: usize,
-    pub sensor: RangeSensor,
-    pub planner: PlannerSensor,
-    pub inverse: InverseModel,
-    pub thresholds: Thresholds,
-    pub min_frontier_size: usize,
-    /// Obstacle inflation for the navigation field, cells.
-    pub inflation: usize,
-    /// Target rule: a frontier's target is the *cheapest* reachable cell
-    /// within this many cells of its representative (the chapter's 4). When
-    /// the robot already stands that close, the target is its own cell and
-    /// `C = 0`.
-    pub target_radius: usize,
-    pub replan_every: usize,
-    /// Lawnmower lane spacing, cells.
-    pub lane_spacing: usize,
-    /// Lawnmower margin from the map border, cells.
-    pub lane_margin: usize,
-    /// Log-odds clamp of the belief.
-    pub clamp: f64,
-}
-
-impl Config {
-    pub fn new(policy: Policy) -> Self {
-        Self {
-            policy,
-            weights: Weights {
-                w_i: policy.w_i(),
-                w_g: 0.0,
-                w_c: 0.35,
-            },
-            epsilon: 0.5,
-            budget_m: 150.0,
-            max_steps: 2500,
-            max_stall: 30,
-            sensor: RangeSensor::default(),
-            planner: PlannerSensor::default(),
-            inverse: InverseModel::default(),
-            thresholds: Thresholds::default(),
-            min_frontier_size: 3,
-            inflation: 1,
-            target_radius: 4,
-            replan_every: 8,
-            lane_spacing: 12,
-            lane_margin: 3,
-            clamp: crate::grid::LOG_ODDS_CLAMP,
-        }
-    }
-
-    pub fn with_w_c(mut self, w_c: f64) -> Self {
-        self.weights.w_c = w_c;
-        self
-    }
-
-    pub fn with_epsilon(mut self, epsilon: f64) -> Self {
-        self.epsilon = epsilon;
-        self
-    }
-
-    /// Refuses values the loop cannot give a meaning to.
-    pub fn validate(&self) -> Result<(), String> {
-        let w = &self.weights;
-        if !(w.w_c.is_finite() && (0.0..=2.0).contains(&w.w_c)) {
-            return Err(format!("w_C must be a number in [0, 2] (got {})", w.w_c));
-        }
-        if !(w.w_i.is_finite() && w.w_i >= 0.0) {
-            return Err(format!("w_I must be a non-negative number (got {})", w.w_i));
-        }
-        if !(w.w_g.is_finite() && w.w_g >= 0.0) {
-            return Err(format!("w_G must be a non-negative number (got {})", w.w_g));
-        }
-        if !(self.epsilon.is_finite() && self.epsilon >= 0.0) {
-            return Err(format!(
-                "ε (gain-per-cost floor) must be a non-negative number (got {})",
-                self.epsilon
-            ));
-        }
-        if self.budget_m.is_nan() || self.budget_m <= 0.0 {
-            return Err(format!(
-                "budget must be positive metres (got {})",
-                self.budget_m
-            ));
-        }
-        if self.max_steps == 0 {
-            return Err("max_steps must be at least 1".into());
-        }
-        if !(self.clamp.is_finite() && self.clamp > 0.0) {
-            return Err(format!(
-                "log-odds clamp must be positive (got {})",
-                self.clamp
-            ));
-        }
-        self.sensor.validate()?;
-        self.planner.validate()?;
-        self.inverse.validate()?;
-        self.thresholds.validate()?;
-        Ok(())
-    }
-}
-
-/// One step of the trace (what the sparkline and the stopping chart draw).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct TracePoint {
-    pub step: usize,
-    pub distance_m: f64,
-    pub entropy_bits: f64,
-    /// Fraction of all cells classified free or occupied.
-    pub cells_resolved: f64,
-    /// Bits cleared so far per metre travelled (0 before the first metre).
-    pub bits_per_metre: f64,
-    /// This step was an in-place rescan (the target was under the wheels).
-    pub stalled: bool,
-}
-
-/// One decision, as the widget shows it.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Decision {
-    /// Scored candidates, best first (empty for the lawnmower).
-    pub candidates: Vec<Candidate>,
-    /// Index of the chosen candidate (always 0 when there is one).
-    pub chosen: Option<usize>,
-    /// Where the robot is heading, `[x, y]`.
-    pub target: Option<[usize; 2]>,
-    /// Cells from the robot (excluded) to the target (included).
-    pub path: Vec<[usize; 2]>,
-    /// Best gain-per-cost rate among the candidates, bits per metre.
-    pub best_rate: Option<f64>,
-    pub stop: Option<StopReason>,
-}
-
-/// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Summary {
-    pub policy: Policy,
-    pub seed: u64,
-    pub w_c: f64,
-    /// Cleared at least 5/6 of the initial entropy (4000 of 4800 bits).
-    pub reached_target: bool,
-    pub distance_to_target_m: Option<f64>,
-    pub total_distance_m: f64,
-    pub final_entropy_bits: f64,
-    pub cells_resolved: f64,
-    pub bits_per_metre: f64,
-    pub stop_reason: StopReason,
-    pub digest: String,
-    pub distance_to_90_m: Option<f64>,
-    pub distance_to_99_m: Option<f64>,
-}
 
 /// The explorer: true world, belief, robot, and the loop's state.
 #[derive(Clone, Debug)]
@@ -268,8 +79,7 @@ pub struct Explorer {
     consecutive_stall: usize,
     decisions: usize,
     since_decide: usize,
-    waypoints: Vec<(usize, usize)>,
-    next_waypoint: usize,
+    lawnmower: Lawnmower,
     initial_entropy: f64,
     scan_scratch: ScanScratch,
     gain: GainEstimator,
@@ -283,13 +93,7 @@ impl Explorer {
         let grid = world.blank_grid().with_clamp(config.clamp);
         let (sx, sy) = world.start();
         let cell = grid.index(sx, sy);
-        let m = config.lane_margin;
-        let (w, h) = (world.width(), world.height());
-        let waypoints = if w > 2 * m && h > 2 * m {
-            boustrophedon(m, m, w - 1 - m, h - 1 - m, config.lane_spacing)
-        } else {
-            boustrophedon(0, 0, w - 1, h - 1, config.lane_spacing)
-        };
+        let lawnmower = Lawnmower::new(&world, &config);
         let initial_entropy = grid.entropy_bits();
         let mut e = Self {
             world,
@@ -311,8 +115,7 @@ impl Explorer {
             consecutive_stall: 0,
             decisions: 0,
             since_decide: 0,
-            waypoints,
-            next_waypoint: 0,
+            lawnmower,
             initial_entropy,
             scan_scratch: ScanScratch::default(),
             gain: GainEstimator::new(),
@@ -399,10 +202,6 @@ impl Explorer {
     }
     pub fn initial_entropy_bits(&self) -> f64 {
         self.initial_entropy
-    }
-    /// Lawnmower waypoints `(x, y)` and the index of the next one.
-    pub fn waypoints(&self) -> (&[(usize, usize)], usize) {
-        (&self.waypoints, self.next_waypoint)
     }
 
     // ---- the loop -------------------------------------------------------
@@ -497,70 +296,27 @@ impl Explorer {
         self.arrival_heading = arrival_heading;
     }
 
-    /// The lawnmower's next leg (see `policy` for the rule).
+    /// The lawnmower's next leg (the rule is in `lawnmower`).
     fn lawnmower_leg(&mut self, d: &mut Decision) {
         let th = self.config.thresholds;
-        while self.next_waypoint < self.waypoints.len() {
-            let (wx, wy) = self.waypoints[self.next_waypoint];
-            let (x, y) = self.grid.xy(self.cell);
-            if (x, y) == (wx, wy) {
-                self.next_waypoint += 1;
-                continue;
-            }
-            d.target = Some([wx, wy]);
-            // Straight on, if the next cell of the lane is mapped free.
-            let next = bresenham((x as i64, y as i64), (wx as i64, wy as i64))
-                .nth(1)
-                .expect("distinct ends give at least two cells");
-            if self.free_step((x as i64, y as i64), next, &th) {
-                let j = self.grid.index(next.0 as usize, next.1 as usize);
-                self.adopt_path(&[self.cell, j], None);
+        let leg = self.lawnmower.leg(
+            &self.grid,
+            self.cell,
+            &th,
+            self.consecutive_stall,
+            self.config.max_stall,
+        );
+        match leg {
+            Some(leg) => {
+                d.target = Some(leg.target);
+                self.adopt_path(&leg.path, leg.arrival_heading);
                 d.path = self.path();
-                return;
             }
-            // Not yet known to be free (rather than known to be a wall): hold
-            // and rescan facing the lane, for at most `max_stall` scans.
-            let ahead_unknown = self
-                .grid
-                .index_checked(next.0, next.1)
-                .is_some_and(|j| self.grid.classify(j, &th) == CellClass::Unknown);
-            if ahead_unknown && self.consecutive_stall < self.config.max_stall {
-                let heading = libm::atan2(wy as f64 - y as f64, wx as f64 - x as f64);
-                self.adopt_path(&[self.cell], Some(heading));
-                return;
-            }
-            // Blocked: plan round through the known map.
-            let nav = NavField::new(&self.grid, self.cell, &th, 0);
-            let d2 = |i: usize| {
-                let (cx, cy) = self.grid.xy(i);
-                let (dx, dy) = (cx as i64 - wx as i64, cy as i64 - wy as i64);
-                dx * dx + dy * dy
-            };
-            let here = d2(self.cell);
-            let mut best: Option<(i64, f64, usize)> = None;
-            for (i, &c) in nav.costs().iter().enumerate() {
-                if c.is_finite() {
-                    let key = (d2(i), c, i);
-                    if best.is_none_or(|b| key < b) {
-                        best = Some(key);
-                    }
-                }
-            }
-            match best {
-                Some((dist2, _, i)) if dist2 < here => {
-                    let path = nav.path_to(i);
-                    self.adopt_path(&path, None);
-                    d.path = self.path();
-                    return;
-                }
-                _ => {
-                    // Nothing reachable is nearer the waypoint: give it up.
-                    self.next_waypoint += 1;
-                }
+            None => {
+                d.target = None;
+                d.stop = Some(StopReason::SweepDone);
             }
         }
-        d.target = None;
-        d.stop = Some(StopReason::SweepDone);
     }
 
     /// Whether the current target still has a frontier cell within
@@ -570,43 +326,8 @@ impl Explorer {
         let Some(&goal) = self.path.first() else {
             return false;
         };
-        let th = &self.config.thresholds;
-        let (gx, gy) = self.grid.xy(goal);
         let r = self.config.target_radius as i64 + 1;
-        let class = |x: i64, y: i64| {
-            self.grid
-                .index_checked(x, y)
-                .map(|i| self.grid.classify(i, th))
-        };
-        for y in gy as i64 - r..=gy as i64 + r {
-            for x in gx as i64 - r..=gx as i64 + r {
-                if class(x, y) != Some(CellClass::Free) {
-                    continue;
-                }
-                let unknown_next = [(1, 0), (-1, 0), (0, 1), (0, -1)]
-                    .iter()
-                    .any(|&(dx, dy)| class(x + dx, y + dy) == Some(CellClass::Unknown));
-                if unknown_next {
-                    return true;
-                }
-            }
-        }
-        false
-    }
-
-    fn free_step(&self, from: (i64, i64), to: (i64, i64), th: &Thresholds) -> bool {
-        let free = |x: i64, y: i64| {
-            self.grid
-                .index_checked(x, y)
-                .is_some_and(|i| self.grid.classify(i, th) == CellClass::Free)
-        };
-        if !free(to.0, to.1) {
-            return false;
-        }
-        if from.0 != to.0 && from.1 != to.1 {
-            return free(to.0, from.1) && free(from.0, to.1);
-        }
-        true
+        frontier_near(&self.grid, goal, r, &self.config.thresholds)
     }
 
     /// Execute: one move along the path (or an in-place rescan), then a scan.
@@ -719,56 +440,6 @@ impl Explorer {
     /// Bits that count as "mapped": 5/6 of the initial entropy (4000 of 4800).
     pub fn target_bits(&self) -> f64 {
         self.initial_entropy * 5.0 / 6.0
-    }
-
-    /// The run's digest: policy, seed, w_C, every trace point, the final log
-    /// odds and the stop reason.
-    pub fn digest(&self) -> String {
-        let mut d = Digest::new();
-        d.str(self.config.policy.as_str())
-            .u64(self.seed)
-            .f64(self.config.weights.w_c)
-            .usize(self.trace.len());
-        for t in &self.trace {
-            d.usize(t.step)
-                .f64(t.distance_m)
-                .f64(t.entropy_bits)
-                .f64(t.cells_resolved)
-                .f64(t.bits_per_metre)
-                .bool(t.stalled);
-        }
-        d.f64s(self.grid.log_odds());
-        d.str(self.stop.map_or("running", |r| r.as_str()));
-        d.hex().unwrap_or_else(|e| format!("nan:{}", e.position))
-    }
-
-    /// The summary of the run so far (stop reason `step_cap` if still running).
-    pub fn summary(&self) -> Summary {
-        let last = self
-            .trace
-            .last()
-            .copied()
-            .expect("the first scan is traced");
-        let target = self.target_bits();
-        let first = |pred: &dyn Fn(&TracePoint) -> bool| {
-            self.trace.iter().find(|t| pred(t)).map(|t| t.distance_m)
-        };
-        let distance_to_target_m = first(&|t| self.initial_entropy - t.entropy_bits >= target);
-        Summary {
-            policy: self.config.policy,
-            seed: self.seed,
-            w_c: self.config.weights.w_c,
-            reached_target: distance_to_target_m.is_some(),
-            distance_to_target_m,
-            total_distance_m: self.distance,
-            final_entropy_bits: last.entropy_bits,
-            cells_resolved: last.cells_resolved,
-            bits_per_metre: last.bits_per_metre,
-            stop_reason: self.stop.unwrap_or(StopReason::StepCap),
-            digest: self.digest(),
-            distance_to_90_m: first(&|t| t.cells_resolved >= 0.90),
-            distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
-        }
     }
 }
 

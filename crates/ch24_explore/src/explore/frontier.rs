@@ -8,14 +8,14 @@
 //! `min_size` are dropped.
 //!
 //! Coordinates: cells are `[x, y]` grid indices (`x` column, `y` row, row 0
-//! first, see [`crate::grid`]); the centroid is the mean of the members'
+//! first, see [`crate::explore`]); the centroid is the mean of the members'
 //! indices, in the same units. The representative is the member nearest the
 //! centroid (ties to the earliest member in row-major order): the centroid of
 //! a C-shaped region may fall inside a wall, a member never does.
 
 use serde::Serialize;
 
-use crate::grid::{CellClass, OccGrid, Thresholds};
+use crate::explore::{CellClass, OccGrid, Thresholds};
 
 /// One frontier region.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -73,7 +73,7 @@ pub fn detect_frontiers(grid: &OccGrid, th: &Thresholds, min_size: usize) -> Vec
         while let Some(i) = queue.pop_front() {
             members.push(i);
             let (x, y) = ((i as i64) % w, (i as i64) / w);
-            for &(dx, dy) in &crate::grid::NEIGHBOURS8 {
+            for &(dx, dy) in &crate::explore::NEIGHBOURS8 {
                 let (nx, ny) = (x + dx, y + dy);
                 if nx < 0 || ny < 0 || nx >= w || ny >= h {
                     continue;
@@ -125,11 +125,32 @@ fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
     }
 }
 
+/// Whether a free cell with an unknown 4-neighbour lies within `r` cells
+/// (Chebyshev) of `goal`.
+pub(super) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &Thresholds) -> bool {
+    let (gx, gy) = grid.xy(goal);
+    let class = |x: i64, y: i64| grid.index_checked(x, y).map(|i| grid.classify(i, th));
+    for y in gy as i64 - r..=gy as i64 + r {
+        for x in gx as i64 - r..=gx as i64 + r {
+            if class(x, y) != Some(CellClass::Free) {
+                continue;
+            }
+            let unknown_next = [(1, 0), (-1, 0), (0, 1), (0, -1)]
+                .iter()
+                .any(|&(dx, dy)| class(x + dx, y + dy) == Some(CellClass::Unknown));
+            if unknown_next {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    use crate::grid::sketch as grid_from;
+    use crate::explore::grid::sketch as grid_from;
 
     #[test]
     fn frontier_cells_are_free_with_an_unknown_4_neighbour() {

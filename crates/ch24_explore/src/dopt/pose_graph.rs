@@ -14,8 +14,8 @@ use std::fmt;
 use nalgebra::{DMatrix, Matrix3};
 use serde::{Deserialize, Serialize};
 
+use crate::dopt::Pose2;
 use crate::rng::SeededRng;
-use crate::se2::Pose2;
 
 /// A factor's information matrix Ω_e.
 pub type Information = Matrix3<f64>;

@@ -17,7 +17,7 @@
 //! * the goal at x = 17.5 m, four spacings ahead of the rear hypothesis.
 //!
 //! Everything else is plain wall. The door detector (in
-//! [`crate::active_localization`]) answers with a [`Feature`].
+//! [`crate::detour`]) answers with a [`Feature`].
 
 use serde::Serialize;
 

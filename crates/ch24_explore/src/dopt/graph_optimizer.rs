@@ -10,9 +10,10 @@
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::optimality::{factor_envelope, Envelope};
-use crate::pose_graph::{push_factor_blocks, GraphError, PoseGraph};
-use crate::se2::Pose2;
+use crate::dopt::pose_graph::push_factor_blocks;
+use crate::dopt::Pose2;
+use crate::dopt::{factor_envelope, Envelope};
+use crate::dopt::{GraphError, PoseGraph};
 
 /// Stopping rules for [`optimize`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -19,9 +19,9 @@
 
 use serde::Serialize;
 
-use crate::explorer::{Config, Explorer, StopReason};
-use crate::policy::Policy;
-use crate::world::World;
+use crate::explore::Policy;
+use crate::explore::World;
+use crate::explore::{Config, Explorer, StopReason};
 
 /// One point of the curve: information cleared against distance driven.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]

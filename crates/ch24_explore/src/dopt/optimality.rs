@@ -22,7 +22,7 @@
 use nalgebra::{DMatrix, Matrix2, Matrix3, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
-use crate::pose_graph::{GraphError, Information, PoseGraph};
+use crate::dopt::{GraphError, Information, PoseGraph};
 
 const COMPONENT: [&str; 3] = ["x", "y", "theta"];
 
@@ -495,7 +495,7 @@ pub fn log_det_with_factor(
         to,
         z,
         *information,
-        crate::pose_graph::FactorKind::LoopClosure,
+        crate::dopt::FactorKind::LoopClosure,
     )?;
     log_det(&g)
 }

@@ -12,9 +12,9 @@
 
 use serde::Serialize;
 
-pub use crate::grid::binary_entropy;
-use crate::grid::OccGrid;
-use crate::sensor::{beam_bearing, beam_end, PlannerSensor, Pose};
+pub use crate::explore::binary_entropy;
+use crate::explore::OccGrid;
+use crate::explore::{beam_bearing, beam_end, PlannerSensor, Pose};
 
 /// Reach below which a beam's remaining cells are ignored.
 pub const MIN_REACH: f64 = 1e-3;
@@ -169,7 +169,7 @@ impl GainEstimator {
             let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
             let end = beam_end(grid, pose, bearing, sensor.max_range);
             let mut reach = 1.0f64;
-            for c in crate::grid::bresenham(origin, end) {
+            for c in crate::explore::bresenham(origin, end) {
                 if reach < MIN_REACH {
                     break;
                 }

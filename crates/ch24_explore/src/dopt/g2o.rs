@@ -13,8 +13,8 @@ use std::fmt::Write as _;
 
 use nalgebra::Matrix3;
 
-use crate::pose_graph::{is_spd, FactorKind, PoseGraph};
-use crate::se2::Pose2;
+use crate::dopt::Pose2;
+use crate::dopt::{is_spd, FactorKind, PoseGraph};
 
 /// A g2o file that cannot be read, with the 1-based line it failed on.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -127,13 +127,13 @@ pub fn read_g2o(text: &str) -> Result<PoseGraph, G2oError> {
     }
     // The factorisation stores the envelope of Ω; refuse a graph whose envelope would not
     // fit in a browser tab rather than run out of memory halfway through it.
-    let entries = crate::optimality::envelope_entries(&graph.envelope_first_blocks());
-    if entries > crate::optimality::MAX_ENVELOPE_ENTRIES {
+    let entries = crate::dopt::envelope_entries(&graph.envelope_first_blocks());
+    if entries > crate::dopt::MAX_ENVELOPE_ENTRIES {
         return Err(err(
             0,
             format!(
                 "the graph is too large to factor here: its information matrix envelope has {entries} entries (at most {})",
-                crate::optimality::MAX_ENVELOPE_ENTRIES
+                crate::dopt::MAX_ENVELOPE_ENTRIES
             ),
         ));
     }

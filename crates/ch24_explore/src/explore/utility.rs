@@ -20,11 +20,11 @@
 
 use serde::Serialize;
 
-use crate::frontier::Frontier;
-use crate::grid::OccGrid;
-use crate::info_gain::GainEstimator;
-use crate::nav_field::NavField;
-use crate::sensor::{PlannerSensor, Pose};
+use crate::explore::Frontier;
+use crate::explore::GainEstimator;
+use crate::explore::NavField;
+use crate::explore::OccGrid;
+use crate::explore::{PlannerSensor, Pose};
 
 /// The three weights of the utility. Units: `w_I` per bit, `w_C` per metre,
 /// `w_G` per nat of graph information.
@@ -43,7 +43,7 @@ impl Default for Weights {
         Self {
             w_i: 1.0,
             w_g: 0.0,
-            w_c: 0.35,
+            w_c: crate::explore::W_C_DEFAULT,
         }
     }
 }
@@ -166,10 +166,10 @@ pub fn gain_rate(c: &Candidate, min_cost: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frontier::detect_frontiers;
-    use crate::grid::Thresholds;
+    use crate::explore::detect_frontiers;
+    use crate::explore::Thresholds;
 
-    use crate::grid::sketch as grid_from;
+    use crate::explore::grid::sketch as grid_from;
 
     #[test]
     fn unreachable_frontiers_are_skipped_not_fatal() {
@@ -178,7 +178,7 @@ mod tests {
         let th = Thresholds::default();
         let fr = detect_frontiers(&g, &th, 1);
         assert_eq!(fr.len(), 2);
-        let nav = crate::nav_field::NavField::new(&g, 0, &th, 0);
+        let nav = crate::explore::NavField::new(&g, 0, &th, 0);
         let c = score_candidates(
             &g,
             &fr,

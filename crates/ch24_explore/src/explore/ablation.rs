@@ -14,9 +14,9 @@
 
 use serde::Serialize;
 
-use crate::explorer::{Config, Explorer, Summary};
-use crate::policy::Policy;
-use crate::world::World;
+use crate::explore::Policy;
+use crate::explore::World;
+use crate::explore::{Config, Explorer, Summary};
 
 /// One run of the ablation: its summary (the `--json` line) and the two
 /// step counts the table's stall column needs.
@@ -29,6 +29,11 @@ pub struct AblationRun {
     /// All steps, moves and rescans.
     pub steps: usize,
 }
+
+/// More seeds than this would keep a worker busy for minutes: the bindings refuse them.
+pub const MAX_SEEDS: u64 = 1000;
+/// The chapter's table runs ten seeds.
+pub const DEFAULT_SEEDS: u64 = 10;
 
 /// One row of the table: a policy's aggregates over the seeds.
 #[derive(Clone, Debug, PartialEq, Serialize)]

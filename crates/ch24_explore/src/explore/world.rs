@@ -6,7 +6,7 @@
 //! off one corridor through 6-cell (0.9 m) doorways, and the robot starts at
 //! the corridor's midpoint.
 //!
-//! Axis convention (the same as [`crate::grid`]): line `y` of an ASCII file,
+//! Axis convention (the same as [`crate::explore`]): line `y` of an ASCII file,
 //! or row `y` of an image counted from its top, is grid row `y`; character or
 //! pixel `x` within it is grid column `x`. Nothing is flipped (unlike ROS,
 //! whose map origin is the image's bottom-left corner).
@@ -16,10 +16,10 @@
 
 use std::fmt;
 
-use crate::grid::{OccGrid, RESOLUTION};
+use crate::explore::{OccGrid, RESOLUTION};
 
 /// The chapter's apartment floorplan.
-pub const APARTMENT: &str = include_str!("../assets/apartment.txt");
+pub const APARTMENT: &str = include_str!("../../assets/apartment.txt");
 
 /// Largest side a map may have, so that a corrupt header cannot ask for
 /// gigabytes.

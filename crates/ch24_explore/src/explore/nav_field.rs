@@ -15,7 +15,7 @@
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
-use crate::grid::{CellClass, OccGrid, Thresholds};
+use crate::explore::{CellClass, OccGrid, Thresholds};
 
 const NONE: u32 = u32::MAX;
 
@@ -252,7 +252,7 @@ pub fn inflated(grid: &OccGrid, th: &Thresholds, r: usize) -> Vec<bool> {
 mod tests {
     use super::*;
 
-    use crate::grid::sketch as grid_from;
+    use crate::explore::grid::sketch as grid_from;
 
     #[test]
     fn cost_goes_round_the_wall_not_through_it() {

@@ -15,9 +15,9 @@
 
 use serde::Serialize;
 
-use crate::grid::{bresenham, OccGrid};
+use crate::explore::World;
+use crate::explore::{bresenham, OccGrid};
 use crate::rng::SeededRng;
-use crate::world::World;
 
 /// Where the robot is and which way it faces (metres, radians from +x to +y).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -371,7 +371,7 @@ pub fn integrate_scan(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grid::{CellClass, Thresholds, RESOLUTION};
+    use crate::explore::{CellClass, Thresholds, RESOLUTION};
 
     fn corridor() -> World {
         World::from_ascii("##########\n#R.......#\n##########", RESOLUTION).unwrap()

@@ -22,13 +22,13 @@
 use serde::{Deserialize, Serialize};
 
 use crate::digest::Digest;
-use crate::graph_optimizer::{optimize, rms_position_error, GaussNewton};
-use crate::optimality::{
+use crate::dopt::Pose2;
+use crate::dopt::{
     covariance_ellipses, criteria, loop_closure_increment, CovarianceEllipse, Criteria,
 };
-use crate::pose_graph::{noisy_measurement, FactorKind, GraphError, PoseGraph, Sigmas};
+use crate::dopt::{noisy_measurement, FactorKind, GraphError, PoseGraph, Sigmas};
+use crate::dopt::{optimize, rms_position_error, GaussNewton};
 use crate::rng::SeededRng;
-use crate::se2::Pose2;
 
 /// Slider limits the core accepts (the widget should use the same).
 pub const ODOMETRY_SIGMA_XY_MAX: f64 = 0.5;
@@ -516,13 +516,13 @@ pub const CHAIN_STEPS: [usize; 3] = [2, 5, 12];
 pub const CHAIN_SEED: u64 = 24;
 
 fn chain_row(graph: &PoseGraph) -> Result<ChainRow, GraphError> {
-    let c = crate::optimality::log_det(graph)?;
+    let c = crate::dopt::log_det(graph)?;
     Ok(ChainRow {
         steps: graph.factors().len(),
         free_nodes: graph.free_node_count(),
         factors: graph.factors().len(),
         log_det: c,
-        d_opt: crate::optimality::d_opt_from_log_det(c, graph.dim()),
+        d_opt: crate::dopt::d_opt_from_log_det(c, graph.dim()),
     })
 }
 
@@ -530,8 +530,8 @@ fn chain_row(graph: &PoseGraph) -> Result<ChainRow, GraphError> {
 /// a loop closure with σ = (0.05, 0.05, 0.02) from node 0 to node 12,
 /// measured noise-free (so it adds information without moving the estimate).
 pub fn worked_example(chain_seed: u64) -> Result<WorkedExample, GraphError> {
-    use crate::optimality::{d_opt_from_log_det, factor_log_det, log_det};
-    use crate::pose_graph::{information_from_sigmas, random_odometry_chain};
+    use crate::dopt::{d_opt_from_log_det, factor_log_det, log_det};
+    use crate::dopt::{information_from_sigmas, random_odometry_chain};
     let odometry_info = information_from_sigmas(0.05, 0.05, 0.03)?;
     let per_edge_log_det = factor_log_det(&odometry_info)
         .ok_or(GraphError::InformationNotPositiveDefinite { from: 0, to: 1 })?;

@@ -1,0 +1,29 @@
+mod active_slam;
+mod g2o;
+mod graph_optimizer;
+mod optimality;
+mod pose_graph;
+mod se2;
+
+pub use self::active_slam::{
+    edge_views, worked_example, Branch, BranchKind, BranchSummary, ChainRow, EdgeView, LoopClosure,
+    LoopClosureCheck, Scenario, ScenarioConfig, WorkedExample, APARTMENT_HEIGHT, APARTMENT_WIDTH,
+    BRANCH_STEPS, CHAIN_SEED, CHAIN_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
+    ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
+};
+pub use self::g2o::{read_g2o, write_g2o, G2oError};
+pub use self::graph_optimizer::{
+    chi2, error_jacobians, factor_error, optimize, rms_position_error, GaussNewton,
+    OptimizationReport,
+};
+pub use self::optimality::{
+    a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
+    ellipse_from_covariance, envelope_entries, factor_envelope, factor_log_det, information_factor,
+    log_det, log_det_with_factor, loop_closure_increment, marginal_covariances, CovarianceEllipse,
+    Criteria, Envelope, EnvelopeFactor, MAX_ENVELOPE_ENTRIES,
+};
+pub use self::pose_graph::{
+    information_from_sigmas, is_spd, noisy_measurement, random_odometry_chain, random_tree,
+    simulate_odometry, Factor, FactorKind, GraphError, Information, Node, PoseGraph, Sigmas,
+};
+pub use self::se2::{wrap_angle, Pose2};

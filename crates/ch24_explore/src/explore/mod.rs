@@ -1,0 +1,52 @@
+//! Frontier Chaser: a robot maps an unknown apartment by choosing where to look next
+//! (frontiers, expected information gain, the utility `U = w_I·I − w_C·C`), with the
+//! ablation table over the three policies and the stopping curve.
+
+mod ablation;
+mod config;
+mod explorer;
+mod frontier;
+mod grid;
+mod info_gain;
+mod lawnmower;
+mod nav_field;
+mod policy;
+mod sensor;
+mod stopping;
+mod trace;
+mod utility;
+mod world;
+
+pub use self::ablation::{
+    ablation, ablation_of, aggregate, median, run_one, Ablation, AblationRow, AblationRun,
+    DEFAULT_SEEDS, MAX_SEEDS,
+};
+pub use self::config::{Config, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
+pub use self::explorer::Explorer;
+pub use self::frontier::{detect_frontiers, frontier_mask, Frontier};
+pub use self::grid::{
+    binary_entropy, bresenham, log_odds_of, probability, Bresenham, CellClass, OccGrid, Thresholds,
+    LOG_ODDS_CLAMP, NEIGHBOURS8, RESOLUTION,
+};
+pub use self::info_gain::{
+    cell_mutual_information, expected_gain, observe, ray_info_gain, CellGain, GainEstimator,
+    Observation, RayGain, MIN_REACH,
+};
+pub use self::lawnmower::boustrophedon;
+pub use self::nav_field::{inflated, NavField};
+pub use self::policy::Policy;
+pub use self::sensor::{
+    beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, PlannerSensor, Pose,
+    RangeSensor, Scan, ScanScratch,
+};
+pub use self::stopping::{
+    stopping_chart, validate_epsilon, CurvePoint, DecisionRate, StopBand, StopPoint, StoppingChart,
+    StoppingCurve,
+};
+pub use self::trace::{Decision, StopReason, Summary, TracePoint};
+pub use self::utility::{
+    gain_rate, region_target, score_candidates, sort_candidates, Candidate, Weights,
+};
+pub use self::world::{
+    belief_from_pgm, parse_pgm, trinary, MapError, Pgm, Trinary, World, APARTMENT, MAX_SIDE,
+};

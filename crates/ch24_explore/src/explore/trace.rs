@@ -1,0 +1,135 @@
+//! What a run records: one trace point per step, the decisions, why it
+//! stopped, and its summary.
+
+use serde::Serialize;
+
+use crate::digest::Digest;
+use crate::explore::{Candidate, Explorer, Policy};
+
+/// Why a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    NoFrontiers,
+    GainRate,
+    Budget,
+    StepCap,
+    Stalled,
+    SweepDone,
+}
+
+impl StopReason {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            StopReason::NoFrontiers => "no_frontiers",
+            StopReason::GainRate => "gain_rate",
+            StopReason::Budget => "budget",
+            StopReason::StepCap => "step_cap",
+            StopReason::Stalled => "stalled",
+            StopReason::SweepDone => "sweep_done",
+        }
+    }
+}
+
+/// One step of the trace (what the sparkline and the stopping chart draw).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TracePoint {
+    pub step: usize,
+    pub distance_m: f64,
+    pub entropy_bits: f64,
+    /// Fraction of all cells classified free or occupied.
+    pub cells_resolved: f64,
+    /// Bits cleared so far per metre travelled (0 before the first metre).
+    pub bits_per_metre: f64,
+    /// This step was an in-place rescan (the target was under the wheels).
+    pub stalled: bool,
+}
+
+/// One decision, as the widget shows it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Decision {
+    /// Scored candidates, best first (empty for the lawnmower).
+    pub candidates: Vec<Candidate>,
+    /// Index of the chosen candidate (always 0 when there is one).
+    pub chosen: Option<usize>,
+    /// Where the robot is heading, `[x, y]`.
+    pub target: Option<[usize; 2]>,
+    /// Cells from the robot (excluded) to the target (included).
+    pub path: Vec<[usize; 2]>,
+    /// Best gain-per-cost rate among the candidates, bits per metre.
+    pub best_rate: Option<f64>,
+    pub stop: Option<StopReason>,
+}
+
+/// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub policy: Policy,
+    pub seed: u64,
+    pub w_c: f64,
+    /// Cleared at least 5/6 of the initial entropy (4000 of 4800 bits).
+    pub reached_target: bool,
+    pub distance_to_target_m: Option<f64>,
+    pub total_distance_m: f64,
+    pub final_entropy_bits: f64,
+    pub cells_resolved: f64,
+    pub bits_per_metre: f64,
+    pub stop_reason: StopReason,
+    pub digest: String,
+    pub distance_to_90_m: Option<f64>,
+    pub distance_to_99_m: Option<f64>,
+}
+
+/// What a run reports about itself, read through its accessors.
+impl Explorer {
+    /// The run's digest: policy, seed, w_C, every trace point, the final log
+    /// odds and the stop reason.
+    pub fn digest(&self) -> String {
+        let mut d = Digest::new();
+        d.str(self.config().policy.as_str())
+            .u64(self.seed())
+            .f64(self.config().weights.w_c)
+            .usize(self.trace().len());
+        for t in self.trace() {
+            d.usize(t.step)
+                .f64(t.distance_m)
+                .f64(t.entropy_bits)
+                .f64(t.cells_resolved)
+                .f64(t.bits_per_metre)
+                .bool(t.stalled);
+        }
+        d.f64s(self.grid().log_odds());
+        d.str(self.stop_reason().map_or("running", |r| r.as_str()));
+        d.hex().unwrap_or_else(|e| format!("nan:{}", e.position))
+    }
+
+    /// The summary of the run so far (stop reason `step_cap` if still running).
+    pub fn summary(&self) -> Summary {
+        let last = self
+            .trace()
+            .last()
+            .copied()
+            .expect("the first scan is traced");
+        let target = self.target_bits();
+        let first = |pred: &dyn Fn(&TracePoint) -> bool| {
+            self.trace().iter().find(|t| pred(t)).map(|t| t.distance_m)
+        };
+        let distance_to_target_m =
+            first(&|t| self.initial_entropy_bits() - t.entropy_bits >= target);
+        Summary {
+            policy: self.config().policy,
+            seed: self.seed(),
+            w_c: self.config().weights.w_c,
+            reached_target: distance_to_target_m.is_some(),
+            distance_to_target_m,
+            total_distance_m: self.distance_m(),
+            final_entropy_bits: last.entropy_bits,
+            cells_resolved: last.cells_resolved,
+            bits_per_metre: last.bits_per_metre,
+            stop_reason: self.stop_reason().unwrap_or(StopReason::StepCap),
+            digest: self.digest(),
+            distance_to_90_m: first(&|t| t.cells_resolved >= 0.90),
+            distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
+        }
+    }
+}

@@ -1,0 +1,263 @@
+//! Every range, default and vocabulary a widget offers, described once per widget
+//! from the same constants the core's checks use, so the widgets' attribute
+//! schemas are built from the core and never keep a copy of their own.
+//!
+//! A [`Range`] is closed (`min ≤ x ≤ max` is what the core accepts) unless its
+//! field says the core accepts more than the slider offers (the σ sliders start
+//! above 0, the core accepts any σ in `(0, max]`; ε has no upper bound in the
+//! core, the slider stops at its `max`).
+
+use serde::Serialize;
+
+use crate::detour::{self, DEFAULT_BASE_SEED, DEFAULT_NOISE, MAX_NOISE, MAX_TRIALS};
+use crate::digest::REFERENCE_WALK_MAX_STEPS;
+use crate::dopt::{
+    BranchKind, ScenarioConfig, APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, CHAIN_STEPS,
+    LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
+};
+use crate::explore::{self, DEFAULT_SEEDS, MAX_SEEDS, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
+use crate::rng::SEED_MAX;
+
+/// The Frontier Chaser's first seed (and the stopping curve's, and the reference run's).
+pub const CHASER_DEFAULT_SEED: u64 = 1;
+/// The stopping curve's floor ε (bits per metre) as the chapter's figure opens.
+pub const EPSILON_DEFAULT: f64 = 4.0;
+/// The top of the ε slider: at 30 b/m the floor stops every run at its first decision.
+pub const EPSILON_SLIDER_MAX: f64 = 30.0;
+/// The ε slider's step.
+pub const EPSILON_STEP: f64 = 0.5;
+/// Steps of the determinism harness's reference walk on the page.
+pub const REFERENCE_STEPS_DEFAULT: usize = 100;
+/// The detector noise slider's step.
+pub const NOISE_STEP: f64 = 0.005;
+/// Trials in one batch as the widget opens (the golden batch's size).
+pub const DEFAULT_TRIALS: usize = 200;
+/// The σ sliders' smallest values and steps: `(min, step)` for odometry σxy,
+/// odometry σθ, loop closure σxy, loop closure σθ.
+pub const ODOMETRY_SIGMA_XY_SLIDER: (f64, f64) = (0.005, 0.005);
+pub const ODOMETRY_SIGMA_THETA_SLIDER: (f64, f64) = (0.002, 0.002);
+pub const LOOP_SIGMA_XY_SLIDER: (f64, f64) = (0.01, 0.01);
+pub const LOOP_SIGMA_THETA_SLIDER: (f64, f64) = (0.005, 0.005);
+
+/// A numeric attribute: the keys the widgets' attribute parser reads, plus the
+/// slider's step. `type` is `"int"` for whole numbers, `"number"` otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Range {
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub default: f64,
+    pub step: f64,
+}
+
+impl Range {
+    fn number(min: f64, max: f64, default: f64, step: f64) -> Self {
+        Self {
+            kind: "number",
+            min,
+            max,
+            default,
+            step,
+        }
+    }
+
+    /// Whole numbers; the bounds are exact as JavaScript numbers (≤ 2^53 − 1).
+    fn int(min: u64, max: u64, default: u64) -> Self {
+        Self {
+            kind: "int",
+            min: min as f64,
+            max: max as f64,
+            default: default as f64,
+            step: 1.0,
+        }
+    }
+
+    fn seed(default: u64) -> Self {
+        Self::int(0, SEED_MAX, default)
+    }
+}
+
+/// An attribute with a fixed vocabulary (`type` is `"enum"`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Choice {
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    pub values: Vec<&'static str>,
+    pub default: &'static str,
+}
+
+impl Choice {
+    fn new(values: Vec<&'static str>, default: &'static str) -> Self {
+        Self {
+            kind: "enum",
+            values,
+            default,
+        }
+    }
+}
+
+/// `<frontier-chaser>`, `<ablation-table>`, `<stopping-curve>`, `<reference-run>`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ChaserLimits {
+    pub seed: Range,
+    /// [`explore::Policy::ALL`], in the ablation table's row order.
+    pub policy: Choice,
+    pub w_c: Range,
+    /// The stopping curve's floor ε, bits per metre.
+    pub epsilon: Range,
+    /// The ablation table's seed count.
+    pub seeds: Range,
+    /// Steps of the reference walk.
+    pub reference_steps: Range,
+}
+
+/// `<disambiguation-detour>`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DetourLimits {
+    pub seed: Range,
+    pub policy: Choice,
+    /// The detector's flip probability.
+    pub noise: Range,
+    /// Episodes in one trial batch.
+    pub trials: Range,
+}
+
+/// `<d-optimality>`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DOptLimits {
+    pub seed: Range,
+    pub odometry_sigma_xy: Range,
+    pub odometry_sigma_theta: Range,
+    pub loop_sigma_xy: Range,
+    pub loop_sigma_theta: Range,
+    /// `"none"` (the decision point), then the two branches.
+    pub branch: Choice,
+    pub branch_steps: usize,
+    /// The chain table's lengths; the last carries the loop closure.
+    pub chain_steps: [usize; 3],
+    pub apartment_width: f64,
+    pub apartment_height: f64,
+}
+
+/// What `widgetLimits()` returns: one description per widget.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WidgetLimits {
+    pub chaser: ChaserLimits,
+    pub detour: DetourLimits,
+    pub dopt: DOptLimits,
+}
+
+pub fn chaser_limits() -> ChaserLimits {
+    ChaserLimits {
+        seed: Range::seed(CHASER_DEFAULT_SEED),
+        policy: Choice::new(
+            explore::Policy::ALL.iter().map(|p| p.as_str()).collect(),
+            explore::Policy::Utility.as_str(),
+        ),
+        w_c: Range::number(W_C_MIN, W_C_MAX, W_C_DEFAULT, W_C_STEP),
+        epsilon: Range::number(0.0, EPSILON_SLIDER_MAX, EPSILON_DEFAULT, EPSILON_STEP),
+        seeds: Range::int(1, MAX_SEEDS, DEFAULT_SEEDS),
+        reference_steps: Range::int(
+            1,
+            REFERENCE_WALK_MAX_STEPS as u64,
+            REFERENCE_STEPS_DEFAULT as u64,
+        ),
+    }
+}
+
+pub fn detour_limits() -> DetourLimits {
+    DetourLimits {
+        seed: Range::seed(DEFAULT_BASE_SEED),
+        policy: Choice::new(
+            detour::Policy::ALL.iter().map(|p| p.name()).collect(),
+            detour::Policy::EntropyGreedy.name(),
+        ),
+        noise: Range::number(0.0, MAX_NOISE, DEFAULT_NOISE, NOISE_STEP),
+        trials: Range::int(1, MAX_TRIALS as u64, DEFAULT_TRIALS as u64),
+    }
+}
+
+pub fn dopt_limits() -> DOptLimits {
+    let d = ScenarioConfig::default();
+    let sigma =
+        |(min, step): (f64, f64), max: f64, default: f64| Range::number(min, max, default, step);
+    let mut branch = vec!["none"];
+    branch.extend([BranchKind::PushOn.name(), BranchKind::CloseLoop.name()]);
+    DOptLimits {
+        seed: Range::seed(d.seed),
+        odometry_sigma_xy: sigma(
+            ODOMETRY_SIGMA_XY_SLIDER,
+            ODOMETRY_SIGMA_XY_MAX,
+            d.odometry.x,
+        ),
+        odometry_sigma_theta: sigma(
+            ODOMETRY_SIGMA_THETA_SLIDER,
+            ODOMETRY_SIGMA_THETA_MAX,
+            d.odometry.theta,
+        ),
+        loop_sigma_xy: sigma(LOOP_SIGMA_XY_SLIDER, LOOP_SIGMA_XY_MAX, d.loop_closure.x),
+        loop_sigma_theta: sigma(
+            LOOP_SIGMA_THETA_SLIDER,
+            LOOP_SIGMA_THETA_MAX,
+            d.loop_closure.theta,
+        ),
+        branch: Choice::new(branch, "none"),
+        branch_steps: BRANCH_STEPS,
+        chain_steps: CHAIN_STEPS,
+        apartment_width: APARTMENT_WIDTH,
+        apartment_height: APARTMENT_HEIGHT,
+    }
+}
+
+pub fn widget_limits() -> WidgetLimits {
+    WidgetLimits {
+        chaser: chaser_limits(),
+        detour: detour_limits(),
+        dopt: dopt_limits(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_default_is_inside_its_range_and_accepted_by_the_core() {
+        let l = widget_limits();
+        for r in [
+            l.chaser.seed,
+            l.chaser.w_c,
+            l.chaser.epsilon,
+            l.chaser.seeds,
+            l.chaser.reference_steps,
+            l.detour.seed,
+            l.detour.noise,
+            l.detour.trials,
+            l.dopt.seed,
+            l.dopt.odometry_sigma_xy,
+            l.dopt.odometry_sigma_theta,
+            l.dopt.loop_sigma_xy,
+            l.dopt.loop_sigma_theta,
+        ] {
+            assert!(r.min <= r.default && r.default <= r.max, "{r:?}");
+        }
+        let cfg = explore::Config::new(explore::Policy::Utility);
+        assert_eq!(cfg.weights.w_c, l.chaser.w_c.default);
+        assert!(cfg.clone().with_w_c(l.chaser.w_c.max).validate().is_ok());
+        assert!(cfg.with_w_c(l.chaser.w_c.max + 0.01).validate().is_err());
+        assert_eq!(l.chaser.seed.max, 9_007_199_254_740_991.0);
+        assert!(ScenarioConfig::default().validate().is_ok());
+    }
+
+    #[test]
+    fn the_json_shape_is_the_one_the_widgets_read() {
+        let v = serde_json::to_value(widget_limits()).unwrap();
+        assert_eq!(v["chaser"]["policy"]["values"][2], "utility");
+        assert_eq!(v["chaser"]["w_c"]["type"], "number");
+        assert_eq!(v["detour"]["trials"]["max"], 10000.0);
+        assert_eq!(v["detour"]["policy"]["default"], "entropy_greedy");
+        assert_eq!(v["dopt"]["branch"]["values"][1], "push_on");
+        assert_eq!(v["dopt"]["chain_steps"][2], 12);
+    }
+}
