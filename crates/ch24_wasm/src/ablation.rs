@@ -1,20 +1,18 @@
 //! Batches over the Frontier Chaser engine for two figures: the live ablation
 //! table (every policy over seeds 1..=N) and the stopping curve (one full run
 //! cut by the gain-per-cost floor). Conversions only: the aggregation lives in
-//! `ch24_explore::ablation`, the stopping analysis in `ch24_explore::stopping`.
+//! `ch24_explore::explore`, the stopping analysis in `ch24_explore::explore`.
 
-use ch24_explore::ablation::{ablation, ablation_of};
-use ch24_explore::policy::Policy;
-use ch24_explore::stopping::{stopping_chart, StoppingCurve};
-use ch24_explore::world::World;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{ablation, ablation_of};
+use ch24_explore::explore::{stopping_chart, StoppingCurve};
 use wasm_bindgen::prelude::*;
 
-use crate::{seed_from_js, to_js, to_js_error};
-
-/// More seeds than this would keep a worker busy for minutes: refused, not run.
-const MAX_SEEDS: f64 = 1000.0;
+use crate::convert::{seed_from_js, to_js, to_js_error};
 
 fn seeds_from_js(seeds: f64) -> Result<u64, JsError> {
+    const MAX_SEEDS: f64 = ch24_explore::explore::MAX_SEEDS as f64;
     if (1.0..=MAX_SEEDS).contains(&seeds) && seeds.fract() == 0.0 {
         Ok(seeds as u64)
     } else {
@@ -63,7 +61,7 @@ pub fn stop_at(seed: f64, policy: &str, w_c: f64, epsilon: f64) -> Result<JsValu
     let seed = seed_from_js(seed)?;
     let policy = Policy::parse(policy).map_err(to_js_error)?;
     // Check ε before spending a run on it.
-    ch24_explore::stopping::validate_epsilon(epsilon).map_err(to_js_error)?;
+    ch24_explore::explore::validate_epsilon(epsilon).map_err(to_js_error)?;
     let curve = StoppingCurve::new(&World::apartment(), policy, seed, w_c).map_err(to_js_error)?;
     to_js(&curve.stop_at(epsilon).map_err(to_js_error)?)
 }

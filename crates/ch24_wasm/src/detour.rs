@@ -1,19 +1,19 @@
-//! Bindings for the Disambiguation Detour (`ch24_explore::active_localization`).
+//! Bindings for the Disambiguation Detour (`ch24_explore::detour`).
 //!
 //! A [`DetourSession`] owns one seeded [`Detour`] episode that the widget steps;
 //! the free functions expose the seeded trial batch, the flip point of
 //! exercise 4 and the start candidates. Everything here converts types: the
 //! scoring, the choice and the filter all live in the core.
 
-use ch24_explore::active_localization::{
+use ch24_explore::detour::{
     argmax_utility, flip_noise, run_trials, start_candidates, Detour, DetourConfig, Policy,
 };
-use ch24_explore::corridor::{CorridorLayout, Feature};
+use ch24_explore::detour::{CorridorLayout, Feature};
 use ch24_explore::digest::to_hex;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::{seed_from_js, to_js, to_js_error};
+use crate::convert::{seed_from_js, to_js, to_js_error};
 
 /// Policies cross as the core's serialised names ("entropy_greedy", "goal_greedy").
 fn policy_from_js(name: &str) -> Result<Policy, JsError> {

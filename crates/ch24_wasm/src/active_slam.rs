@@ -1,24 +1,24 @@
 //! Bindings for the `<d-optimality>` widget: active SLAM's decision between
-//! pushing on and closing the loop (`ch24_explore::active_slam`).
+//! pushing on and closing the loop (`ch24_explore::dopt`).
 //!
 //! Conversion only. Every figure comes from the core's `Scenario`, `Branch`,
 //! `worked_example`, `read_g2o` and `criteria`; this module reshapes them into
 //! plain JavaScript objects with the same field names as the native
 //! `d_optimality --json` example, so a page can compare them key for key.
 
-use ch24_explore::active_slam::{
+use ch24_explore::dopt::read_g2o;
+use ch24_explore::dopt::Pose2;
+use ch24_explore::dopt::{criteria, CovarianceEllipse, Criteria};
+use ch24_explore::dopt::{
     edge_views, worked_example, Branch, BranchKind, EdgeView, LoopClosure, Scenario,
     ScenarioConfig, APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, CHAIN_SEED,
     LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
 };
-use ch24_explore::g2o::read_g2o;
-use ch24_explore::optimality::{criteria, CovarianceEllipse, Criteria};
-use ch24_explore::pose_graph::{PoseGraph, Sigmas};
-use ch24_explore::se2::Pose2;
+use ch24_explore::dopt::{PoseGraph, Sigmas};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::{seed_from_js, to_js, to_js_error};
+use crate::convert::{seed_from_js, to_js, to_js_error};
 
 /// One node for drawing: where the graph puts it and where it really was.
 #[derive(Serialize)]
@@ -222,8 +222,8 @@ struct ScenarioSummary {
     seed: u64,
     odometry_sigma: Sigmas,
     loop_closure_sigma: Sigmas,
-    push_on: ch24_explore::active_slam::BranchSummary,
-    close_loop: ch24_explore::active_slam::BranchSummary,
+    push_on: ch24_explore::dopt::BranchSummary,
+    close_loop: ch24_explore::dopt::BranchSummary,
 }
 
 #[derive(Serialize)]

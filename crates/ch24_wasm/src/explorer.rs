@@ -1,20 +1,20 @@
 //! `ExplorationRun`: one Frontier Chaser run in the apartment, for
 //! `<frontier-chaser>`.
 //!
-//! A thin handle over [`ch24_explore::explorer::Explorer`]: it parses the
+//! A thin handle over [`ch24_explore::explore::Explorer`]: it parses the
 //! widget's inputs, forwards calls and converts results. The map crosses
 //! without copying: JS builds a `Float64Array` over wasm memory at
 //! [`ExplorationRun::log_odds_ptr`] (and rebuilds it when memory grows).
 //! Decisions, traces and summaries cross as plain objects.
 
-use ch24_explore::explorer::{Config, Explorer, Summary};
-use ch24_explore::policy::Policy;
-use ch24_explore::utility::Candidate;
-use ch24_explore::world::World;
+use ch24_explore::explore::Candidate;
+use ch24_explore::explore::Policy;
+use ch24_explore::explore::World;
+use ch24_explore::explore::{Config, Explorer, Summary};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::{seed_from_js, to_js, to_js_error};
+use crate::convert::{seed_from_js, to_js, to_js_error};
 
 /// The wasm module's memory, so that JS can view the map in place.
 #[wasm_bindgen(js_name = wasmMemory)]
