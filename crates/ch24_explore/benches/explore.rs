@@ -11,8 +11,8 @@ use std::hint::black_box;
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
+use ch24_explore::explore::{ClassThresholds, OccGrid};
 use ch24_explore::explore::{Config, Explorer};
-use ch24_explore::explore::{OccGrid, Thresholds};
 use ch24_explore::rng::SeededRng;
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -67,7 +67,7 @@ fn big_frontier_pass(c: &mut Criterion) {
             }
         }
     }
-    let th = Thresholds::default();
+    let th = ClassThresholds::default();
     let n = detect_frontiers(&grid, &th, 1).len();
     let mut g = c.benchmark_group("frontiers");
     g.sample_size(20);

@@ -6,7 +6,7 @@
 //!
 //! cargo bench -p ch24_explore --bench optimality -- --warm-up-time 1 --measurement-time 3
 
-use ch24_explore::dopt::{a_optimality, log_det};
+use ch24_explore::dopt::{a_optimality, graph_log_det};
 use ch24_explore::dopt::{information_from_sigmas, random_odometry_chain, FactorKind, PoseGraph};
 use ch24_explore::rng::SeededRng;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -32,12 +32,12 @@ fn bench_log_det(c: &mut Criterion) {
     let small = chain_with_closures(100, 3);
     assert_eq!(small.dim(), 300);
     c.bench_function("log_det/dim=300", |b| {
-        b.iter(|| log_det(black_box(&small)).unwrap())
+        b.iter(|| graph_log_det(black_box(&small)).unwrap())
     });
     let large = chain_with_closures(2999, 5);
     assert_eq!(large.node_count(), 3000);
     c.bench_function("log_det/nodes=3000", |b| {
-        b.iter(|| log_det(black_box(&large)).unwrap())
+        b.iter(|| graph_log_det(black_box(&large)).unwrap())
     });
     c.bench_function("a_opt/nodes=3000", |b| {
         b.iter(|| a_optimality(black_box(&large)).unwrap())

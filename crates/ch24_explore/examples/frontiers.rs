@@ -17,7 +17,7 @@
 
 use ch24_explore::explore::belief_from_pgm;
 use ch24_explore::explore::detect_frontiers;
-use ch24_explore::explore::Thresholds;
+use ch24_explore::explore::ClassThresholds;
 
 fn main() {
     if let Err(e) = run() {
@@ -58,7 +58,7 @@ fn run() -> Result<(), String> {
     let path = map.ok_or("--map FILE.pgm is required")?;
     let bytes = std::fs::read(&path).map_err(|e| format!("{path}: {e}"))?;
     let grid = belief_from_pgm(&bytes, resolution).map_err(|e| format!("{path}: {e}"))?;
-    let frontiers = detect_frontiers(&grid, &Thresholds::default(), min_size);
+    let frontiers = detect_frontiers(&grid, &ClassThresholds::default(), min_size);
     if json {
         let out = serde_json::json!({
             "map": path,

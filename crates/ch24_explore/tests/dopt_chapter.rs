@@ -1,6 +1,6 @@
 //! The chapter's worked numbers and the scenario's phenomenon.
 
-use ch24_explore::dopt::{criteria, factor_log_det, log_det};
+use ch24_explore::dopt::{criteria, factor_log_det, graph_log_det};
 use ch24_explore::dopt::{information_from_sigmas, random_odometry_chain, Sigmas};
 use ch24_explore::dopt::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
 use ch24_explore::rng::SeededRng;
@@ -40,7 +40,7 @@ fn tree_log_det_is_geometry_free_for_other_seeds_too() {
         let mut stream = SeededRng::new(seed);
         for steps in [2usize, 5, 12] {
             let chain = random_odometry_chain(steps, &omega, &mut stream).unwrap();
-            assert!((log_det(&chain).unwrap() - steps as f64 * per_edge).abs() < 1e-9);
+            assert!((graph_log_det(&chain).unwrap() - steps as f64 * per_edge).abs() < 1e-9);
         }
     }
 }

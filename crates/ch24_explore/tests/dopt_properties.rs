@@ -5,7 +5,7 @@ mod common;
 use ch24_explore::dopt::Pose2;
 use ch24_explore::dopt::{chi2, optimize, GaussNewton};
 use ch24_explore::dopt::{
-    criteria, factor_log_det, information_factor, log_det, log_det_with_factor,
+    criteria, factor_log_det, graph_log_det, information_factor, log_det_with_factor,
     loop_closure_increment, marginal_covariances,
 };
 use ch24_explore::dopt::{
@@ -68,7 +68,7 @@ proptest! {
         let g = random_tree(free, &omega, &mut rng).unwrap();
         prop_assert!(g.is_tree());
         let expected = free as f64 * factor_log_det(&omega).unwrap();
-        let got = log_det(&g).unwrap();
+        let got = graph_log_det(&g).unwrap();
         prop_assert!((got - expected).abs() <= 1e-9 * expected.abs().max(1.0), "{} vs {}", got, expected);
     }
 
@@ -77,7 +77,7 @@ proptest! {
         let g = random_graph(seed, free, 0);
         let omega = g.factors()[0].information();
         let expected = free as f64 * factor_log_det(&omega).unwrap();
-        prop_assert!((log_det(&g).unwrap() - expected).abs() <= 1e-9 * expected.abs().max(1.0));
+        prop_assert!((graph_log_det(&g).unwrap() - expected).abs() <= 1e-9 * expected.abs().max(1.0));
     }
 
     #[test]
@@ -87,7 +87,7 @@ proptest! {
         let i = rng.below(g.node_count() as u64) as usize;
         let j = (i + 1 + rng.below(free as u64) as usize) % g.node_count();
         let info = random_information(&mut rng);
-        let before = log_det(&g).unwrap();
+        let before = graph_log_det(&g).unwrap();
         let after = log_det_with_factor(&g, i, j, &info).unwrap();
         let lemma = loop_closure_increment(&g, i, j, &info).unwrap();
         prop_assert!(after >= before - 1e-9, "{} -> {}", before, after);
@@ -102,7 +102,7 @@ proptest! {
         let det = dense.lu().determinant();
         prop_assert!(det > 0.0);
         let lu = libm::log(det);
-        let got = log_det(&g).unwrap();
+        let got = graph_log_det(&g).unwrap();
         prop_assert!((got - lu).abs() <= 1e-8 * lu.abs().max(1.0), "{} vs {}", got, lu);
     }
 

@@ -7,9 +7,9 @@ use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::NavField;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{CellClass, Thresholds};
+use ch24_explore::explore::{CellClass, ClassThresholds};
 use ch24_explore::explore::{Config, Explorer, StopReason};
-use ch24_explore::explore::{InverseModel, PlannerSensor, RangeSensor};
+use ch24_explore::explore::{InverseModel, RangeSensor, SensingParams};
 use ch24_explore::rng::SeededRng;
 use proptest::prelude::*;
 
@@ -46,7 +46,7 @@ fn ideal(policy: Policy) -> Config {
         max_range: 4.0,
         noise_sigma: 0.0,
     };
-    c.planner = PlannerSensor {
+    c.planner = SensingParams {
         n_beams: 24,
         fov: 2.0 * core::f64::consts::PI,
         max_range: 4.0,
@@ -86,7 +86,7 @@ proptest! {
         let s = e.summary();
         prop_assert!(s.final_entropy_bits.is_finite());
         prop_assert!(!s.digest.starts_with("nan"));
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         let g = e.grid();
         let mut in_region = vec![false; g.len()];
         for f in detect_frontiers(g, &th, 1) {
@@ -117,7 +117,7 @@ proptest! {
             if !e.step() { break; }
         }
         let g = e.grid();
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         let [rx, ry] = e.robot_cell();
         let nav = NavField::new(g, g.index(rx, ry), &th, inflate);
         for i in 0..g.len() {
@@ -169,7 +169,7 @@ fn check_completeness(world: World, seed: u64, policy: usize) -> Result<(), Stri
     if s.stop_reason != StopReason::NoFrontiers {
         return Err(format!("stopped with {:?}", s.stop_reason));
     }
-    let th = Thresholds::default();
+    let th = ClassThresholds::default();
     for (i, &r) in reachable.iter().enumerate() {
         if r && e.grid().classify(i, &th) == CellClass::Unknown {
             return Err(format!("reachable cell {:?} still unknown", e.grid().xy(i)));

@@ -2,7 +2,7 @@
 
 use ch24_explore::dopt::read_g2o;
 use ch24_explore::dopt::Pose2;
-use ch24_explore::dopt::{criteria, log_det, loop_closure_increment};
+use ch24_explore::dopt::{criteria, graph_log_det, loop_closure_increment};
 use ch24_explore::dopt::{
     information_from_sigmas, random_odometry_chain, FactorKind, GraphError, PoseGraph,
 };
@@ -80,7 +80,7 @@ fn empty_g2o_file_is_an_error() {
 fn disconnected_graph_is_an_error_naming_the_node() {
     let text = format!("{GOOD}VERTEX_SE2 5 3 3 0\n");
     let g = read_g2o(&text).unwrap();
-    let e = log_det(&g).unwrap_err();
+    let e = graph_log_det(&g).unwrap_err();
     assert_eq!(e, GraphError::Disconnected { node: 5 });
     assert!(e.to_string().contains("node 5"));
     assert!(optimize(&g, &GaussNewton::default()).is_err());
@@ -134,7 +134,7 @@ fn a_non_finite_estimate_makes_omega_fail_at_its_node() {
     let mut x = g.estimates();
     x[3].theta = f64::NAN;
     g.set_estimates(&x).unwrap();
-    let e = log_det(&g).unwrap_err();
+    let e = graph_log_det(&g).unwrap_err();
     assert!(matches!(e, GraphError::NotPositiveDefinite { .. }), "{e}");
     assert!(e.to_string().contains("node"), "{e}");
 }
@@ -149,5 +149,5 @@ fn candidate_closure_to_an_unknown_node_is_an_error() {
 #[test]
 fn a_graph_with_only_the_gauge_has_no_log_det() {
     let g = PoseGraph::new(Pose2::identity());
-    assert_eq!(log_det(&g).unwrap_err(), GraphError::NoFreeNodes);
+    assert_eq!(graph_log_det(&g).unwrap_err(), GraphError::NoFreeNodes);
 }

@@ -111,6 +111,8 @@ impl CandidateKind {
 }
 
 /// One scored candidate, as the widget's bars and the example's JSON show it.
+/// Not named `Candidate`: that is the Frontier Chaser's (`explore::Candidate`),
+/// the chapter's listing; this one is a motion with its entropy bookkeeping.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CandidateScore {
     pub name: String,

@@ -516,7 +516,7 @@ pub const CHAIN_STEPS: [usize; 3] = [2, 5, 12];
 pub const CHAIN_SEED: u64 = 24;
 
 fn chain_row(graph: &PoseGraph) -> Result<ChainRow, GraphError> {
-    let c = crate::dopt::log_det(graph)?;
+    let c = crate::dopt::graph_log_det(graph)?;
     Ok(ChainRow {
         steps: graph.factors().len(),
         free_nodes: graph.free_node_count(),
@@ -530,7 +530,7 @@ fn chain_row(graph: &PoseGraph) -> Result<ChainRow, GraphError> {
 /// a loop closure with σ = (0.05, 0.05, 0.02) from node 0 to node 12,
 /// measured noise-free (so it adds information without moving the estimate).
 pub fn worked_example(chain_seed: u64) -> Result<WorkedExample, GraphError> {
-    use crate::dopt::{d_opt_from_log_det, factor_log_det, log_det};
+    use crate::dopt::{d_opt_from_log_det, factor_log_det, graph_log_det};
     use crate::dopt::{information_from_sigmas, random_odometry_chain};
     let odometry_info = information_from_sigmas(0.05, 0.05, 0.03)?;
     let per_edge_log_det = factor_log_det(&odometry_info)
@@ -542,11 +542,11 @@ pub fn worked_example(chain_seed: u64) -> Result<WorkedExample, GraphError> {
         .collect::<Result<Vec<_>, _>>()?;
     let mut g = random_odometry_chain(12, &odometry_info, &mut stream)?;
     let omega_c = information_from_sigmas(0.05, 0.05, 0.02)?;
-    let before = log_det(&g)?;
+    let before = graph_log_det(&g)?;
     let closed_form = loop_closure_increment(&g, 0, 12, &omega_c)?;
     let z = g.relative_pose(0, 12);
     g.add_factor(0, 12, z, omega_c, FactorKind::LoopClosure)?;
-    let after = log_det(&g)?;
+    let after = graph_log_det(&g)?;
     Ok(WorkedExample {
         per_edge_log_det,
         chains,

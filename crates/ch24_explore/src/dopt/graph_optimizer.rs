@@ -10,7 +10,7 @@
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::dopt::pose_graph::push_factor_blocks;
+use crate::dopt::information::push_factor_blocks;
 use crate::dopt::Pose2;
 use crate::dopt::{factor_envelope, Envelope};
 use crate::dopt::{GraphError, PoseGraph};

@@ -1,6 +1,11 @@
+//! D-optimality: the pose graph's information matrix Ω as a decision variable in
+//! active SLAM. The pose graph lists factors; `information` owns Ω (assembly,
+//! envelope, factor); `optimality` computes the criteria from it.
+
 mod active_slam;
 mod g2o;
 mod graph_optimizer;
+mod information;
 mod optimality;
 mod pose_graph;
 mod se2;
@@ -16,11 +21,14 @@ pub use self::graph_optimizer::{
     chi2, error_jacobians, factor_error, optimize, rms_position_error, GaussNewton,
     OptimizationReport,
 };
+pub use self::information::{
+    envelope_entries, factor_envelope, information_factor, Envelope, EnvelopeFactor,
+    MAX_ENVELOPE_ENTRIES,
+};
 pub use self::optimality::{
     a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
-    ellipse_from_covariance, envelope_entries, factor_envelope, factor_log_det, information_factor,
-    log_det, log_det_with_factor, loop_closure_increment, marginal_covariances, CovarianceEllipse,
-    Criteria, Envelope, EnvelopeFactor, MAX_ENVELOPE_ENTRIES,
+    ellipse_from_covariance, factor_log_det, graph_log_det, log_det_with_factor,
+    loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
 };
 pub use self::pose_graph::{
     information_from_sigmas, is_spd, noisy_measurement, random_odometry_chain, random_tree,

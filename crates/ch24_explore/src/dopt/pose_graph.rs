@@ -11,7 +11,7 @@
 use std::collections::VecDeque;
 use std::fmt;
 
-use nalgebra::{DMatrix, Matrix3};
+use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
 use crate::dopt::Pose2;
@@ -387,81 +387,6 @@ impl PoseGraph {
     /// A tree: connected, and exactly one factor per free node.
     pub fn is_tree(&self) -> bool {
         self.factors.len() == self.free_node_count() && self.check_connected().is_ok()
-    }
-
-    /// For each free block, the smallest free block it shares a factor with
-    /// (itself if none is smaller): the envelope's row profile.
-    pub fn envelope_first_blocks(&self) -> Vec<usize> {
-        let mut first: Vec<usize> = (0..self.free_node_count()).collect();
-        for f in &self.factors {
-            if let (Some(a), Some(b)) = (self.free_index(f.from), self.free_index(f.to)) {
-                let (hi, lo) = if a > b { (a, b) } else { (b, a) };
-                first[hi] = first[hi].min(lo);
-            }
-        }
-        first
-    }
-
-    /// Lower-triangle block contributions `(row, col, block)`, row ≥ col, of
-    /// Ω = Σ A_eᵀ Ω_e A_e over the free nodes, with the chapter's Jacobians.
-    /// Blocks in the gauge's row or column are deleted.
-    pub fn information_blocks(&self) -> Vec<(usize, usize, Matrix3<f64>)> {
-        let mut out = Vec::with_capacity(3 * self.factors.len());
-        for f in &self.factors {
-            let (ji, jj) = self.factor_jacobians(f);
-            push_factor_blocks(
-                &mut out,
-                self.free_index(f.from),
-                self.free_index(f.to),
-                &ji,
-                &jj,
-                &f.information(),
-            );
-        }
-        out
-    }
-
-    /// Ω as a dense matrix, for small graphs, tests and the eigen-solver.
-    pub fn information_dense(&self) -> Result<DMatrix<f64>, GraphError> {
-        self.check_connected()?;
-        let n = self.dim();
-        let mut omega = DMatrix::zeros(n, n);
-        for (r, c, b) in self.information_blocks() {
-            for i in 0..3 {
-                for j in 0..3 {
-                    omega[(3 * r + i, 3 * c + j)] += b[(i, j)];
-                    if r != c {
-                        omega[(3 * c + j, 3 * r + i)] += b[(i, j)];
-                    }
-                }
-            }
-        }
-        Ok(omega)
-    }
-}
-
-/// Appends one factor's `JᵀΩJ` blocks (lower triangle only) for free indices
-/// `a` (tail) and `b` (head); a `None` index is the gauge and is dropped.
-pub(crate) fn push_factor_blocks(
-    out: &mut Vec<(usize, usize, Matrix3<f64>)>,
-    a: Option<usize>,
-    b: Option<usize>,
-    ja: &Matrix3<f64>,
-    jb: &Matrix3<f64>,
-    omega: &Information,
-) {
-    if let Some(a) = a {
-        out.push((a, a, ja.transpose() * omega * ja));
-    }
-    if let Some(b) = b {
-        out.push((b, b, jb.transpose() * omega * jb));
-    }
-    if let (Some(a), Some(b)) = (a, b) {
-        if a > b {
-            out.push((a, b, ja.transpose() * omega * jb));
-        } else {
-            out.push((b, a, jb.transpose() * omega * ja));
-        }
     }
 }
 

@@ -3,7 +3,9 @@
 
 use serde::Serialize;
 
-use crate::explore::{InverseModel, PlannerSensor, Policy, RangeSensor, Thresholds, Weights};
+use crate::explore::{
+    ClassThresholds, InverseModel, Policy, RangeSensor, SensingParams, UtilityWeights,
+};
 
 /// `w_C`, the price of one metre of path in bits: the least `validate` accepts.
 pub const W_C_MIN: f64 = 0.0;
@@ -19,17 +21,19 @@ pub const W_C_STEP: f64 = 0.05;
 pub struct Config {
     pub policy: Policy,
     /// `w_I` (set from the policy by [`Config::new`]), `w_G`, `w_C` (0–2).
-    pub weights: Weights,
-    /// Gain-per-cost floor ε, bits per metre.
+    pub weights: UtilityWeights,
+    /// Gain-per-cost floor ε, bits per metre. With `budget_m`, `max_steps` and
+    /// `max_stall` this is the chapter's `StopRule`, kept as plain fields so the
+    /// stopping curve can rerun a configuration with only ε changed.
     pub epsilon: f64,
     /// Distance budget, metres.
     pub budget_m: f64,
     pub max_steps: usize,
     pub max_stall: usize,
     pub sensor: RangeSensor,
-    pub planner: PlannerSensor,
+    pub planner: SensingParams,
     pub inverse: InverseModel,
-    pub thresholds: Thresholds,
+    pub thresholds: ClassThresholds,
     pub min_frontier_size: usize,
     /// Obstacle inflation for the navigation field, cells.
     pub inflation: usize,
@@ -51,7 +55,7 @@ impl Config {
     pub fn new(policy: Policy) -> Self {
         Self {
             policy,
-            weights: Weights {
+            weights: UtilityWeights {
                 w_i: policy.w_i(),
                 w_g: 0.0,
                 w_c: W_C_DEFAULT,
@@ -61,9 +65,9 @@ impl Config {
             max_steps: 2500,
             max_stall: 30,
             sensor: RangeSensor::default(),
-            planner: PlannerSensor::default(),
+            planner: SensingParams::default(),
             inverse: InverseModel::default(),
-            thresholds: Thresholds::default(),
+            thresholds: ClassThresholds::default(),
             min_frontier_size: 3,
             inflation: 1,
             target_radius: 4,

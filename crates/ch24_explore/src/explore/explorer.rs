@@ -47,7 +47,7 @@
 
 use crate::explore::frontier::frontier_near;
 use crate::explore::lawnmower::Lawnmower;
-use crate::explore::GainEstimator;
+use crate::explore::InfoGainEstimator;
 use crate::explore::NavField;
 use crate::explore::World;
 use crate::explore::{detect_frontiers, Frontier};
@@ -82,7 +82,7 @@ pub struct Explorer {
     lawnmower: Lawnmower,
     initial_entropy: f64,
     scan_scratch: ScanScratch,
-    gain: GainEstimator,
+    gain: InfoGainEstimator,
 }
 
 impl Explorer {
@@ -118,7 +118,7 @@ impl Explorer {
             lawnmower,
             initial_entropy,
             scan_scratch: ScanScratch::default(),
-            gain: GainEstimator::new(),
+            gain: InfoGainEstimator::new(),
         };
         e.scan();
         e.record(false);

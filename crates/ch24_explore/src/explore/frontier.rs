@@ -15,7 +15,7 @@
 
 use serde::Serialize;
 
-use crate::explore::{CellClass, OccGrid, Thresholds};
+use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// One frontier region.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -30,7 +30,7 @@ pub struct Frontier {
 }
 
 /// Marks frontier cells: free, with an unknown 4-neighbour.
-pub fn frontier_mask(grid: &OccGrid, th: &Thresholds) -> Vec<bool> {
+pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
     let (w, h) = (grid.width(), grid.height());
     let class: Vec<CellClass> = grid
         .probabilities()
@@ -56,7 +56,7 @@ pub fn frontier_mask(grid: &OccGrid, th: &Thresholds) -> Vec<bool> {
 }
 
 /// All frontier regions of at least `min_size` cells, in deterministic order.
-pub fn detect_frontiers(grid: &OccGrid, th: &Thresholds, min_size: usize) -> Vec<Frontier> {
+pub fn detect_frontiers(grid: &OccGrid, th: &ClassThresholds, min_size: usize) -> Vec<Frontier> {
     let mark = frontier_mask(grid, th);
     let (w, h) = (grid.width() as i64, grid.height() as i64);
     let mut seen = vec![false; mark.len()];
@@ -127,7 +127,7 @@ fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
 
 /// Whether a free cell with an unknown 4-neighbour lies within `r` cells
 /// (Chebyshev) of `goal`.
-pub(super) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &Thresholds) -> bool {
+pub(super) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &ClassThresholds) -> bool {
     let (gx, gy) = grid.xy(goal);
     let class = |x: i64, y: i64| grid.index_checked(x, y).map(|i| grid.classify(i, th));
     for y in gy as i64 - r..=gy as i64 + r {
@@ -155,7 +155,7 @@ mod tests {
     #[test]
     fn frontier_cells_are_free_with_an_unknown_4_neighbour() {
         let g = grid_from(&["ffff", "ff??", "f#??"]);
-        let f = detect_frontiers(&g, &Thresholds::default(), 1);
+        let f = detect_frontiers(&g, &ClassThresholds::default(), 1);
         assert_eq!(f.len(), 1);
         assert_eq!(f[0].cells, vec![[2, 0], [3, 0], [1, 1]]);
     }
@@ -163,10 +163,10 @@ mod tests {
     #[test]
     fn regions_are_8_connected_and_small_ones_dropped() {
         let g = grid_from(&["f?fff", "?ffff", "fffff", "ffff?"]);
-        let all = detect_frontiers(&g, &Thresholds::default(), 1);
+        let all = detect_frontiers(&g, &ClassThresholds::default(), 1);
         // (0,0),(1,1),(2,0),(0,2)... the top-left cluster is 8-connected; (4,2),(3,3) the other.
         assert_eq!(all.len(), 2);
-        let big = detect_frontiers(&g, &Thresholds::default(), 3);
+        let big = detect_frontiers(&g, &ClassThresholds::default(), 3);
         assert_eq!(big.len(), 1);
         assert_eq!(big[0].size, 4);
     }
@@ -178,23 +178,26 @@ mod tests {
         let g = grid_from(&[
             "fffff", "f????", "f?###", "f?#??", "f?###", "f????", "fffff",
         ]);
-        let f = detect_frontiers(&g, &Thresholds::default(), 1);
+        let f = detect_frontiers(&g, &ClassThresholds::default(), 1);
         for r in &f {
             assert!(r.cells.contains(&r.representative));
             let i = g.index(r.representative[0], r.representative[1]);
-            assert_eq!(g.classify(i, &Thresholds::default()), CellClass::Free);
+            assert_eq!(g.classify(i, &ClassThresholds::default()), CellClass::Free);
         }
         let ring = f.iter().max_by_key(|r| r.size).unwrap();
         let c = ring.centroid;
         let inside = g.index(libm::round(c[0]) as usize, libm::round(c[1]) as usize);
-        assert_ne!(g.classify(inside, &Thresholds::default()), CellClass::Free);
+        assert_ne!(
+            g.classify(inside, &ClassThresholds::default()),
+            CellClass::Free
+        );
     }
 
     #[test]
     fn fully_mapped_and_virgin_maps_have_no_frontiers() {
         let g = OccGrid::new(10, 10, 0.15);
-        assert!(detect_frontiers(&g, &Thresholds::default(), 1).is_empty());
+        assert!(detect_frontiers(&g, &ClassThresholds::default(), 1).is_empty());
         let g = grid_from(&["ffff", "f##f", "ffff"]);
-        assert!(detect_frontiers(&g, &Thresholds::default(), 1).is_empty());
+        assert!(detect_frontiers(&g, &ClassThresholds::default(), 1).is_empty());
     }
 }

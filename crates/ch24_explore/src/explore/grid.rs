@@ -37,14 +37,14 @@ pub enum CellClass {
 /// Two thresholds rather than one: probabilities strictly between them are
 /// "unknown", which is the band a frontier borders.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Thresholds {
+pub struct ClassThresholds {
     /// A cell is free when p < `free_below` (default 0.3).
     pub free_below: f64,
     /// A cell is occupied when p > `occupied_above` (default 0.7).
     pub occupied_above: f64,
 }
 
-impl Default for Thresholds {
+impl Default for ClassThresholds {
     fn default() -> Self {
         Self {
             free_below: 0.3,
@@ -53,7 +53,7 @@ impl Default for Thresholds {
     }
 }
 
-impl Thresholds {
+impl ClassThresholds {
     /// Both inside (0, 1) and ordered.
     pub fn validate(&self) -> Result<(), String> {
         let ok = self.free_below > 0.0
@@ -222,7 +222,7 @@ impl OccGrid {
         self.prob[i]
     }
 
-    pub fn classify(&self, i: usize, th: &Thresholds) -> CellClass {
+    pub fn classify(&self, i: usize, th: &ClassThresholds) -> CellClass {
         th.classify(self.prob[i])
     }
 
@@ -277,7 +277,7 @@ impl OccGrid {
     }
 
     /// Number of cells classified free or occupied.
-    pub fn resolved_count(&self, th: &Thresholds) -> usize {
+    pub fn resolved_count(&self, th: &ClassThresholds) -> usize {
         self.prob
             .iter()
             .map(|&p| usize::from(p < th.free_below || p > th.occupied_above))
@@ -285,7 +285,7 @@ impl OccGrid {
     }
 
     /// Fraction of all cells classified free or occupied, in [0, 1].
-    pub fn resolved_fraction(&self, th: &Thresholds) -> f64 {
+    pub fn resolved_fraction(&self, th: &ClassThresholds) -> f64 {
         if self.is_empty() {
             return 0.0;
         }
@@ -411,7 +411,7 @@ mod tests {
     fn virgin_apartment_sized_map_holds_4800_bits() {
         let g = OccGrid::new(80, 60, RESOLUTION);
         assert_eq!(g.entropy_bits(), 4800.0);
-        assert_eq!(g.resolved_count(&Thresholds::default()), 0);
+        assert_eq!(g.resolved_count(&ClassThresholds::default()), 0);
     }
 
     #[test]
@@ -431,7 +431,7 @@ mod tests {
 
     #[test]
     fn two_thresholds_leave_an_unknown_band() {
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         assert_eq!(th.classify(0.29), CellClass::Free);
         assert_eq!(th.classify(0.3), CellClass::Unknown);
         assert_eq!(th.classify(0.5), CellClass::Unknown);

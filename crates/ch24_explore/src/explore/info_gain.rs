@@ -14,7 +14,7 @@ use serde::Serialize;
 
 pub use crate::explore::binary_entropy;
 use crate::explore::OccGrid;
-use crate::explore::{beam_bearing, beam_end, PlannerSensor, Pose};
+use crate::explore::{beam_bearing, beam_end, Pose, SensingParams};
 
 /// Reach below which a beam's remaining cells are ignored.
 pub const MIN_REACH: f64 = 1e-3;
@@ -114,11 +114,11 @@ pub fn ray_info_gain(probs: &[f64], q: f64, min_reach: f64) -> RayGain {
     RayGain { cells, total }
 }
 
-/// Reusable state for [`GainEstimator::expected_gain`]: the visited set as a
+/// Reusable state for [`InfoGainEstimator::expected_gain`]: the visited set as a
 /// stamp per cell, and a per-cell memo of I(p, q) keyed on the exact log-odds
 /// bits (so a memo hit returns exactly what a recomputation would).
 #[derive(Clone, Debug, Default)]
-pub struct GainEstimator {
+pub struct InfoGainEstimator {
     stamp: Vec<u32>,
     current: u32,
     memo_l: Vec<u64>,
@@ -129,7 +129,7 @@ pub struct GainEstimator {
 /// A bit pattern no log odds can have (a NaN), marking an empty memo slot.
 const EMPTY: u64 = 0x7ff8_dead_beef_0001;
 
-impl GainEstimator {
+impl InfoGainEstimator {
     pub fn new() -> Self {
         Self::default()
     }
@@ -161,7 +161,7 @@ impl GainEstimator {
     }
 
     /// Expected entropy reduction (bits) of one scan from `pose`.
-    pub fn expected_gain(&mut self, grid: &OccGrid, pose: &Pose, sensor: &PlannerSensor) -> f64 {
+    pub fn expected_gain(&mut self, grid: &OccGrid, pose: &Pose, sensor: &SensingParams) -> f64 {
         self.prepare(grid.len(), sensor.q);
         let origin = grid.world_to_cell([pose.x, pose.y]);
         let mut total = 0.0;
@@ -188,9 +188,9 @@ impl GainEstimator {
     }
 }
 
-/// One-off convenience over [`GainEstimator::expected_gain`].
-pub fn expected_gain(grid: &OccGrid, pose: &Pose, sensor: &PlannerSensor) -> f64 {
-    GainEstimator::new().expected_gain(grid, pose, sensor)
+/// One-off convenience over [`InfoGainEstimator::expected_gain`].
+pub fn expected_gain(grid: &OccGrid, pose: &Pose, sensor: &SensingParams) -> f64 {
+    InfoGainEstimator::new().expected_gain(grid, pose, sensor)
 }
 
 #[cfg(test)]
@@ -326,7 +326,7 @@ mod tests {
             grid.set_log_odds(i, -1e9); // clamped to −6.9: p = 0.001, not 0
         }
         let pose = Pose::at_cell(&grid, (15, 15), 0.0);
-        let g = expected_gain(&grid, &pose, &PlannerSensor::default());
+        let g = expected_gain(&grid, &pose, &SensingParams::default());
         assert!(g > 0.0 && g < 1.0, "{g}");
     }
 
@@ -334,14 +334,14 @@ mod tests {
     fn visited_set_scores_each_cell_once_but_occlusion_still_applies() {
         let grid = OccGrid::new(30, 30, 0.15);
         let pose = Pose::at_cell(&grid, (15, 15), 0.0);
-        let one = PlannerSensor {
+        let one = SensingParams {
             n_beams: 1,
             fov: 0.01,
             max_range: 2.0,
             q: 0.9,
         };
         // Two identical beams: with the visited set the second adds nothing.
-        let two = PlannerSensor {
+        let two = SensingParams {
             n_beams: 2,
             fov: 1e-9,
             max_range: 2.0,

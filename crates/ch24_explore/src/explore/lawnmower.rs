@@ -11,7 +11,7 @@
 //! waypoint up and take the next one. Distance to the waypoint strictly falls
 //! on every leg, so each waypoint is finished or skipped in finitely many steps.
 
-use crate::explore::{bresenham, CellClass, Config, NavField, OccGrid, Thresholds, World};
+use crate::explore::{bresenham, CellClass, ClassThresholds, Config, NavField, OccGrid, World};
 
 /// The lawnmower's waypoints: horizontal lanes `spacing` rows apart across
 /// the bounding box `[x0, x1] × [y0, y1]` (cells), alternating direction,
@@ -78,7 +78,7 @@ impl Lawnmower {
         &mut self,
         grid: &OccGrid,
         cell: usize,
-        th: &Thresholds,
+        th: &ClassThresholds,
         consecutive_stall: usize,
         max_stall: usize,
     ) -> Option<Leg> {
@@ -152,7 +152,7 @@ impl Lawnmower {
 
 /// A step to a mapped-free cell; a diagonal one also needs both cells it
 /// squeezes between to be free.
-fn free_step(grid: &OccGrid, from: (i64, i64), to: (i64, i64), th: &Thresholds) -> bool {
+fn free_step(grid: &OccGrid, from: (i64, i64), to: (i64, i64), th: &ClassThresholds) -> bool {
     let free = |x: i64, y: i64| {
         grid.index_checked(x, y)
             .is_some_and(|i| grid.classify(i, th) == CellClass::Free)

@@ -25,19 +25,19 @@ pub use self::config::{Config, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
 pub use self::explorer::Explorer;
 pub use self::frontier::{detect_frontiers, frontier_mask, Frontier};
 pub use self::grid::{
-    binary_entropy, bresenham, log_odds_of, probability, Bresenham, CellClass, OccGrid, Thresholds,
-    LOG_ODDS_CLAMP, NEIGHBOURS8, RESOLUTION,
+    binary_entropy, bresenham, log_odds_of, probability, Bresenham, CellClass, ClassThresholds,
+    OccGrid, LOG_ODDS_CLAMP, NEIGHBOURS8, RESOLUTION,
 };
 pub use self::info_gain::{
-    cell_mutual_information, expected_gain, observe, ray_info_gain, CellGain, GainEstimator,
+    cell_mutual_information, expected_gain, observe, ray_info_gain, CellGain, InfoGainEstimator,
     Observation, RayGain, MIN_REACH,
 };
 pub use self::lawnmower::boustrophedon;
 pub use self::nav_field::{inflated, NavField};
 pub use self::policy::Policy;
 pub use self::sensor::{
-    beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, PlannerSensor, Pose,
-    RangeSensor, Scan, ScanScratch,
+    beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, Pose, RangeSensor,
+    Scan, ScanScratch, SensingParams,
 };
 pub use self::stopping::{
     stopping_chart, validate_epsilon, CurvePoint, DecisionRate, StopBand, StopPoint, StoppingChart,
@@ -45,7 +45,7 @@ pub use self::stopping::{
 };
 pub use self::trace::{Decision, StopReason, Summary, TracePoint};
 pub use self::utility::{
-    gain_rate, region_target, score_candidates, sort_candidates, Candidate, Weights,
+    gain_rate, region_target, score_candidates, sort_candidates, Candidate, UtilityWeights,
 };
 pub use self::world::{
     belief_from_pgm, parse_pgm, trinary, MapError, Pgm, Trinary, World, APARTMENT, MAX_SIDE,

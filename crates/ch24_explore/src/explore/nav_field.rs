@@ -15,7 +15,7 @@
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
-use crate::explore::{CellClass, OccGrid, Thresholds};
+use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 const NONE: u32 = u32::MAX;
 
@@ -31,7 +31,7 @@ pub struct NavField {
 
 impl NavField {
     /// Expands from `source` (a flat index) over the known-free cells of `grid`.
-    pub fn new(grid: &OccGrid, source: usize, th: &Thresholds, inflate: usize) -> Self {
+    pub fn new(grid: &OccGrid, source: usize, th: &ClassThresholds, inflate: usize) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let n = w * h;
         let blocked = inflated(grid, th, inflate);
@@ -227,7 +227,7 @@ impl NavField {
 }
 
 /// Cells within `r` (Chebyshev) of an occupied cell.
-pub fn inflated(grid: &OccGrid, th: &Thresholds, r: usize) -> Vec<bool> {
+pub fn inflated(grid: &OccGrid, th: &ClassThresholds, r: usize) -> Vec<bool> {
     let (w, h) = (grid.width(), grid.height());
     let mut out = vec![false; w * h];
     if r == 0 {
@@ -257,7 +257,7 @@ mod tests {
     #[test]
     fn cost_goes_round_the_wall_not_through_it() {
         let g = grid_from(&["fffff", "f###f", "fffff"]);
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         let nav = NavField::new(&g, g.index(2, 0), &th, 0);
         let c = nav.cost(g.index(2, 2));
         // Straight line would be 2 cells (0.30 m). The way round is six axis
@@ -272,7 +272,7 @@ mod tests {
     #[test]
     fn unknown_cells_are_not_entered() {
         let g = grid_from(&["ff?ff"]);
-        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
         assert!(!nav.is_reachable(4));
         assert!(nav.path_to(4).is_empty());
         assert_eq!(nav.nearest_reachable((4, 0), 3), Some((1, 0.15)));
@@ -284,14 +284,14 @@ mod tests {
         // Robot at x = 0; the goal at x = 3 is reachable, but within radius 3
         // of it the cheapest cell is where the robot stands: C = 0.
         let g = grid_from(&["fffff"]);
-        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
         assert_eq!(nav.cheapest_reachable((3, 0), 3), Some((0, 0.0)));
         assert_eq!(nav.nearest_reachable((3, 0), 3).map(|t| t.0), Some(3));
         let (i, c) = nav.cheapest_reachable((3, 0), 1).unwrap();
         assert_eq!(i, 2);
         assert!((c - 0.3).abs() < 1e-12);
         let g = grid_from(&["ff?ff"]);
-        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
         assert_eq!(nav.cheapest_reachable((4, 0), 2), None);
     }
 
@@ -299,7 +299,7 @@ mod tests {
     fn inflation_never_strands_the_robot() {
         // The robot stands right against a wall: every neighbour is inflated.
         let g = grid_from(&["#######", "fffffff", "fffffff", "fffffff", "fffffff"]);
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         let nav = NavField::new(&g, g.index(3, 1), &th, 1);
         assert!(nav.is_reachable(g.index(3, 4)));
         // Without escape the field would be a single cell.
@@ -309,7 +309,7 @@ mod tests {
     #[test]
     fn no_corner_cutting() {
         let g = grid_from(&["f#", "#f"]);
-        let nav = NavField::new(&g, 0, &Thresholds::default(), 0);
+        let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
         assert!(!nav.is_reachable(3));
     }
 }

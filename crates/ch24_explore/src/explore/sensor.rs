@@ -10,7 +10,7 @@
 //! first, so a wall cell grazed by one beam and hit by another reads as a hit.
 //!
 //! The planner does not use this model. It sees the sensor only through
-//! [`PlannerSensor`]: beam count, field of view, range and one reliability
+//! [`SensingParams`]: beam count, field of view, range and one reliability
 //! number `q`.
 
 use serde::Serialize;
@@ -85,9 +85,11 @@ impl RangeSensor {
     }
 }
 
-/// The sensor as the planner models it.
+/// The sensor as the planner models it (the chapter's `SensingParams`). The
+/// chapter calls the reliability `z_hit`; here it is `q`, the symbol of
+/// [`cell_mutual_information`](crate::explore::cell_mutual_information)`(p, q)`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct PlannerSensor {
+pub struct SensingParams {
     pub n_beams: usize,
     pub fov: f64,
     pub max_range: f64,
@@ -95,7 +97,7 @@ pub struct PlannerSensor {
     pub q: f64,
 }
 
-impl Default for PlannerSensor {
+impl Default for SensingParams {
     /// The simulated sensor's geometry with only 12 beams: the planner's model
     /// is deliberately coarser than the estimator it feeds (and cheaper).
     fn default() -> Self {
@@ -109,7 +111,7 @@ impl Default for PlannerSensor {
     }
 }
 
-impl PlannerSensor {
+impl SensingParams {
     pub fn validate(&self) -> Result<(), String> {
         RangeSensor {
             n_beams: self.n_beams,
@@ -371,7 +373,7 @@ pub fn integrate_scan(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::explore::{CellClass, Thresholds, RESOLUTION};
+    use crate::explore::{CellClass, ClassThresholds, RESOLUTION};
 
     fn corridor() -> World {
         World::from_ascii("##########\n#R.......#\n##########", RESOLUTION).unwrap()
@@ -393,7 +395,7 @@ mod tests {
         assert!(scan.beams[0].hit);
         assert!((scan.beams[0].range - 8.0 * RESOLUTION).abs() < 1e-12);
         let mut scratch = ScanScratch::default();
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         // The default model is timid: one pass leaves a cell unknown, two make it free.
         integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut scratch);
         assert_eq!(grid.classify(grid.index(4, 1), &th), CellClass::Unknown);

@@ -6,7 +6,9 @@ use serde::Serialize;
 use crate::digest::Digest;
 use crate::explore::{Candidate, Explorer, Policy};
 
-/// Why a run ended.
+/// Why a run ended: the chapter's three (`NoFrontiers`, `GainRate`, `Budget`)
+/// and three more that a bounded, steppable run needs (`StepCap`, `Stalled`,
+/// `SweepDone`, the lawnmower's end).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StopReason {
@@ -45,7 +47,11 @@ pub struct TracePoint {
     pub stalled: bool,
 }
 
-/// One decision, as the widget shows it.
+/// One decision, as the widget shows it. The chapter's `Decision` is an enum
+/// (`Goto`, `CloseLoop`, `Done`); this one is a struct because the widget draws
+/// the candidates of a stopping decision too: `stop` is `Done`, `target` and
+/// `path` are `Goto`. The grid explorer has no `CloseLoop` (that decision is the
+/// D-optimality widget's `Branch`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Decision {
     /// Scored candidates, best first (empty for the lawnmower).

@@ -21,15 +21,15 @@
 use serde::Serialize;
 
 use crate::explore::Frontier;
-use crate::explore::GainEstimator;
+use crate::explore::InfoGainEstimator;
 use crate::explore::NavField;
 use crate::explore::OccGrid;
-use crate::explore::{PlannerSensor, Pose};
+use crate::explore::{Pose, SensingParams};
 
 /// The three weights of the utility. Units: `w_I` per bit, `w_C` per metre,
 /// `w_G` per nat of graph information.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Weights {
+pub struct UtilityWeights {
     /// Price of one expected bit (1 for the utility policy, 0 for nearest).
     pub w_i: f64,
     /// Price of one nat of graph information (unused by the grid explorer).
@@ -38,7 +38,7 @@ pub struct Weights {
     pub w_c: f64,
 }
 
-impl Default for Weights {
+impl Default for UtilityWeights {
     fn default() -> Self {
         Self {
             w_i: 1.0,
@@ -75,10 +75,10 @@ pub fn score_candidates(
     grid: &OccGrid,
     frontiers: &[Frontier],
     nav: &NavField,
-    sensor: &PlannerSensor,
-    weights: &Weights,
+    sensor: &SensingParams,
+    weights: &UtilityWeights,
     radius: usize,
-    gain: &mut GainEstimator,
+    gain: &mut InfoGainEstimator,
 ) -> Vec<Candidate> {
     let mut out = Vec::with_capacity(frontiers.len());
     for (k, f) in frontiers.iter().enumerate() {
@@ -167,7 +167,7 @@ pub fn gain_rate(c: &Candidate, min_cost: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::explore::detect_frontiers;
-    use crate::explore::Thresholds;
+    use crate::explore::ClassThresholds;
 
     use crate::explore::grid::sketch as grid_from;
 
@@ -175,7 +175,7 @@ mod tests {
     fn unreachable_frontiers_are_skipped_not_fatal() {
         // Two free pockets split by a wall; the robot is in the left one.
         let g = grid_from(&["ff?#ff?", "ff?#ff?", "ff?#ff?"]);
-        let th = Thresholds::default();
+        let th = ClassThresholds::default();
         let fr = detect_frontiers(&g, &th, 1);
         assert_eq!(fr.len(), 2);
         let nav = crate::explore::NavField::new(&g, 0, &th, 0);
@@ -183,10 +183,10 @@ mod tests {
             &g,
             &fr,
             &nav,
-            &PlannerSensor::default(),
-            &Weights::default(),
+            &SensingParams::default(),
+            &UtilityWeights::default(),
             1,
-            &mut GainEstimator::new(),
+            &mut InfoGainEstimator::new(),
         );
         assert_eq!(c.len(), 1);
         assert_eq!(c[0].frontier, 0);
