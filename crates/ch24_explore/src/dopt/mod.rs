@@ -9,11 +9,12 @@ mod information;
 mod optimality;
 mod pose_graph;
 mod se2;
+mod simulate;
+mod worked_example;
 
 pub use self::active_slam::{
-    edge_views, worked_example, Branch, BranchKind, BranchSummary, ChainRow, EdgeView, LoopClosure,
-    LoopClosureCheck, Scenario, ScenarioConfig, WorkedExample, APARTMENT_HEIGHT, APARTMENT_WIDTH,
-    BRANCH_STEPS, CHAIN_SEED, CHAIN_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
+    edge_views, Branch, BranchKind, BranchSummary, EdgeView, LoopClosure, Scenario, ScenarioConfig,
+    APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
     ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
 };
 pub use self::g2o::{read_g2o, write_g2o, G2oError};
@@ -31,7 +32,13 @@ pub use self::optimality::{
     loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
 };
 pub use self::pose_graph::{
-    information_from_sigmas, is_spd, noisy_measurement, random_odometry_chain, random_tree,
-    simulate_odometry, Factor, FactorKind, GraphError, Information, Node, PoseGraph, Sigmas,
+    information_from_sigmas, is_spd, Factor, FactorKind, GraphError, Information, Node, PoseGraph,
+    Sigmas,
 };
 pub use self::se2::{wrap_angle, Pose2};
+pub use self::simulate::{
+    noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
+};
+pub use self::worked_example::{
+    worked_example, ChainRow, LoopClosureCheck, WorkedExample, CHAIN_SEED, CHAIN_STEPS,
+};

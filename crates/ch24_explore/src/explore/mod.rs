@@ -10,6 +10,7 @@ mod grid;
 mod info_gain;
 mod lawnmower;
 mod nav_field;
+mod pgm;
 mod policy;
 mod sensor;
 mod stopping;
@@ -34,6 +35,7 @@ pub use self::info_gain::{
 };
 pub use self::lawnmower::boustrophedon;
 pub use self::nav_field::{inflated, NavField};
+pub use self::pgm::{belief_from_pgm, parse_pgm, trinary, Pgm, Trinary};
 pub use self::policy::Policy;
 pub use self::sensor::{
     beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, Pose, RangeSensor,
@@ -47,6 +49,4 @@ pub use self::trace::{Decision, StopReason, Summary, TracePoint};
 pub use self::utility::{
     gain_rate, region_target, score_candidates, sort_candidates, Candidate, UtilityWeights,
 };
-pub use self::world::{
-    belief_from_pgm, parse_pgm, trinary, MapError, Pgm, Trinary, World, APARTMENT, MAX_SIDE,
-};
+pub use self::world::{MapError, World, APARTMENT, MAX_SIDE};
