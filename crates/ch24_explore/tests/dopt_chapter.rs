@@ -1,8 +1,8 @@
 //! The chapter's worked numbers and the scenario's phenomenon.
 
-use ch24_explore::active_slam::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
-use ch24_explore::optimality::{criteria, factor_log_det, log_det};
-use ch24_explore::pose_graph::{information_from_sigmas, random_odometry_chain, Sigmas};
+use ch24_explore::dopt::{criteria, factor_log_det, graph_log_det};
+use ch24_explore::dopt::{information_from_sigmas, random_odometry_chain, Sigmas};
+use ch24_explore::dopt::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
 use ch24_explore::rng::SeededRng;
 
 #[test]
@@ -40,7 +40,7 @@ fn tree_log_det_is_geometry_free_for_other_seeds_too() {
         let mut stream = SeededRng::new(seed);
         for steps in [2usize, 5, 12] {
             let chain = random_odometry_chain(steps, &omega, &mut stream).unwrap();
-            assert!((log_det(&chain).unwrap() - steps as f64 * per_edge).abs() < 1e-9);
+            assert!((graph_log_det(&chain).unwrap() - steps as f64 * per_edge).abs() < 1e-9);
         }
     }
 }
@@ -129,7 +129,7 @@ fn determinant_lemma_predicts_the_scenario_closure() {
     assert!(lc.predicted_increment > 0.0);
     assert!(lc.from < lc.to);
     let kind = s.close_loop.graph.factors().last().unwrap().kind;
-    assert_eq!(kind, ch24_explore::pose_graph::FactorKind::LoopClosure);
+    assert_eq!(kind, ch24_explore::dopt::FactorKind::LoopClosure);
 }
 
 #[test]
@@ -223,7 +223,7 @@ fn criteria_of_a_chain_report_its_dimension() {
 
 #[test]
 fn slider_extremes_still_give_finite_figures() {
-    use ch24_explore::active_slam::{
+    use ch24_explore::dopt::{
         LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
     };
     let corners = [

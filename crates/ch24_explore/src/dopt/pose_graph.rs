@@ -11,11 +11,10 @@
 use std::collections::VecDeque;
 use std::fmt;
 
-use nalgebra::{DMatrix, Matrix3};
+use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
-use crate::rng::SeededRng;
-use crate::se2::Pose2;
+use crate::dopt::Pose2;
 
 /// A factor's information matrix Ω_e.
 pub type Information = Matrix3<f64>;
@@ -388,148 +387,13 @@ impl PoseGraph {
     pub fn is_tree(&self) -> bool {
         self.factors.len() == self.free_node_count() && self.check_connected().is_ok()
     }
-
-    /// For each free block, the smallest free block it shares a factor with
-    /// (itself if none is smaller): the envelope's row profile.
-    pub fn envelope_first_blocks(&self) -> Vec<usize> {
-        let mut first: Vec<usize> = (0..self.free_node_count()).collect();
-        for f in &self.factors {
-            if let (Some(a), Some(b)) = (self.free_index(f.from), self.free_index(f.to)) {
-                let (hi, lo) = if a > b { (a, b) } else { (b, a) };
-                first[hi] = first[hi].min(lo);
-            }
-        }
-        first
-    }
-
-    /// Lower-triangle block contributions `(row, col, block)`, row ≥ col, of
-    /// Ω = Σ A_eᵀ Ω_e A_e over the free nodes, with the chapter's Jacobians.
-    /// Blocks in the gauge's row or column are deleted.
-    pub fn information_blocks(&self) -> Vec<(usize, usize, Matrix3<f64>)> {
-        let mut out = Vec::with_capacity(3 * self.factors.len());
-        for f in &self.factors {
-            let (ji, jj) = self.factor_jacobians(f);
-            push_factor_blocks(
-                &mut out,
-                self.free_index(f.from),
-                self.free_index(f.to),
-                &ji,
-                &jj,
-                &f.information(),
-            );
-        }
-        out
-    }
-
-    /// Ω as a dense matrix, for small graphs, tests and the eigen-solver.
-    pub fn information_dense(&self) -> Result<DMatrix<f64>, GraphError> {
-        self.check_connected()?;
-        let n = self.dim();
-        let mut omega = DMatrix::zeros(n, n);
-        for (r, c, b) in self.information_blocks() {
-            for i in 0..3 {
-                for j in 0..3 {
-                    omega[(3 * r + i, 3 * c + j)] += b[(i, j)];
-                    if r != c {
-                        omega[(3 * c + j, 3 * r + i)] += b[(i, j)];
-                    }
-                }
-            }
-        }
-        Ok(omega)
-    }
-}
-
-/// Appends one factor's `JᵀΩJ` blocks (lower triangle only) for free indices
-/// `a` (tail) and `b` (head); a `None` index is the gauge and is dropped.
-pub(crate) fn push_factor_blocks(
-    out: &mut Vec<(usize, usize, Matrix3<f64>)>,
-    a: Option<usize>,
-    b: Option<usize>,
-    ja: &Matrix3<f64>,
-    jb: &Matrix3<f64>,
-    omega: &Information,
-) {
-    if let Some(a) = a {
-        out.push((a, a, ja.transpose() * omega * ja));
-    }
-    if let Some(b) = b {
-        out.push((b, b, jb.transpose() * omega * jb));
-    }
-    if let (Some(a), Some(b)) = (a, b) {
-        if a > b {
-            out.push((a, b, ja.transpose() * omega * jb));
-        } else {
-            out.push((b, a, jb.transpose() * omega * ja));
-        }
-    }
-}
-
-/// A random step for a chain or tree: forward 0.2–1.5 m, a little sideways,
-/// a turn of up to ±90°, so that shapes differ wildly between draws.
-fn random_step(rng: &mut SeededRng) -> Pose2 {
-    let forward = rng.range(0.2, 1.5);
-    let lateral = rng.range(-0.2, 0.2);
-    let turn = rng.range(-core::f64::consts::FRAC_PI_2, core::f64::consts::FRAC_PI_2);
-    Pose2::new(forward, lateral, turn)
-}
-
-/// A chain of `steps` odometry factors of information `omega` in a random
-/// shape, with noise-free measurements (estimate = ground truth).
-pub fn random_odometry_chain(
-    steps: usize,
-    omega: &Information,
-    rng: &mut SeededRng,
-) -> Result<PoseGraph, GraphError> {
-    let mut g = PoseGraph::new(Pose2::identity());
-    for _ in 0..steps {
-        g.add_odometry(random_step(rng), *omega)?;
-    }
-    Ok(g)
-}
-
-/// A random tree on `free_nodes + 1` nodes: each new node hangs off a
-/// uniformly chosen earlier node. A chain is the special case the chapter's
-/// table uses; the tree identity holds for every tree.
-pub fn random_tree(
-    free_nodes: usize,
-    omega: &Information,
-    rng: &mut SeededRng,
-) -> Result<PoseGraph, GraphError> {
-    let mut g = PoseGraph::new(Pose2::identity());
-    for k in 1..=free_nodes {
-        let parent = rng.below(k as u64) as usize;
-        let z = random_step(rng);
-        let pose = g.nodes[parent].estimate.compose(&z);
-        let child = g.add_node(pose);
-        g.add_factor(parent, child, z, *omega, FactorKind::Odometry)?;
-    }
-    Ok(g)
-}
-
-/// Perturbs a true relative motion by seeded noise: `Z̃ = Z ∘ (n_x, n_y, n_θ)`
-/// with `n ~ N(0, σ²)` per component, the model Ω_e = diag(1/σ²) describes.
-pub fn noisy_measurement(truth: &Pose2, sigmas: &Sigmas, rng: &mut SeededRng) -> Pose2 {
-    let noise = Pose2::new(
-        rng.normal(sigmas.x),
-        rng.normal(sigmas.y),
-        rng.normal(sigmas.theta),
-    );
-    truth.compose(&noise)
-}
-
-/// Simulated odometry along a true trajectory: one noisy relative pose per
-/// consecutive pair.
-pub fn simulate_odometry(truth: &[Pose2], sigmas: &Sigmas, rng: &mut SeededRng) -> Vec<Pose2> {
-    truth
-        .windows(2)
-        .map(|w| noisy_measurement(&w[0].between(&w[1]), sigmas, rng))
-        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dopt::{random_odometry_chain, simulate_odometry};
+    use crate::rng::SeededRng;
 
     #[test]
     fn information_from_sigmas_rejects_nonpositive_and_nan() {

@@ -1,0 +1,44 @@
+//! D-optimality: the pose graph's information matrix Ω as a decision variable in
+//! active SLAM. The pose graph lists factors; `information` owns Ω (assembly,
+//! envelope, factor); `optimality` computes the criteria from it.
+
+mod active_slam;
+mod g2o;
+mod graph_optimizer;
+mod information;
+mod optimality;
+mod pose_graph;
+mod se2;
+mod simulate;
+mod worked_example;
+
+pub use self::active_slam::{
+    edge_views, Branch, BranchKind, BranchSummary, EdgeView, LoopClosure, Scenario, ScenarioConfig,
+    APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
+    ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
+};
+pub use self::g2o::{read_g2o, write_g2o, G2oError};
+pub use self::graph_optimizer::{
+    chi2, error_jacobians, factor_error, optimize, rms_position_error, GaussNewton,
+    OptimizationReport,
+};
+pub use self::information::{
+    envelope_entries, factor_envelope, information_factor, Envelope, EnvelopeFactor,
+    MAX_ENVELOPE_ENTRIES,
+};
+pub use self::optimality::{
+    a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
+    ellipse_from_covariance, factor_log_det, graph_log_det, log_det_with_factor,
+    loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
+};
+pub use self::pose_graph::{
+    information_from_sigmas, is_spd, Factor, FactorKind, GraphError, Information, Node, PoseGraph,
+    Sigmas,
+};
+pub use self::se2::{wrap_angle, Pose2};
+pub use self::simulate::{
+    noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
+};
+pub use self::worked_example::{
+    worked_example, ChainRow, LoopClosureCheck, WorkedExample, CHAIN_SEED, CHAIN_STEPS,
+};
