@@ -18,29 +18,46 @@ const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
 const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
 const connected = new Set();
 
-/** Create an element with attributes and children, the only DOM helper the widgets need. */
-export function h(tag, attrs = {}, ...children) {
-  const el = document.createElement(tag);
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/**
+ * Fills `el` with attributes and children: `on…` listens, `text` sets the text, `style`
+ * (an object) sets CSSOM properties, which the page's CSP allows where a style attribute
+ * is refused.
+ */
+function build(el, attrs, children) {
   for (const [k, v] of Object.entries(attrs)) {
     if (v === false || v === null || v === undefined) continue;
     if (k.startsWith('on')) el.addEventListener(k.slice(2), v);
     else if (k === 'text') el.textContent = v;
+    else if (k === 'style') Object.assign(el.style, v);
     else el.setAttribute(k, v === true ? '' : v);
   }
   el.append(...children.flat().filter((c) => c !== null && c !== undefined));
   return el;
 }
 
+/** An HTML element with attributes and children. */
+export const h = (tag, attrs = {}, ...children) => build(document.createElement(tag), attrs, children);
+
+/** An SVG element, the same way; presentation attributes are allowed under the page's CSP. */
+export const svg = (tag, attrs = {}, ...children) => build(document.createElementNS(SVG_NS, tag), attrs, children);
+
 export class ChapterWidget extends HTMLElement {
-  /** Attribute schema (see attributes.js); subclasses override. */
-  static schema = {};
   /** Shown before the widget starts and if it cannot: what the widget would teach. */
   static fallbackText = '';
   /** Attributes that a shared link carries (see permalink.js). */
   static permalink = [];
 
+  /** Attribute schema (see attributes.js); subclasses override. */
+  static schema = {};
+
   static get observedAttributes() {
     return Object.keys(this.schema);
+  }
+
+  get schema() {
+    return this.constructor.schema;
   }
 
   constructor() {
@@ -98,7 +115,7 @@ export class ChapterWidget extends HTMLElement {
   }
 
   readAttributes() {
-    const { values, notes, errors } = parseAttributes(this.constructor.schema, (n) => this.getAttribute(n));
+    const { values, notes, errors } = parseAttributes(this.schema, (n) => this.getAttribute(n));
     this.values = values;
     this.attributeNotes = notes;
     this.attributeErrors = errors;

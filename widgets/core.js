@@ -10,10 +10,3 @@ export function loadCore() {
   );
   return loading;
 }
-
-/**
- * Calls the core's exported function `fn(...args)` in a Web Worker, so that a long batch
- * never blocks scrolling or input. Resolves `{ result, ms }`. Arguments and results must be
- * structured-clonable (numbers, strings, plain objects).
- */
-export { runInPool as runInWorker } from './worker-pool.js';

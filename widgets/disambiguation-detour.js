@@ -7,56 +7,19 @@
 //  * per candidate motion: information I (bits), cost C (m) and utility U, to 3 decimals,
 //    with the argmax marked. They move with the noise slider, so the flip point of
 //    exercise 4 can be found by hand;
-//  * a 200-trial batch of both policies, run in a Web Worker so that the page stays live.
-import { ChapterWidget, h } from './base.js';
-import { runInWorker } from './core.js';
+//  * a batch of seeded trials of every policy, run in a Web Worker so that the page stays live.
+import { ChapterWidget, h, svg } from './base.js';
+import { runInPool } from './worker-pool.js';
 import { clampNumber } from './attributes.js';
+import * as paint from './render/detour.js';
 
-const SVG = 'http://www.w3.org/2000/svg';
-const POLICIES = ['entropy_greedy', 'goal_greedy'];
-const POLICY_LABEL = { entropy_greedy: 'entropy-greedy', goal_greedy: 'goal-greedy' };
 const STEP_MS = 700; // one decision per 0.7 s when animated: slow enough to follow the belief
 const STYLESHEET = new URL('./disambiguation-detour.css', import.meta.url).href;
 
-/** An SVG element with presentation attributes. */
-function s(tag, attrs = {}, ...children) {
-  const el = document.createElementNS(SVG, tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'text') el.textContent = v;
-    else el.setAttribute(k, String(v));
-  }
-  el.append(...children);
-  return el;
-}
-
-/** Three decimals; a value that rounds to zero prints as 0.000, never -0.000. */
-export function fixed3(x) {
-  return (Math.abs(x) < 5e-4 ? 0 : x).toFixed(3);
-}
-
-function prettyName(name) {
-  return name.replace(/_/g, ' ').replace(/ (\d)$/, ' ×$1');
-}
-
-function signedMetres(x) {
-  return `${x > 0 ? '+' : x < 0 ? '−' : '±'}${Math.abs(x).toFixed(2)} m`;
-}
-
-/** Runs of equal features along the corridor: [{ feature, from, to }] in cells, `to` exclusive. */
-function featureRuns(features) {
-  const runs = [];
-  features.forEach((f, i) => {
-    const last = runs[runs.length - 1];
-    if (last && last.feature === f) last.to = i + 1;
-    else runs.push({ feature: f, from: i, to: i + 1 });
-  });
-  return runs;
-}
-
 export class DisambiguationDetour extends ChapterWidget {
   static schema = {
-    noise: { type: 'number', min: 0, max: 0.5, default: 0.1 },
-    policy: { type: 'enum', values: POLICIES, default: 'entropy_greedy' },
+    noise: { type: 'number', min: 0, max: 0.5, default: 0.1, step: 0.005 },
+    policy: { type: 'enum', values: ['entropy_greedy', 'goal_greedy'], default: 'entropy_greedy' },
     seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 24 },
     trials: { type: 'int', min: 1, max: 1000, default: 200 },
   };
@@ -70,38 +33,29 @@ export class DisambiguationDetour extends ChapterWidget {
     this.flipNoise = core.detourFlipNoise();
     this.width = 800;
     this.buildControls(values);
-    this.figure = s('svg', { class: 'corridor', role: 'img' });
-    this.readouts = this.buildReadouts();
-    this.table = this.buildCandidateTable();
-    this.trialPanel = this.buildTrialPanel(values);
-    this.body.append(
-      this.figure,
-      this.buildLegend(),
-      this.readouts.root,
-      this.controls,
-      this.table.root,
-      this.trialPanel.root,
-    );
+    this.figure = svg('svg', { class: 'corridor', role: 'img' });
+    const view = paint.detourView(h);
+    this.readouts = view.readouts;
+    this.table = view.table;
+    this.trialPanel = this.buildTrialPanel(view.trials, values);
+    this.body.append(this.figure, view.legend, this.readouts.root, this.controls, this.table.root, this.trialPanel.root);
     this.resizer = new ResizeObserver(([entry]) => this.resized(entry.contentRect.width));
     this.resizer.observe(this.body);
     this.reset();
   }
 
-  // ---- controls -------------------------------------------------------------------------
 
   buildControls({ noise, policy, seed }) {
+    const range = this.schema.noise;
     this.noiseInput = h('input', {
-      type: 'range', min: 0, max: 0.5, step: 0.005, value: noise, name: 'noise',
+      type: 'range', min: range.min, max: range.max, step: range.step, value: noise, name: 'noise',
       'aria-describedby': 'noise-readout',
       oninput: () => this.noiseMoved(false),
       onchange: () => this.noiseMoved(true),
     });
     this.noiseOut = h('output', { id: 'noise-readout', class: 'noise-value', text: noise.toFixed(3) });
-    this.policySelect = h(
-      'select',
-      { name: 'policy', onchange: () => this.policyChosen() },
-      POLICIES.map((p) => h('option', { value: p, text: POLICY_LABEL[p], selected: p === policy })),
-    );
+    this.policySelect = h('select', { name: 'policy', onchange: () => this.policyChosen() },
+      this.schema.policy.values.map((p) => h('option', { value: p, text: paint.policyLabel(p), selected: p === policy })));
     this.seedInput = h('input', {
       type: 'number', min: 0, step: 1, value: seed, name: 'seed', inputmode: 'numeric',
       onchange: () => this.seedChosen(),
@@ -109,75 +63,16 @@ export class DisambiguationDetour extends ChapterWidget {
     this.stepButton = h('button', { type: 'button', text: 'Step', onclick: () => this.stepOnce() });
     this.runButton = h('button', { type: 'button', text: 'Run', onclick: () => this.run() });
     this.resetButton = h('button', { type: 'button', text: 'Reset', onclick: () => this.reset() });
-    this.controls = h(
-      'div',
-      { class: 'controls' },
+    this.controls = h('div', { class: 'controls' },
       h('label', {}, 'detector noise ', this.noiseInput, this.noiseOut),
       h('label', {}, 'policy ', this.policySelect),
       h('label', {}, 'seed ', this.seedInput),
-      h('span', { class: 'buttons' }, this.stepButton, this.runButton, this.resetButton, this.copyLinkButton()),
-    );
+      h('span', { class: 'buttons' }, this.stepButton, this.runButton, this.resetButton, this.copyLinkButton()));
   }
 
-  buildReadouts() {
-    const out = (name) => h('output', { 'data-readout': name });
-    const r = { entropy: out('entropy'), steps: out('steps'), reading: out('reading'), outcome: out('outcome') };
-    r.root = h(
-      'div',
-      { class: 'readouts' },
-      h('span', {}, 'H(bel) = ', r.entropy, ' bits'),
-      h('span', {}, 'decisions: ', r.steps),
-      h('span', {}, 'last reading: ', r.reading),
-      h('span', { class: 'outcome' }, r.outcome),
-    );
-    return r;
-  }
-
-  buildLegend() {
-    const item = (cls, text) => h('span', { class: `key ${cls}` }, h('i', { 'aria-hidden': 'true' }), text);
-    return h(
-      'p',
-      { class: 'legend' },
-      item('truth', 'true position'),
-      item('door', 'door'),
-      item('map', 'MAP hypothesis'),
-      item('prior', 'belief before the first step (prior)'),
-      item('posterior', 'belief after correction (posterior)'),
-    );
-  }
-
-  buildCandidateTable() {
-    const caption = h('caption', {});
-    const body = h('tbody', {});
-    const head = h(
-      'thead',
-      {},
-      h(
-        'tr',
-        {},
-        ...['candidate', 'move', 'information I (bits)', 'cost C (m)', 'utility U'].map((t) =>
-          h('th', { scope: 'col', text: t }),
-        ),
-      ),
-    );
-    const root = h('table', { class: 'candidates' }, caption, head, body);
-    return { root, caption, body };
-  }
-
-  buildTrialPanel({ trials }) {
+  buildTrialPanel({ table, results }, { trials }) {
     const button = h('button', { type: 'button', class: 'trials-button', onclick: () => this.trialsClicked() });
     const status = h('output', { class: 'trials-status', 'data-readout': 'trials' });
-    const results = h('tbody', {});
-    const table = h(
-      'table',
-      { class: 'trials', hidden: true },
-      h(
-        'thead',
-        {},
-        h('tr', {}, ...['policy', 'success', 'decisions', 'digest'].map((t) => h('th', { scope: 'col', text: t }))),
-      ),
-      results,
-    );
     const root = h('div', { class: 'trial-panel' }, h('p', {}, button, ' ', status), table);
     const panel = { root, button, status, table, results };
     this.setTrialsLabel(panel, trials);
@@ -188,10 +83,10 @@ export class DisambiguationDetour extends ChapterWidget {
     panel.button.textContent = `Run ${n} trial${n === 1 ? '' : 's'}`;
   }
 
-  // ---- input ----------------------------------------------------------------------------
 
   noiseMoved(committed) {
-    const noise = clampNumber(this.noiseInput.value, 0, 0.5, this.values.noise);
+    const { min, max } = this.schema.noise;
+    const noise = clampNumber(this.noiseInput.value, min, max, this.values.noise);
     this.guard(() => this.session.setNoise(noise));
     this.noiseOut.textContent = noise.toFixed(3);
     this.values.noise = noise;
@@ -211,7 +106,8 @@ export class DisambiguationDetour extends ChapterWidget {
   }
 
   seedChosen() {
-    const seed = clampNumber(this.seedInput.value, 0, 2 ** 53 - 1, this.values.seed);
+    const { min, max } = this.schema.seed;
+    const seed = clampNumber(this.seedInput.value, min, max, this.values.seed);
     this.seedInput.value = Math.round(seed);
     this.remember('seed', Math.round(seed));
     this.reset();
@@ -231,7 +127,6 @@ export class DisambiguationDetour extends ChapterWidget {
     }
   }
 
-  // ---- the episode ----------------------------------------------------------------------
 
   reset() {
     this.guard(() => {
@@ -255,7 +150,7 @@ export class DisambiguationDetour extends ChapterWidget {
       this.render();
       this.dispatchEvent(new CustomEvent('step', { detail: record }));
       if (this.session.done) this.finished();
-      else this.announce(`Step ${record.step}: ${prettyName(record.candidate)}; H(bel) ${record.entropy_bits.toFixed(3)} bits.`);
+      else this.announce(`Step ${record.step}: ${paint.prettyName(record.candidate)}; H(bel) ${record.entropy_bits.toFixed(3)} bits.`);
       return record;
     });
   }
@@ -281,7 +176,7 @@ export class DisambiguationDetour extends ChapterWidget {
     this.playing = false;
     const outcome = this.outcome();
     this.dispatchEvent(new CustomEvent('done', { detail: outcome }));
-    this.announce(this.outcomeText(outcome), true);
+    this.announce(paint.outcomeText(outcome), true);
   }
 
   /** The core's outcome plus the distance to the goal that the readout prints. */
@@ -290,13 +185,6 @@ export class DisambiguationDetour extends ChapterWidget {
     return { ...o, distance_to_goal_m: Math.abs(o.true_position_m - this.corridor.layout.goal_m) };
   }
 
-  outcomeText(o) {
-    const verdict = o.success ? 'success' : 'failure';
-    const where = o.arrived ? 'believes it is at the goal' : 'stopped by the step cap';
-    return `${verdict}: ${where}; truly ${o.distance_to_goal_m.toFixed(2)} m from the goal after ${o.steps} decisions.`;
-  }
-
-  // ---- drawing --------------------------------------------------------------------------
 
   resized(width) {
     const w = Math.max(300, Math.round(width));
@@ -317,155 +205,33 @@ export class DisambiguationDetour extends ChapterWidget {
     r.steps.textContent = String(this.session.steps);
     r.reading.textContent = this.lastRecord ? this.lastRecord.reading : '—';
     const done = this.session.done;
-    r.outcome.textContent = done ? this.outcomeText(this.outcome()) : '';
+    r.outcome.textContent = done ? paint.outcomeText(this.outcome()) : '';
     r.outcome.className = done ? (this.outcome().success ? 'success' : 'failure') : '';
     this.stepButton.disabled = done;
     this.runButton.disabled = done;
   }
 
-  /** The corridor strip above the belief histogram, sharing one metre axis. */
   drawFigure() {
-    const c = this.corridor;
-    const W = this.width;
-    const narrow = W < 560;
-    const left = 34;
-    const right = 14;
-    const len = c.layout.length_m;
-    const x = (m) => left + ((W - left - right) * m) / len;
-    const cellW = x(c.layout.cell_m) - x(0);
-    const top = 26; // corridor's upper wall
-    const floor = 44; // corridor's height
-    const histTop = top + floor + 54; // room for the alcove and hypothesis labels
-    const histH = 90;
-    const H = histTop + histH + 28;
-    this.figure.setAttribute('viewBox', `0 0 ${W} ${H}`);
-
-    const layer = [];
-    let alcove = null;
-    // Floor and walls; doors are openings in the upper wall, the alcove a recess in the lower.
-    layer.push(s('rect', { class: 'floor', x: x(0), y: top, width: x(len) - x(0), height: floor }));
-    for (const run of featureRuns(c.features)) {
-      const x0 = x(run.from * c.layout.cell_m - c.layout.cell_m / 2);
-      const x1 = x(run.to * c.layout.cell_m - c.layout.cell_m / 2);
-      if (run.feature === 'door') layer.push(s('rect', { class: 'door', x: x0, y: top - 8, width: x1 - x0, height: 8 }));
-      if (run.feature === 'alcove') alcove = [x0, x1];
-    }
-    layer.push(s('line', { class: 'wall', x1: x(0), x2: x(len), y1: top, y2: top }));
-    layer.push(s('line', { class: 'wall', x1: x(0), x2: x(len), y1: top + floor, y2: top + floor }));
-    if (alcove) {
-      // A recess in the lower wall: floor colour over the wall, walled on three sides.
-      const [x0, x1] = alcove;
-      const b = top + floor;
-      layer.push(s('rect', { class: 'floor', x: x0, y: b - 2, width: x1 - x0, height: 14 }));
-      layer.push(s('path', { class: 'alcove', d: `M${x0} ${b} V${b + 12} H${x1} V${b}` }));
-      layer.push(s('text', { class: 'label', x: (x0 + x1) / 2, y: b + 26, 'text-anchor': 'middle', text: 'alcove' }));
-    }
-
-    // Goal: a flag; start hypotheses: ticks under the floor.
-    const gx = x(c.layout.goal_m);
-    layer.push(s('line', { class: 'goal', x1: gx, x2: gx, y1: top - 16, y2: top + floor + 12 }));
-    layer.push(s('text', { class: 'label', x: gx + 4, y: top - 12, text: 'goal' }));
-    c.layout.start_hypotheses_m.forEach((m, i) => {
-      layer.push(s('text', { class: 'label muted', x: x(m), y: top + floor + 26, 'text-anchor': 'middle', text: `H${i + 1}` }));
+    const { viewBox, children } = paint.corridorFigure(svg, {
+      corridor: this.corridor, width: this.width,
+      mapM: this.session.mapPositionM, trueM: this.session.truePositionM, entropyBits: this.session.entropyBits,
+      belief: this.session.belief(), phase: this.lastRecord ? 'posterior' : 'prior',
     });
-
-    // MAP hypothesis (outlined diamond) and the true robot (filled disc).
-    const my = top + floor / 2;
-    const mx = x(this.session.mapPositionM);
-    layer.push(s('path', { class: 'map-marker', d: `M${mx} ${my - 13} l9 13 l-9 13 l-9 -13 z` }));
-    const tx = x(this.session.truePositionM);
-    layer.push(s('circle', { class: 'truth-marker', cx: tx, cy: my, r: 6 }));
-
-    // Belief histogram: one bar per cell on a fixed 0–1 axis, so a collapse reads as height.
-    const belief = this.session.belief();
-    const phase = this.lastRecord ? 'posterior' : 'prior';
-    const y = (p) => histTop + histH * (1 - p);
-    layer.push(s('line', { class: 'axis', x1: x(0), x2: x(len), y1: y(0), y2: y(0) }));
-    layer.push(s('text', { class: 'label muted', x: left - 6, y: y(1) + 4, 'text-anchor': 'end', text: '1' }));
-    layer.push(s('text', { class: 'label muted', x: left - 6, y: y(0) + 4, 'text-anchor': 'end', text: '0' }));
-    layer.push(s('text', { class: 'label muted', x: x(0) + 4, y: histTop - 8, text: `bel(x), ${phase}` }));
-    const bars = s('g', { class: `belief ${phase}` });
-    belief.forEach((p, i) => {
-      if (p < 1e-4) return;
-      const bx = x(i * c.layout.cell_m) - cellW / 2;
-      bars.append(s('rect', { x: bx + 0.5, y: y(p), width: Math.max(1, cellW - 1), height: histH * p }));
-    });
-    layer.push(bars);
-    // The MAP guide starts below the feature labels so that it never strikes through them.
-    layer.push(s('line', { class: 'map-line', x1: mx, x2: mx, y1: top + floor + 32, y2: y(0) }));
-
-    // Metre axis, every door spacing (every two on a narrow screen).
-    const tick = c.layout.door_spacing_m * (narrow ? 2 : 1);
-    for (let m = 0; m <= len + 1e-9; m += tick) {
-      layer.push(s('line', { class: 'axis', x1: x(m), x2: x(m), y1: y(0), y2: y(0) + 4 }));
-      const last = m + tick > len + 1e-9;
-      const text = last ? `${m} m` : `${m}`;
-      layer.push(s('text', { class: 'label muted', x: x(m), y: y(0) + 17, 'text-anchor': last ? 'end' : 'middle', text }));
-    }
-    this.figure.replaceChildren(s('title', { text: this.figureSummary() }), ...layer);
+    this.figure.setAttribute('viewBox', viewBox);
+    this.figure.replaceChildren(...children);
   }
 
-  figureSummary() {
-    const m = this.session.mapPositionM.toFixed(2);
-    return `Robot at ${this.session.truePositionM.toFixed(2)} m; MAP hypothesis ${m} m; H(bel) ${this.session.entropyBits.toFixed(3)} bits.`;
-  }
-
-  /** The candidate rows: bars for I, C and U, numbers to 3 decimals, the argmax marked. */
+  /** The candidate rows for the current belief and noise. */
   renderCandidates() {
     if (!this.session) return;
     const list = this.session.candidates();
-    const argmax = this.session.argmaxIndex();
-    const choice = this.session.choiceIndex();
-    const infoMax = Math.max(1, ...list.map((c) => c.info_bits));
-    const costMax = Math.max(1, ...list.map((c) => c.cost_m));
-    const uLo = Math.min(-20, ...list.map((c) => c.utility));
-    const uHi = Math.max(10, ...list.map((c) => c.utility));
     this.table.caption.textContent =
       `Candidate motions at noise ${this.session.noise.toFixed(3)}; U = w_I·I − w_C·C − w_T·T, T the metres still owed to the goal` +
       (this.flipNoise !== undefined ? `; at the start the argmax flips to the direct route above noise ${this.flipNoise.toFixed(4)}` : '');
     this.table.body.replaceChildren(
-      ...list.map((c, i) => this.candidateRow(c, i === argmax, i === choice, { infoMax, costMax, uLo, uHi })),
+      ...paint.candidateRows(h, list, this.session.argmaxIndex(), this.session.choiceIndex(), this.session.policy),
     );
     this.lastCandidates = list;
-  }
-
-  candidateRow(c, isArgmax, isChoice, scale) {
-    const marks = [];
-    if (isArgmax) marks.push(h('span', { class: 'badge argmax', text: 'argmax U' }));
-    if (isChoice && !isArgmax) marks.push(h('span', { class: 'badge choice', text: `${POLICY_LABEL[this.session.policy]} picks` }));
-    const row = h(
-      'tr',
-      { 'data-name': c.name, class: isArgmax ? 'is-argmax' : '', 'data-argmax': isArgmax ? 'true' : false },
-      h('th', { scope: 'row' }, prettyName(c.name), ...marks),
-      h('td', { class: 'move', text: signedMetres(c.displacement_m) }),
-      this.barCell('info', c.info_bits, 0, c.info_bits / scale.infoMax, `net ${fixed3(c.net_bits)}`),
-      this.barCell('cost', c.cost_m, 0, c.cost_m / scale.costMax),
-      this.utilityCell(c.utility, scale),
-    );
-    return row;
-  }
-
-  /** A cell with a bar from `from` to `to` (fractions of the track) and the value printed. */
-  barCell(metric, value, from, to, note) {
-    const bar = h('span', { class: `bar ${metric}` });
-    bar.style.left = `${100 * Math.min(from, to)}%`;
-    bar.style.width = `${100 * Math.abs(to - from)}%`;
-    return h(
-      'td',
-      { class: `metric ${metric}` },
-      h('span', { class: 'track', 'aria-hidden': 'true' }, bar),
-      h('span', { class: 'value', 'data-metric': metric, text: fixed3(value) }),
-      note ? h('span', { class: 'note-value', text: note }) : null,
-    );
-  }
-
-  utilityCell(u, { uLo, uHi }) {
-    const f = (v) => (v - uLo) / (uHi - uLo);
-    const cell = this.barCell('utility', u, f(0), f(u));
-    const zero = h('span', { class: 'zero' });
-    zero.style.left = `${100 * f(0)}%`;
-    cell.querySelector('.track').append(zero);
-    return cell;
   }
 
   announceCandidates() {
@@ -473,11 +239,10 @@ export class DisambiguationDetour extends ChapterWidget {
     const best = list[this.session.argmaxIndex()];
     const alcove = list.find((c) => c.name === 'alcove_detour');
     if (!best) return;
-    const alcoveText = alcove ? `; the alcove detour is worth ${fixed3(alcove.info_bits)} bits` : '';
-    this.announce(`Noise ${this.session.noise.toFixed(3)}: argmax ${prettyName(best.name)}${alcoveText}.`);
+    const alcoveText = alcove ? `; the alcove detour is worth ${paint.fixed3(alcove.info_bits)} bits` : '';
+    this.announce(`Noise ${this.session.noise.toFixed(3)}: argmax ${paint.prettyName(best.name)}${alcoveText}.`);
   }
 
-  // ---- the trial batch ------------------------------------------------------------------
 
   async trialsClicked() {
     try {
@@ -504,9 +269,10 @@ export class DisambiguationDetour extends ChapterWidget {
     const policies = [];
     let ms = 0;
     try {
-      for (const [i, policy] of POLICIES.entries()) {
-        p.status.textContent = `running… ${POLICY_LABEL[policy]} (${i + 1} of ${POLICIES.length})`;
-        const job = await runInWorker('detourTrials', noise, n, policy, baseSeed);
+      const all = this.schema.policy.values;
+      for (const [i, policy] of all.entries()) {
+        p.status.textContent = `running… ${paint.policyLabel(policy)} (${i + 1} of ${all.length})`;
+        const job = await runInPool('detourTrials', noise, n, policy, baseSeed);
         policies.push(job.result);
         ms += job.ms;
       }
@@ -524,28 +290,13 @@ export class DisambiguationDetour extends ChapterWidget {
 
   showTrials(summary, ms) {
     const p = this.trialPanel;
-    const pct = (r) => `${(100 * r).toFixed(1)} %`;
-    p.results.replaceChildren(
-      ...summary.policies.map((t) =>
-        h(
-          'tr',
-          { 'data-policy': t.policy },
-          h('th', { scope: 'row', text: POLICY_LABEL[t.policy] }),
-          h('td', { 'data-field': 'success', text: pct(t.success_rate) }),
-          h('td', { text: t.mean_steps.toFixed(2) }),
-          h('td', { class: 'digest', 'data-field': 'digest', text: t.digest }),
-        ),
-      ),
-    );
+    p.results.replaceChildren(...paint.trialRows(h, summary));
     p.table.hidden = false;
-    const [a, b] = summary.policies;
-    const text = `${a.trials} trials at noise ${summary.noise.toFixed(3)} from seed ${summary.base_seed}: ` +
-      `${POLICY_LABEL[a.policy]} ${pct(a.success_rate)}, ${POLICY_LABEL[b.policy]} ${pct(b.success_rate)}`;
+    const text = paint.trialsText(summary);
     p.status.textContent = `${text} (${Math.round(ms)} ms in a worker).`;
     this.announce(`${text}.`, true);
   }
 
-  // ---- JS API ---------------------------------------------------------------------------
 
   /** The candidates scored at the current belief (plain objects from the core). */
   candidates() {

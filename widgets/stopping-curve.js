@@ -5,23 +5,11 @@
 //
 // The core (ch24_explore::stopping) does all the arithmetic: it returns the curve and
 // the "bands" of ε that stop at the same point, so moving the slider only picks a band.
-import { ChapterWidget, h } from './base.js';
-import { runInWorker } from './core.js';
-
-const SVG_NS = 'http://www.w3.org/2000/svg';
-const EPSILON_MAX = 30;
-const RATE_MAX = EPSILON_MAX; // the rate panel shows what the slider can reach
-
-/** An SVG element with attributes and children (h() makes HTML elements only). */
-function svg(tag, attrs = {}, ...children) {
-  const el = document.createElementNS(SVG_NS, tag);
-  for (const [k, v] of Object.entries(attrs)) if (v !== undefined && v !== null) el.setAttribute(k, v);
-  el.append(...children);
-  return el;
-}
+import { ChapterWidget, h, svg } from './base.js';
+import { runInPool } from './worker-pool.js';
 
 /** The band whose range `above < ε ≤ up_to` holds ε (the core's bands cover every ε ≥ 0). */
-export function pickStop(bands, epsilon) {
+function pickStop(bands, epsilon) {
   const band = bands.find(
     (b) => (b.above == null || epsilon > b.above) && (b.up_to == null || epsilon <= b.up_to),
   );
@@ -32,7 +20,7 @@ const pct = (share) => `${Math.round(100 * share)} %`;
 const metres = (m) => `${m < 10 ? m.toFixed(1) : Math.round(m)} m`;
 
 /** The readout sentence, in the chapter's terms but our own words. */
-export function describeStop(stop, chart, epsilon) {
+function describeStop(stop, chart, epsilon) {
   const eps = `At ε = ${epsilon} b/m`;
   if (stop.reason !== 'gain_rate') {
     return `${eps} the floor never fires: the run drives all ${metres(chart.total_distance_m)} and ends `
@@ -54,7 +42,7 @@ export class StoppingCurve extends ChapterWidget {
     seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 1 },
     policy: { type: 'enum', values: ['lawnmower', 'nearest', 'utility'], default: 'utility' },
     'w-c': { type: 'number', min: 0, max: 2, default: 0.35 },
-    epsilon: { type: 'number', min: 0, max: EPSILON_MAX, default: 4 },
+    epsilon: { type: 'number', min: 0, max: 30, default: 4, step: 0.5 },
   };
   static permalink = ['seed', 'epsilon'];
   static fallbackText =
@@ -66,7 +54,7 @@ export class StoppingCurve extends ChapterWidget {
     this.request = 0;
     this.figure = svg('svg', { class: 'sc-chart', role: 'img', 'aria-labelledby': 'sc-title' });
     this.slider = h('input', {
-      type: 'range', min: 0, max: EPSILON_MAX, step: 0.5, id: 'sc-epsilon',
+      type: 'range', min: 0, max: this.schema.epsilon.max, step: this.schema.epsilon.step, id: 'sc-epsilon',
       'aria-describedby': 'sc-readout', oninput: () => this.onSlider(),
     });
     this.epsilonOut = h('output', { for: 'sc-epsilon', class: 'sc-eps-value' });
@@ -96,15 +84,15 @@ export class StoppingCurve extends ChapterWidget {
   }
 
   /** Runs the full run in the worker (a few tens of ms) so the page never stalls. */
-  async compute({ seed, policy, 'w-c': wC }) {
+  async compute({ seed, policy, 'w-c': w_c }) {
     const request = ++this.request;
     this.status.textContent = 'computing…';
     this.classList.add('computing');
     try {
-      const { result, ms } = await runInWorker('stoppingCurve', seed, policy, wC);
+      const { result, ms } = await runInPool('stoppingCurve', seed, policy, w_c);
       if (request !== this.request) return; // a newer run superseded this one
       this.chart = result;
-      this.status.textContent = `seed ${seed}, ${policy}, w_C = ${wC}: ${metres(result.total_distance_m)} `
+      this.status.textContent = `seed ${seed}, ${policy}, w_C = ${w_c}: ${metres(result.total_distance_m)} `
         + `and ${Math.round(result.full_cleared_bits)} bits with the floor off · computed in ${Math.round(ms)} ms`;
       this.classList.remove('computing');
       this.update();
@@ -168,7 +156,9 @@ export class StoppingCurve extends ChapterWidget {
     // (A budget overshoot of a fraction of a cell does not earn a whole extra tick.)
     const maxX = Math.max(step, Math.ceil(this.chart.total_distance_m / step - 0.01) * step);
     // Rates crowd near zero; a square-root scale spreads the few b/m where floors bite.
-    const rateY = (r) => bottom - Math.sqrt(Math.min(Math.max(r, 0), RATE_MAX) / RATE_MAX) * (bottom - rateTop);
+    // The rate panel shows what the slider can reach.
+    const rateMax = this.schema.epsilon.max;
+    const rateY = (r) => bottom - Math.sqrt(Math.min(Math.max(r, 0), rateMax) / rateMax) * (bottom - rateTop);
     return {
       width, height, left, right, top, bottom, step, maxX,
       curveBottom: split, rateTop,
@@ -194,7 +184,7 @@ export class StoppingCurve extends ChapterWidget {
         svg('text', { class: 'sc-tick', x: g.left - 5, y: g.y(share) + 4, 'text-anchor': 'end' }, `${share * 100}%`),
       );
     }
-    for (const r of [0, 2, 5, 10, 20, 30]) {
+    for (const r of [0, 2, 5, 10, 20, this.schema.epsilon.max]) {
       out.push(svg('line', { class: 'sc-grid', x1: g.left, x2: g.right, y1: g.yRate(r), y2: g.yRate(r) }));
       out.push(svg('text', { class: 'sc-tick', x: g.left - 5, y: g.yRate(r) + 4, 'text-anchor': 'end' }, `${r}`));
     }
@@ -228,7 +218,7 @@ export class StoppingCurve extends ChapterWidget {
       const x = g.x(d.distance_m), y = g.yRate(d.best_rate);
       const tip = svg('title', {}, `${d.distance_m.toFixed(1)} m: best I/C ${d.best_rate.toFixed(1)} b/m`);
       // Off the scale (above the slider's range): a triangle pointing up, not a clipped dot.
-      return d.best_rate > RATE_MAX
+      return d.best_rate > this.schema.epsilon.max
         ? svg('path', { class: cls, d: `M${x - 4},${y + 3}L${x + 4},${y + 3}L${x},${y - 4}Z` }, tip)
         : svg('circle', { class: cls, cx: x, cy: y, r: 2.5 }, tip);
     });

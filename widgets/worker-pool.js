@@ -2,7 +2,7 @@
 // that split into independent parts: the live ablation table runs one policy per
 // worker, so on a multi-core machine it takes the time of its slowest policy rather
 // than of all three. The pool is created on first use and sized by the machine (at most
-// `MAX_WORKERS`); core.js's runInWorker is this pool too.
+// `MAX_WORKERS`). Every batch of the widgets goes through it.
 const MAX_WORKERS = 3;
 const workers = [];
 const pending = new Map();

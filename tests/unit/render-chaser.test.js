@@ -1,0 +1,118 @@
+// The Frontier Chaser's drawing, against a recording 2D context.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import * as paint from '../../widgets/render/chaser.js';
+import { fakeContext, el, findAll, text } from './fakes.js';
+
+const theme = {
+  unknown: [100, 100, 100], free: [250, 250, 250], occupied: [0, 0, 0],
+  frontier: 'orange', region: 'blue', candidate: 'purple', chosen: 'green',
+  robot: 'navy', focus: 'red', fg: 'black', muted: 'grey',
+};
+const candidate = (x, y, chosen, frontier = 0) =>
+  ({ target: [x, y], chosen, frontier, info_bits: 13.7, cost_m: 4.7, utility: 12.05 });
+
+function scene(over = {}) {
+  return {
+    cells: 'cells', width: 10, regionCells: [], regionIds: [], path: [], robot: [2, 3], heading: 0,
+    candidates: [], highlight: null, ...over,
+  };
+}
+
+test('unknown cells keep the unknown colour; firm ones take the free or occupied colour', () => {
+  const px = new Uint8ClampedArray(12);
+  paint.shadeBelief(new Float64Array([0, -20, 20]), px, theme);
+  assert.deepEqual([...px], [100, 100, 100, 255, 250, 250, 250, 255, 0, 0, 0, 255]);
+});
+
+test('the chosen candidate has a larger ring and a cross-hair; the others a plain ring', () => {
+  const { ctx, calls } = fakeContext();
+  paint.drawMap(ctx, scene({ candidates: [candidate(9, 30, true), candidate(43, 9, false)] }), theme);
+  const arcs = calls.filter(([k]) => k === 'arc').map((c) => [c[1], c[2], c[3]]);
+  const c = paint.CELL_PX;
+  assert.deepEqual(arcs.slice(0, 2), [[9.5 * c, 30.5 * c, 11], [43.5 * c, 9.5 * c, 7]]);
+  // Four arms of the cross-hair: four moveTo/lineTo pairs centred on the winner.
+  const arms = calls.filter(([k, x, y]) => k === 'lineTo' && (x === 9.5 * c || y === 30.5 * c) && Math.hypot(x - 9.5 * c, y - 30.5 * c) === 15);
+  assert.equal(arms.length, 4);
+  const strokes = calls.filter(([k]) => k === 'strokeStyle=').map((s) => s[1]);
+  assert.deepEqual(strokes.slice(0, 2), ['green', 'purple']);
+});
+
+test('the highlighted candidate is drawn in the focus colour and its frontier region lit', () => {
+  const { ctx, calls } = fakeContext();
+  const candidates = [candidate(1, 1, true, 7), candidate(4, 4, false, 8)];
+  paint.drawMap(ctx, scene({ candidates, highlight: 1, regionCells: [11, 12, 13], regionIds: [7, 8, 8] }), theme);
+  const fills = calls.filter(([k]) => k === 'fillStyle=').map((s) => s[1]);
+  assert.deepEqual(fills.slice(0, 3), ['orange', 'blue', 'blue']);
+  const rects = calls.filter(([k]) => k === 'fillRect').map((r) => r.slice(1, 3));
+  const c = paint.CELL_PX;
+  assert.deepEqual(rects, [[1 * c + 1, 1 * c + 1], [2 * c + 1, 1 * c + 1], [3 * c + 1, 1 * c + 1]]);
+  assert.ok(calls.some(([k, v]) => k === 'strokeStyle=' && v === 'red'));
+});
+
+test('the path starts at the robot and runs through every waypoint', () => {
+  const { ctx, calls } = fakeContext();
+  paint.drawMap(ctx, scene({ path: [3, 3, 4, 5] }), theme);
+  const c = paint.CELL_PX;
+  const i = calls.findIndex(([k]) => k === 'setLineDash');
+  assert.deepEqual(calls.slice(i + 2, i + 5).map((x) => x.slice(0, 3)),
+    [['moveTo', 2.5 * c, 3.5 * c], ['lineTo', 3.5 * c, 3.5 * c], ['lineTo', 4.5 * c, 5.5 * c]]);
+});
+
+test('the sparkline scales to the rates after the first two metres', () => {
+  const { ctx, calls } = fakeContext(480, 96);
+  const trace = [
+    { distance_m: 0.5, bits_per_metre: 900 },
+    { distance_m: 2, bits_per_metre: 60 },
+    { distance_m: 10, bits_per_metre: 40 },
+  ];
+  paint.drawSparkline(ctx, trace, theme);
+  assert.ok(calls.some(([k, t]) => k === 'fillText' && t === '60 b/m'));
+  const ys = calls.filter(([k]) => k === 'lineTo' || k === 'moveTo').map((p) => p[2]);
+  assert.equal(ys[0], 0, 'the first scan runs off the top');
+  assert.equal(ys[1], 4, 'the largest later rate touches the top pad');
+});
+
+test('a sparkline of one point draws nothing but the clear', () => {
+  const { ctx, calls } = fakeContext();
+  paint.drawSparkline(ctx, [{ distance_m: 0, bits_per_metre: 0 }], theme);
+  assert.deepEqual(calls.map(([k]) => k), ['clearRect']);
+});
+
+test('hovering finds the candidate within a couple of cells, else none', () => {
+  const cs = [candidate(9, 30, true), candidate(43, 9, false)];
+  assert.equal(paint.candidateAt(cs, 43.6, 10.9), 1);
+  assert.equal(paint.candidateAt(cs, 20, 20), null);
+});
+
+test('the candidate rows mark the chosen one and report focus to the element', () => {
+  const seen = [];
+  const rows = paint.candidateRows(el, [candidate(9, 30, true), candidate(43, 9, false)], 'utility', (k) => seen.push(k));
+  assert.equal(rows.length, 2);
+  assert.equal(rows[0].attrs.class, 'chosen');
+  assert.equal(rows[1].attrs.class, null);
+  assert.equal(text(rows[0].children[0]), '1 ✓');
+  assert.equal(text(rows[1].children[2]), '13.7');
+  rows[1].attrs.onfocus();
+  rows[1].attrs.onblur();
+  assert.deepEqual(seen, [1, null]);
+});
+
+test('the lawnmower gets one row saying why it has no candidates', () => {
+  const rows = paint.candidateRows(el, [], 'lawnmower', () => {});
+  assert.equal(rows.length, 1);
+  assert.match(text(rows[0]), /sweep written before it saw the map/);
+  assert.match(text(paint.candidateRows(el, [], 'utility', () => {})[0]), /^No candidates\.$/);
+});
+
+test('the view has the six readouts the element fills', () => {
+  const view = paint.chaserView(el);
+  const outputs = findAll(view.root, (n) => n.tag === 'output').map((n) => n.attrs.class);
+  assert.deepEqual(outputs, Object.keys(paint.readoutTexts({ distance_m: 1, entropy_bits: 4000, cells_resolved: 0.5, bits_per_metre: 2, step: 3 }, 4800)));
+  assert.equal(paint.readoutTexts({ distance_m: 1, entropy_bits: 4000, cells_resolved: 0.5, bits_per_metre: 2, step: 3 }, 4800).cleared, '800 bits');
+});
+
+test('an unknown stop reason prints as it is', () => {
+  assert.equal(paint.stopText('budget'), 'the distance budget is spent');
+  assert.equal(paint.stopText('odd_reason'), 'odd_reason');
+});

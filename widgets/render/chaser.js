@@ -1,0 +1,286 @@
+// Drawing for <frontier-chaser>: pure functions of plain data and a context (a canvas 2D
+// context, or `h` for DOM rows), so that node can test them without a browser.
+
+export const CELL_PX = 8; // backing-store pixels per map cell; CSS scales the canvas down
+
+export const fmt = (x, digits = 1) => (Number.isFinite(x) ? x.toFixed(digits) : '—');
+
+const centre = (c) => (c + 0.5) * CELL_PX;
+
+/**
+ * Unknown at p = ½, shading to free or occupied as the belief firms up: writes RGBA
+ * bytes for each cell's log odds into `px` (an ImageData's data).
+ */
+export function shadeBelief(logOdds, px, { unknown, free, occupied }) {
+  for (let i = 0; i < logOdds.length; i++) {
+    const p = 1 / (1 + Math.exp(-logOdds[i]));
+    const end = p < 0.5 ? free : occupied;
+    const t = Math.min(1, Math.abs(p - 0.5) * 2);
+    const o = 4 * i;
+    for (let c = 0; c < 3; c++) px[o + c] = unknown[c] + (end[c] - unknown[c]) * t;
+    px[o + 3] = 255;
+  }
+}
+
+/**
+ * The map over the shaded cells: frontier cells, the remaining path, the candidates and
+ * the robot. `scene` = { cells (an image of one pixel per cell), width (cells),
+ * regionCells, regionIds, path ([x0, y0, x1, y1, …]), robot ([x, y]), heading,
+ * candidates, highlight (candidate index or null) }.
+ */
+export function drawMap(ctx, scene, theme) {
+  const { width: w, candidates, highlight } = scene;
+  ctx.imageSmoothingEnabled = false; // crisp cells, not a blur
+  ctx.drawImage(scene.cells, 0, 0, ctx.canvas.width, ctx.canvas.height);
+
+  // The region behind the highlighted candidate stands out, so the reader sees
+  // which stretch of frontier its I was computed for.
+  const lit = highlight === null ? -1 : candidates[highlight]?.frontier ?? -1;
+  ctx.globalAlpha = 0.85;
+  scene.regionCells.forEach((i, k) => {
+    ctx.fillStyle = scene.regionIds[k] === lit ? theme.region : theme.frontier;
+    ctx.fillRect((i % w) * CELL_PX + 1, Math.floor(i / w) * CELL_PX + 1, CELL_PX - 2, CELL_PX - 2);
+  });
+  ctx.globalAlpha = 1;
+
+  const [rx, ry] = scene.robot.map(centre);
+  const { path } = scene;
+  if (path.length > 0) {
+    ctx.strokeStyle = theme.robot;
+    ctx.lineWidth = 2;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    ctx.moveTo(rx, ry);
+    for (let k = 0; k < path.length; k += 2) ctx.lineTo(centre(path[k]), centre(path[k + 1]));
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+
+  candidates.forEach((c, k) => {
+    const [x, y] = c.target.map(centre);
+    const on = k === highlight;
+    ctx.lineWidth = on ? 4 : 2;
+    ctx.strokeStyle = on ? theme.focus : c.chosen ? theme.chosen : theme.candidate;
+    ctx.beginPath();
+    ctx.arc(x, y, c.chosen ? 11 : 7, 0, 2 * Math.PI);
+    ctx.stroke();
+    if (c.chosen) {
+      // A cross-hair on the winner, so it reads without colour too.
+      ctx.beginPath();
+      for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+        ctx.moveTo(x + 6 * dx, y + 6 * dy);
+        ctx.lineTo(x + 15 * dx, y + 15 * dy);
+      }
+      ctx.stroke();
+    }
+  });
+
+  // Grid rows grow downwards, as on the canvas, so the heading is drawn as is.
+  const a = scene.heading;
+  ctx.fillStyle = theme.robot;
+  ctx.beginPath();
+  ctx.arc(rx, ry, CELL_PX * 0.9, 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.strokeStyle = theme.fg;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(rx, ry);
+  ctx.lineTo(rx + Math.cos(a) * CELL_PX * 1.8, ry + Math.sin(a) * CELL_PX * 1.8);
+  ctx.stroke();
+}
+
+/** Bits per metre against distance; `trace` is the run's points ({ distance_m, bits_per_metre }). */
+export function drawSparkline(ctx, trace, theme) {
+  const { width, height } = ctx.canvas;
+  ctx.clearRect(0, 0, width, height);
+  if (trace.length < 2) return;
+  const maxD = Math.max(1, trace[trace.length - 1].distance_m);
+  // Over the first couple of metres the rate is the first scan divided by almost
+  // nothing; scale to what follows and let that start run off the top.
+  let maxR = 1;
+  for (const p of trace) if (p.distance_m >= 2) maxR = Math.max(maxR, p.bits_per_metre);
+  if (maxR === 1) for (const p of trace) maxR = Math.max(maxR, p.bits_per_metre);
+  const pad = 4;
+  ctx.strokeStyle = theme.chosen;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  trace.forEach((p, k) => {
+    const x = pad + (p.distance_m / maxD) * (width - 2 * pad);
+    const y = Math.max(0, height - pad - (p.bits_per_metre / maxR) * (height - 2 * pad));
+    if (k === 0) ctx.moveTo(x, y);
+    else ctx.lineTo(x, y);
+  });
+  ctx.stroke();
+  ctx.fillStyle = theme.muted;
+  ctx.font = '20px system-ui, sans-serif';
+  ctx.textAlign = 'right';
+  ctx.fillText(`${fmt(maxR, 0)} b/m`, width - pad - 2, 22);
+}
+
+/** The candidate nearest the point (x, y) in cells, within a couple of cells of its marker; else null. */
+export function candidateAt(candidates, x, y) {
+  let best = null;
+  let bestD = 2.5 ** 2;
+  candidates.forEach((c, k) => {
+    const d = (c.target[0] + 0.5 - x) ** 2 + (c.target[1] + 0.5 - y) ** 2;
+    if (d < bestD) (bestD = d), (best = k);
+  });
+  return best;
+}
+
+const figures = (c, sep) => `I ${fmt(c.info_bits)} bits${sep}C ${fmt(c.cost_m, 2)} m${sep}U ${fmt(c.utility, 2)}`;
+
+/** The tooltip over candidate `k`. */
+export const tooltipText = (c, k) =>
+  `#${k + 1}${c.chosen ? ' (chosen)' : ''}\nI = ${fmt(c.info_bits)} bits · C = ${fmt(c.cost_m, 2)} m · U = ${fmt(c.utility, 2)}`;
+
+/** What the live region says when a decision is made. */
+export const decisionText = (c) => `Heading for frontier at ${c.target.join(', ')}: ${figures(c, ', ')}.`;
+
+/**
+ * The candidate table's rows, built with `h`; `highlight(k | null)` is called when a row
+ * gains or loses focus or the pointer. No candidates gives one row saying why.
+ */
+export function candidateRows(h, candidates, policy, highlight) {
+  if (candidates.length === 0) {
+    const why = policy === 'lawnmower'
+      ? 'The lawnmower scores nothing: it follows a sweep written before it saw the map.'
+      : 'No candidates.';
+    return [h('tr', {}, h('td', { colspan: 5, class: 'empty', text: why }))];
+  }
+  return candidates.map((c, k) => h('tr', {
+    tabindex: 0, 'data-k': k, class: c.chosen ? 'chosen' : null,
+    'aria-label': `candidate ${k + 1}${c.chosen ? ', chosen' : ''}: target ${c.target.join(', ')}, ` +
+      `I ${fmt(c.info_bits)} bits, C ${fmt(c.cost_m, 2)} metres, U ${fmt(c.utility, 2)}`,
+    onfocus: () => highlight(k),
+    onblur: () => highlight(null),
+    onpointerenter: () => highlight(k),
+    onpointerleave: () => highlight(null),
+  },
+  h('td', { text: c.chosen ? `${k + 1} ✓` : String(k + 1) }),
+  h('td', { text: `${c.target[0]}, ${c.target[1]}` }),
+  h('td', { class: 'info', text: fmt(c.info_bits) }),
+  h('td', { class: 'cost', text: fmt(c.cost_m, 2) }),
+  h('td', { class: 'utility', text: fmt(c.utility, 2) })));
+}
+
+/** The readouts' text for the run's latest trace point; `h0` is the initial entropy in bits. */
+export function readoutTexts(last, h0) {
+  return {
+    distance: `${fmt(last.distance_m, 2)} m`,
+    entropy: `${fmt(last.entropy_bits, 0)} bits`,
+    cleared: `${fmt(h0 - last.entropy_bits, 0)} bits`,
+    resolved: `${fmt(100 * last.cells_resolved)} %`,
+    rate: fmt(last.bits_per_metre),
+    steps: String(last.step),
+  };
+}
+
+const STOP_TEXT = {
+  no_frontiers: 'no reachable frontier is left',
+  gain_rate: 'no candidate buys enough bits per metre (I/C below ε)',
+  budget: 'the distance budget is spent',
+  step_cap: 'the step cap was reached',
+  stalled: 'stalled: it kept rescanning the frontier under its wheels',
+  sweep_done: 'the lawnmower finished its script',
+};
+
+/** Why the run ended, in words (an unknown reason prints as it is). */
+export const stopText = (reason) => STOP_TEXT[reason] ?? reason;
+
+/** Any CSS colour as [r, g, b], via a 1 × 1 2D context (the theme may use any syntax). */
+function rgbOf(css, scratch) {
+  scratch.clearRect(0, 0, 1, 1);
+  scratch.fillStyle = '#000';
+  scratch.fillStyle = css;
+  scratch.fillRect(0, 0, 1, 1);
+  return Array.from(scratch.getImageData(0, 0, 1, 1).data.slice(0, 3));
+}
+
+/** The drawing colours from the theme's custom properties; `css(name)` reads one. */
+export function chaserTheme(css, scratch) {
+  const rgb = (name) => rgbOf(css(name), scratch);
+  return {
+    unknown: rgb('--ch24-unknown'),
+    free: rgb('--ch24-free'),
+    occupied: rgb('--ch24-occupied'),
+    frontier: css('--ch24-measurement'),
+    region: css('--ch24-prior'), // the highlighted candidate's frontier region
+    candidate: css('--ch24-prediction'),
+    chosen: css('--ch24-posterior'),
+    robot: css('--ch24-accent'),
+    focus: css('--ch24-focus'),
+    fg: css('--ch24-fg'),
+    muted: css('--ch24-muted'),
+  };
+}
+
+/**
+ * The map, readouts, candidate table and sparkline, built with `h`; returns the root and
+ * the parts the element updates.
+ */
+export function chaserView(h) {
+  const canvas = h('canvas', { class: 'map', role: 'img', 'aria-label': 'Belief map of the apartment' });
+  const tooltip = h('div', { class: 'tooltip', hidden: true, role: 'tooltip' });
+  const candidateBody = h('tbody');
+  const th = (text) => h('th', { scope: 'col', text });
+  const candidateTable = h('table', { class: 'candidates' },
+    h('caption', { text: 'Candidates of the current decision, best first' }),
+    h('thead', {}, h('tr', {}, th('#'), th('target'), th('I (bits)'), th('C (m)'), th('U'))),
+    candidateBody);
+  const readout = {};
+  const item = (key, label) => {
+    readout[key] = h('output', { class: key });
+    return h('span', {}, `${label} `, readout[key]);
+  };
+  const spark = h('canvas', { class: 'sparkline', width: 480, height: 96, role: 'img', 'aria-label': 'Bits per metre over the run' });
+  const stopLine = h('p', { class: 'stop-reason', hidden: true });
+  const readouts = h('div', { class: 'readouts' },
+    item('distance', 'distance'), item('entropy', 'H(m)'), item('cleared', 'cleared'),
+    item('resolved', 'cells resolved'), item('rate', 'bits per metre'), item('steps', 'steps'));
+  const root = h('div', { class: 'chaser-layout' },
+    h('div', { class: 'main' }, h('div', { class: 'map-wrap' }, canvas, tooltip), readouts, stopLine),
+    h('div', { class: 'side' }, h('div', { class: 'candidates-wrap' }, candidateTable),
+      h('figure', { class: 'spark-figure' }, spark, h('figcaption', { text: 'bits cleared per metre, against distance' }))));
+  return { root, canvas, tooltip, candidateBody, readout, spark, stopLine };
+}
+
+/**
+ * The controls, built with `h` from the attribute schema: policy, w_C, seed and New seed;
+ * play, step, reset, speed and `copyLink`. `on` holds the element's handlers.
+ */
+export function chaserControls(h, { policy, 'w-c': wc, seed, speed: steps }, speed, copyLink, on) {
+  const policySelect = h('select', { name: 'policy', onchange: (e) => on.policy(e.target.value) },
+    ...policy.values.map((p) => h('option', { value: p, text: p })));
+  const wcSlider = h('input', {
+    type: 'range', name: 'w-c', min: wc.min, max: wc.max, step: wc.step, 'aria-label': 'w_C, cost weight per metre',
+    oninput: (e) => on.weight(Number(e.target.value)),
+  });
+  const wcOut = h('output', { class: 'wc-value' });
+  const seedField = h('input', {
+    type: 'number', name: 'seed', min: seed.min, max: seed.max, step: 1, 'aria-label': 'seed',
+    onchange: (e) => on.seed(e.target.value),
+  });
+  const playButton = h('button', { type: 'button', class: 'play', onclick: on.play });
+  const speedSlider = h('input', {
+    type: 'range', name: 'speed', min: steps.min, max: steps.max, step: steps.step, value: speed, 'aria-label': 'steps per second',
+    oninput: (e) => on.speed(Number(e.target.value)),
+  });
+  const speedOut = h('output', { text: `${speed}/s` });
+  const seedNote = h('p', { class: 'note seed-note', hidden: true });
+  const button = (cls, text, onclick) => h('button', { type: 'button', class: cls, onclick }, text);
+  const rows = [
+    h('div', { class: 'controls' },
+      h('label', {}, 'policy', policySelect),
+      h('label', { class: 'wc' }, h('span', {}, h('var', { text: 'w' }), h('sub', { text: 'C' })), wcSlider, wcOut),
+      h('label', {}, 'seed', seedField),
+      button('new-seed', 'New seed', on.newSeed)),
+    h('div', { class: 'controls' },
+      playButton, button('step', 'Step', on.step), button('reset', 'Reset', on.reset),
+      h('label', {}, 'speed', speedSlider, speedOut),
+      copyLink),
+    seedNote,
+    h('p', { class: 'hint', text: 'Weights are fixed for a run: a new w_C replays the run with that weight up to the same step, so until the weight tips a decision you see the same candidates re-scored. A new policy or seed starts over.' }),
+  ];
+  return { rows, policySelect, wcSlider, wcOut, seedField, playButton, speedSlider, speedOut, seedNote };
+}
