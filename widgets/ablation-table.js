@@ -8,23 +8,21 @@ import { runInPool, poolSize } from './worker-pool.js';
 import { parseAttributes } from './attributes.js';
 
 const SETTLE_MS = 300;
-const POLICIES = ['lawnmower', 'nearest', 'utility'];
-const W_C = { type: 'number', min: 0, max: 2, default: 0.35 };
 
 const w = (sub) => [h('var', {}, 'w'), h('sub', {}, sub)];
 const detail = (...parts) => h('span', { class: 'long' }, ...parts);
 const LABELS = {
   lawnmower: () => ['lawnmower', detail(' (scripted sweep)')],
   nearest: () => ['nearest', detail(' frontier (', ...w('I'), ' = 0)')],
-  utility: (wC) => ['utility', detail(' (', ...w('I'), ' = 1, ', ...w('C'), ` = ${wC})`)],
+  utility: (w_c) => ['utility', detail(' (', ...w('I'), ' = 1, ', ...w('C'), ` = ${w_c})`)],
 };
 
-/** A number and its unit; the unit moves to the heading on phone widths (stopping.css). */
+/** A number and its unit; the unit moves to the heading on phone widths (ablation-table.css). */
 const withUnit = (text, unit) => [text, h('span', { class: 'unit' }, unit)];
 const metres = (m) => (m == null ? ['—'] : withUnit(m.toFixed(1), ' m'));
 
 /** The table's cells for one row, in the chapter's column order. */
-export function rowCells(row) {
+function rowCells(row) {
   return [
     [`${row.reached} / ${row.runs}`],
     metres(row.median_distance_to_target_m),
@@ -37,7 +35,7 @@ export function rowCells(row) {
 
 export class AblationTable extends ChapterWidget {
   static schema = {
-    'w-c': W_C, // used when there is no `for` element
+    'w-c': { type: 'number', min: 0, max: 2, default: 0.35 }, // used when there is no `for` element
     seeds: { type: 'int', min: 1, max: 20, default: 10 },
   };
   static fallbackText = 'Every policy over ten seeded runs, recomputed for the current w_C.';
@@ -47,7 +45,8 @@ export class AblationTable extends ChapterWidget {
   }
 
   setup(core, values) {
-    this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./stopping.css', import.meta.url).href }));
+    this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./ablation-table.css', import.meta.url).href }));
+    this.policies = ['lawnmower', 'nearest', 'utility'];
     this.pending = null; // the latest w_C asked for while a batch runs
     this.running = false;
     this.generation = 0;
@@ -55,7 +54,7 @@ export class AblationTable extends ChapterWidget {
     this.rows = h('tbody', {});
     this.status = h('p', { class: 'at-status', role: 'status' });
     this.sourceNote = h('p', { class: 'at-note' });
-    // Each heading has a long form and a short one for phone widths (stopping.css picks).
+    // Each heading has a long form and a short one for phone widths (ablation-table.css picks).
     const hm = () => ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'];
     const head = [
       ['policy', 'policy'],
@@ -99,7 +98,7 @@ export class AblationTable extends ChapterWidget {
   /** The w_C to compute for, parsed like the chaser parses it (clamp or default, with a note). */
   currentWc() {
     if (!this.source) return { value: this.values['w-c'], notes: [] };
-    const { values, notes, errors } = parseAttributes({ 'w-c': W_C }, (n) => this.source.getAttribute(n));
+    const { values, notes, errors } = parseAttributes({ 'w-c': this.schema['w-c'] }, (n) => this.source.getAttribute(n));
     const where = ` (on #${this.source.id})`;
     return { value: values['w-c'], notes: [...errors, ...notes].map((t) => t + where) };
   }
@@ -125,14 +124,14 @@ export class AblationTable extends ChapterWidget {
   async drain() {
     this.running = true;
     while (this.pending !== null) {
-      const wC = this.pending;
+      const w_c = this.pending;
       this.pending = null;
       const started = performance.now();
       try {
-        const parts = await Promise.all(POLICIES.map((p) => runInPool('ablationRow', p, wC, this.values.seeds)));
+        const parts = await Promise.all(this.policies.map((p) => runInPool('ablationRow', p, w_c, this.values.seeds)));
         if (this.pending !== null) continue; // superseded while it ran
         // Each row is complete in its part (the core aggregates per policy): lay them side by side.
-        const table = { w_c: wC, seeds: this.values.seeds, rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs) };
+        const table = { w_c, seeds: this.values.seeds, rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs) };
         this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started);
       } catch (err) {
         this.running = false;
@@ -143,11 +142,11 @@ export class AblationTable extends ChapterWidget {
     this.running = false;
   }
 
-  setBusy(wC) {
+  setBusy(w_c) {
     this.tableEl.setAttribute('aria-busy', 'true');
     this.classList.add('computing');
-    this.status.textContent = `computing… (w_C = ${wC})`; // plain text: it changes often
-    this.dispatchEvent(new CustomEvent('computing', { detail: { w_c: wC } }));
+    this.status.textContent = `computing… (w_C = ${w_c})`; // plain text: it changes often
+    this.dispatchEvent(new CustomEvent('computing', { detail: { w_c } }));
   }
 
   show(table, ms, wallMs) {
@@ -162,7 +161,7 @@ export class AblationTable extends ChapterWidget {
       h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`);
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing');
-    const workers = Math.min(poolSize(), POLICIES.length);
+    const workers = Math.min(poolSize(), table.rows.length);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
     this.announce(`Table updated for w_C = ${table.w_c}.`, true);
@@ -171,13 +170,13 @@ export class AblationTable extends ChapterWidget {
 
   /**
    * Resolves the next table computed (JS API; also what the tests wait on), or with
-   * `wC`, the next one computed for that w_C: a table already on its way for an
+   * `w_c`, the next one computed for that w_C: a table already on its way for an
    * earlier value may land first.
    */
-  nextTable(wC) {
+  nextTable(w_c) {
     return new Promise((resolve) => {
       const take = (e) => {
-        if (wC !== undefined && e.detail.w_c !== wC) return;
+        if (w_c !== undefined && e.detail.w_c !== w_c) return;
         this.removeEventListener('computed', take);
         resolve(e.detail);
       };

@@ -111,8 +111,8 @@ export interface AblationTableEvents {
 /** `<ablation-table for="ID">`: the three policies over seeds 1–10 at the followed element's w-c. */
 export declare class AblationTable extends ChapterWidget {
   /** Resolves with the next table to be computed. */
-  /** The next table computed; with `wC`, the next one computed for that w_C. */
-  nextTable(wC?: number): Promise<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
+  /** The next table computed; with `w_c`, the next one computed for that w_C. */
+  nextTable(w_c?: number): Promise<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
   /** The last table: rows per policy and runs (each an ExplorationSummary with more fields). */
   readonly table: { rows: unknown[]; runs: unknown[] } | null;
   /** Time the last table took in the workers, in milliseconds. */
