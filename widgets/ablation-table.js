@@ -5,7 +5,7 @@
 // ch24_explore::ablation, the same code that prints the native `autonomous_explore` table.
 import { ChapterWidget, h } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
-import { parseAttributes } from './attributes.js';
+import { ATTRIBUTES, parseAttributes } from './attributes.js';
 
 const SETTLE_MS = 300;
 
@@ -34,10 +34,8 @@ function rowCells(row) {
 }
 
 export class AblationTable extends ChapterWidget {
-  static schema = {
-    'w-c': { type: 'number', min: 0, max: 2, default: 0.35 }, // used when there is no `for` element
-    seeds: { type: 'int', min: 1, max: 20, default: 10 },
-  };
+  // `w-c` is used when there is no `for` element.
+  static attributeSpecs = ATTRIBUTES['ablation-table'];
   static fallbackText = 'Every policy over ten seeded runs, recomputed for the current w_C.';
 
   static get observedAttributes() {
@@ -46,7 +44,7 @@ export class AblationTable extends ChapterWidget {
 
   setup(core, values) {
     this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./ablation-table.css', import.meta.url).href }));
-    this.policies = ['lawnmower', 'nearest', 'utility'];
+    this.policies = core.widgetLimits().chaser.policy.values; // the core's row order
     this.pending = null; // the latest w_C asked for while a batch runs
     this.running = false;
     this.generation = 0;

@@ -1,4 +1,4 @@
-// Attribute parsing for the chapter's widgets: pure functions, no DOM.
+// Attribute schemas and parsing for the chapter's widgets: pure functions, no DOM.
 //
 // A schema maps each attribute to a spec:
 //   { type: 'int' | 'number', min, max, default }
@@ -71,4 +71,39 @@ export function clampNumber(value, min, max, fallback) {
   const x = Number(value);
   if (!Number.isFinite(x)) return fallback;
   return Math.min(max, Math.max(min, x));
+}
+
+// Each widget's attributes. A string names the spec in the core's `widgetLimits()`
+// (`chaser.w_c` is limits.chaser.w_c), so that every range, default, enum and seed bound
+// the core owns is read from it; an object is a spec the page owns (the core has no
+// notion of animation speed).
+const SPEED = { type: 'number', min: 1, max: 200, default: 30, step: 1 };
+const OFF = { type: 'bool', default: false };
+export const ATTRIBUTES = {
+  'frontier-chaser': { seed: 'chaser.seed', policy: 'chaser.policy', 'w-c': 'chaser.w_c', speed: SPEED, autoplay: OFF },
+  'stopping-curve': { seed: 'chaser.seed', policy: 'chaser.policy', 'w-c': 'chaser.w_c', epsilon: 'chaser.epsilon' },
+  'ablation-table': { 'w-c': 'chaser.w_c', seeds: 'chaser.seeds' },
+  'reference-run': { seed: 'chaser.seed', steps: 'chaser.reference_steps' },
+  'disambiguation-detour': { noise: 'detour.noise', policy: 'detour.policy', seed: 'detour.seed', trials: 'detour.trials' },
+  'd-optimality': {
+    seed: 'dopt.seed',
+    'odometry-sigma': 'dopt.odometry_sigma_xy',
+    'odometry-sigma-theta': 'dopt.odometry_sigma_theta',
+    'loop-sigma': 'dopt.loop_sigma_xy',
+    'loop-sigma-theta': 'dopt.loop_sigma_theta',
+    branch: 'dopt.branch',
+  },
+};
+
+/** The schema of `attributes` (one entry of ATTRIBUTES) with the core's specs from `limits`. */
+export function schemaFrom(attributes, limits) {
+  const schema = {};
+  for (const [name, spec] of Object.entries(attributes)) {
+    if (typeof spec !== 'string') schema[name] = spec;
+    else {
+      schema[name] = spec.split('.').reduce((o, k) => o?.[k], limits);
+      if (!schema[name]?.type) throw new Error(`the core's widgetLimits() has no ${spec} (for ${name})`);
+    }
+  }
+  return schema;
 }

@@ -3,7 +3,8 @@
 // It owns what every widget needs and none should re-invent:
 //  * lazy start: the wasm core loads when the widget comes within a screen or two
 //    of the viewport, and animation pauses while the widget is offscreen;
-//  * attributes parsed against a schema, with clamps and errors shown in the widget;
+//  * attributes parsed against a schema built from the core's limits (so they are read
+//    once the core has loaded), with clamps and errors shown in the widget;
 //  * failures, including a panic inside the wasm core, shown in the widget and logged;
 //  * prefers-reduced-motion, and the chapter's theme through CSS custom properties;
 //  * a polite live region for readouts that does not chatter.
@@ -11,7 +12,7 @@
 // `attributesChanged(values)`, `pause()` and `resume()`.
 
 import { loadCore } from './core.js';
-import { parseAttributes } from './attributes.js';
+import { parseAttributes, schemaFrom } from './attributes.js';
 import { restoreFromLink, saveToLink, linkTo } from './permalink.js';
 
 const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
@@ -49,15 +50,11 @@ export class ChapterWidget extends HTMLElement {
   /** Attributes that a shared link carries (see permalink.js). */
   static permalink = [];
 
-  /** Attribute schema (see attributes.js); subclasses override. */
-  static schema = {};
+  /** The widget's attributes: its entry in attributes.js's ATTRIBUTES; subclasses set it. */
+  static attributeSpecs = {};
 
   static get observedAttributes() {
-    return Object.keys(this.schema);
-  }
-
-  get schema() {
-    return this.constructor.schema;
+    return Object.keys(this.attributeSpecs);
   }
 
   constructor() {
@@ -82,7 +79,6 @@ export class ChapterWidget extends HTMLElement {
     this.reflecting = true;
     restoreFromLink(this, this.constructor.permalink);
     this.reflecting = false;
-    this.readAttributes();
     // One observer a couple of screens ahead gets the widget ready before the reader
     // arrives; a second one tracks whether it is on screen at all.
     this.nearObserver = new IntersectionObserver(
@@ -109,7 +105,7 @@ export class ChapterWidget extends HTMLElement {
   }
 
   attributeChangedCallback() {
-    if (!this.isConnected || this.reflecting) return;
+    if (!this.isConnected || this.reflecting || !this.schema) return;
     this.readAttributes();
     if (this.state === 'ready') this.guard(() => this.attributesChanged(this.values));
   }
@@ -137,6 +133,8 @@ export class ChapterWidget extends HTMLElement {
     this.nearObserver.disconnect();
     try {
       this.core = await loadCore();
+      this.schema = schemaFrom(this.constructor.attributeSpecs, this.core.widgetLimits());
+      this.readAttributes();
       this.body.replaceChildren();
       this.setup(this.core, this.values);
       this.state = 'ready';

@@ -11,6 +11,7 @@
 // preview(branch), take(branch), scenario(), loadG2o(text, name). Event: `branch` when the taken branch changes.
 import { ChapterWidget, h, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
+import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/dopt.js';
 
 const { BRANCH_SHORT, fmt, describe } = paint;
@@ -22,7 +23,7 @@ const MAX_DRAWN_NODES = 20_000;
 // Room letters for orientation, placed beside the path the core drives (metres).
 const ROOM_LABELS = [['A', 1.0, 0.6], ['B', 6.0, 0.6], ['C', 10.5, 0.6], ['D', 11.4, 6.5], ['E', 6.0, 8.55]];
 
-// The σ sliders' labels; their ranges, steps and defaults are in the schema.
+// The σ sliders' labels; their ranges, steps and defaults are the core's (widgetLimits().dopt).
 const SIGMAS = {
   'odometry-sigma': ['odometry σxy', 'm'],
   'odometry-sigma-theta': ['odometry σθ', 'rad'],
@@ -33,23 +34,14 @@ const SIGMAS = {
 const round = (x) => Math.round(x * 1000) / 1000;
 
 export class DOptimality extends ChapterWidget {
-  // The σ maxima are the core's limits (active_slam::*_MAX); the minima keep σ positive
-  // and the defaults on the step grid.
-  static schema = {
-    seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 24 },
-    'odometry-sigma': { type: 'number', min: 0.005, max: 0.5, step: 0.005, default: 0.03 },
-    'odometry-sigma-theta': { type: 'number', min: 0.002, max: 0.2, step: 0.002, default: 0.02 },
-    'loop-sigma': { type: 'number', min: 0.01, max: 1.0, step: 0.01, default: 0.05 },
-    'loop-sigma-theta': { type: 'number', min: 0.005, max: 0.5, step: 0.005, default: 0.02 },
-    branch: { type: 'enum', values: ['none', 'push_on', 'close_loop'], default: 'none' },
-  };
+  static attributeSpecs = ATTRIBUTES['d-optimality'];
   static permalink = ['seed', ...Object.keys(SIGMAS), 'branch'];
   static fallbackText =
     'A pose graph at a decision point: pushing on leaves D-optimality unchanged, closing the loop raises it.';
 
   setup(core, values) {
     this.shadowRoot.append(h('link', { rel: 'stylesheet', href: STYLESHEET }));
-    this.limits = core.dOptLimits();
+    this.limits = core.widgetLimits().dopt;
     // The first value is "none", the decision point; the others are the branches.
     this.branches = this.schema.branch.values.slice(1);
     this.previewing = null;

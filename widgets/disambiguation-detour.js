@@ -10,19 +10,14 @@
 //  * a batch of seeded trials of every policy, run in a Web Worker so that the page stays live.
 import { ChapterWidget, h, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
-import { clampNumber } from './attributes.js';
+import { ATTRIBUTES, clampNumber } from './attributes.js';
 import * as paint from './render/detour.js';
 
 const STEP_MS = 700; // one decision per 0.7 s when animated: slow enough to follow the belief
 const STYLESHEET = new URL('./disambiguation-detour.css', import.meta.url).href;
 
 export class DisambiguationDetour extends ChapterWidget {
-  static schema = {
-    noise: { type: 'number', min: 0, max: 0.5, default: 0.1, step: 0.005 },
-    policy: { type: 'enum', values: ['entropy_greedy', 'goal_greedy'], default: 'entropy_greedy' },
-    seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 24 },
-    trials: { type: 'int', min: 1, max: 1000, default: 200 },
-  };
+  static attributeSpecs = ATTRIBUTES['disambiguation-detour'];
   static permalink = ['noise', 'policy', 'seed'];
   static fallbackText =
     'A robot in a corridor with a door every 2.5 m does not know which of two doors it faces. ' +

@@ -5,16 +5,11 @@
 // The map is read in place: a Float64Array view of the log odds in wasm memory, rebuilt
 // whenever memory grows (growth detaches the old view, which then reads as empty).
 import { ChapterWidget, h } from './base.js';
+import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/chaser.js';
 
 export class FrontierChaser extends ChapterWidget {
-  static schema = {
-    seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 1 },
-    policy: { type: 'enum', values: ['lawnmower', 'nearest', 'utility'], default: 'utility' },
-    'w-c': { type: 'number', min: 0, max: 2, default: 0.35, step: 0.05 },
-    speed: { type: 'number', min: 1, max: 200, default: 30, step: 1 },
-    autoplay: { type: 'bool', default: false },
-  };
+  static attributeSpecs = ATTRIBUTES['frontier-chaser'];
   static permalink = ['seed', 'policy', 'w-c'];
   static fallbackText =
     'A robot maps an unknown apartment by chasing frontiers; the utility weighs expected bits against metres of path.';

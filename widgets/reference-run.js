@@ -2,12 +2,10 @@
 // reference walk in wasm and prints its digest, which the README's determinism check
 // compares with the native `reference_walk` example and tests/golden/foundation.txt.
 import { ChapterWidget, h } from './base.js';
+import { ATTRIBUTES } from './attributes.js';
 
 export class ReferenceRun extends ChapterWidget {
-  static schema = {
-    seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 1 },
-    steps: { type: 'int', min: 1, max: 100000, default: 100 },
-  };
+  static attributeSpecs = ATTRIBUTES['reference-run'];
   static fallbackText = 'A seeded reference run whose digest matches the native build bit for bit.';
 
   setup(core, { seed, steps }) {

@@ -7,6 +7,7 @@
 // the "bands" of ε that stop at the same point, so moving the slider only picks a band.
 import { ChapterWidget, h, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
+import { ATTRIBUTES } from './attributes.js';
 
 /** The band whose range `above < ε ≤ up_to` holds ε (the core's bands cover every ε ≥ 0). */
 function pickStop(bands, epsilon) {
@@ -38,12 +39,7 @@ function tickStep(span, count) {
 }
 
 export class StoppingCurve extends ChapterWidget {
-  static schema = {
-    seed: { type: 'int', min: 0, max: 2 ** 53 - 1, default: 1 },
-    policy: { type: 'enum', values: ['lawnmower', 'nearest', 'utility'], default: 'utility' },
-    'w-c': { type: 'number', min: 0, max: 2, default: 0.35 },
-    epsilon: { type: 'number', min: 0, max: 30, default: 4, step: 0.5 },
-  };
+  static attributeSpecs = ATTRIBUTES['stopping-curve'];
   static permalink = ['seed', 'epsilon'];
   static fallbackText =
     'Bits cleared against metres driven for one seeded run, and where a gain-per-cost floor ε would stop it.';

@@ -200,7 +200,7 @@ test('bad attributes give a clamp note or a clear message and still a working wi
     [{ noise: '-3' }, 'clamped to 0', '0.000'],
     [{ noise: 'NaN' }, 'noise="NaN" is not a number', '0.100'],
     [{ policy: 'random' }, 'policy="random" is not one of entropy_greedy, goal_greedy', '0.100'],
-    [{ trials: '0' }, 'trials="0" is outside 1–1000; clamped to 1', '0.100'],
+    [{ trials: '0' }, 'trials="0" is outside 1–10000; clamped to 1', '0.100'],
   ];
   for (const [attrs, message, noise] of cases) {
     const r = await mount(page, attrs);
