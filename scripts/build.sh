@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the wasm module and assembles the chapter page into dist/:
 #   dist/index.html, dist/*.css      the host page (from web/)
-#   dist/widgets/                    the custom elements (from widgets/)
+#   dist/widgets/                    the custom elements (from widgets/, whole-line comments removed)
 #   dist/pkg/                        ch24_wasm compiled by wasm-pack (--target web)
 # dist/ is self-contained: any static file server can serve it, offline.
 set -euo pipefail
@@ -14,4 +14,6 @@ rm -f dist.build.log dist/pkg/.gitignore
 mkdir -p dist/widgets
 cp -r web/. dist/
 cp -r widgets/. dist/widgets/
+# The sources keep their comments; the page ships the code (the budget counts what ships).
+node scripts/strip-comments.mjs dist/widgets
 echo "[build] dist/ ready ($(du -sh dist | cut -f1))"
