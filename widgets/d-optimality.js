@@ -65,7 +65,6 @@ export class DOptimality extends ChapterWidget {
     this.recompute();
   }
 
-
   /** What `branch` would do, without taking it; shows it in the figure too. */
   preview(branch) {
     const view = this.requireHandle().preview(branch);
@@ -94,7 +93,6 @@ export class DOptimality extends ChapterWidget {
     if (!this.handle) throw new Error('<d-optimality> is not ready: await el.whenReady() first');
     return this.handle;
   }
-
 
   /** Rebuilds the scenario from the current values; a core error is shown, not thrown. */
   recompute() {
@@ -143,7 +141,6 @@ export class DOptimality extends ChapterWidget {
     return this.previewing ?? this.taken;
   }
 
-
   buildSliders() {
     const box = h('div', { class: 'controls dopt-sliders' });
     for (const [name, [label, unit]] of Object.entries(SIGMAS)) {
@@ -177,7 +174,6 @@ export class DOptimality extends ChapterWidget {
     });
   }
 
-
   buildMap() {
     const { apartment_width: width, apartment_height: height } = this.limits;
     const view = paint.mapView(h, svg, { width, height, rooms: ROOM_LABELS });
@@ -200,7 +196,6 @@ export class DOptimality extends ChapterWidget {
       `trajectory error ${fmt(graph.error_m, 2)} m.`;
     this.legend.replaceChildren(...paint.mapLegend(h, graph, this.ellipseScale));
   }
-
 
   buildPanel() {
     this.buttons = {};
@@ -268,11 +263,9 @@ export class DOptimality extends ChapterWidget {
     this.coreError.textContent = message ? `The core refused these settings: ${message}` : '';
   }
 
-
   buildWorkedExample(core) {
     return h('details', { class: 'dopt-worked' }, ...paint.workedExample(h, core.dOptWorkedExample()));
   }
-
 
   buildG2o() {
     const view = paint.g2oView(h, svg);

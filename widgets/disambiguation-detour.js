@@ -39,7 +39,6 @@ export class DisambiguationDetour extends ChapterWidget {
     this.reset();
   }
 
-
   buildControls({ noise, policy, seed }) {
     const range = this.schema.noise;
     this.noiseInput = h('input', {
@@ -77,7 +76,6 @@ export class DisambiguationDetour extends ChapterWidget {
   setTrialsLabel(panel, n) {
     panel.button.textContent = `Run ${n} trial${n === 1 ? '' : 's'}`;
   }
-
 
   noiseMoved(committed) {
     const { min, max } = this.schema.noise;
@@ -121,7 +119,6 @@ export class DisambiguationDetour extends ChapterWidget {
       this.renderCandidates();
     }
   }
-
 
   reset() {
     this.guard(() => {
@@ -180,7 +177,6 @@ export class DisambiguationDetour extends ChapterWidget {
     return { ...o, distance_to_goal_m: Math.abs(o.true_position_m - this.corridor.layout.goal_m) };
   }
 
-
   resized(width) {
     const w = Math.max(300, Math.round(width));
     if (Math.abs(w - this.width) < 2) return;
@@ -238,7 +234,6 @@ export class DisambiguationDetour extends ChapterWidget {
     this.announce(`Noise ${this.session.noise.toFixed(3)}: argmax ${paint.prettyName(best.name)}${alcoveText}.`);
   }
 
-
   async trialsClicked() {
     try {
       await this.runTrials(this.values.trials);
@@ -291,7 +286,6 @@ export class DisambiguationDetour extends ChapterWidget {
     p.status.textContent = `${text} (${Math.round(ms)} ms in a worker).`;
     this.announce(`${text}.`, true);
   }
-
 
   /** The candidates scored at the current belief (plain objects from the core). */
   candidates() {

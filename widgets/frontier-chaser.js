@@ -14,11 +14,8 @@ export class FrontierChaser extends ChapterWidget {
   static fallbackText =
     'A robot maps an unknown apartment by chasing frontiers; the utility weighs expected bits against metres of path.';
 
-
   setup(core, values) {
-    this.shadowRoot.append(
-      h('link', { rel: 'stylesheet', href: new URL('./frontier-chaser.css', import.meta.url).href }),
-    );
+    this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./frontier-chaser.css', import.meta.url).href }));
     this.memory = core.wasmMemory();
     this.settings = { seed: values.seed, policy: values.policy, w_c: values['w-c'] };
     this.speed = values.speed;
@@ -37,7 +34,7 @@ export class FrontierChaser extends ChapterWidget {
   }
 
   buildControls() {
-    const parts = paint.chaserControls(h, this.schema, this.speed, this.copyLinkButton(), {
+    const { rows, ...refs } = paint.chaserControls(h, this.schema, this.speed, this.copyLinkButton(), {
       policy: (p) => this.changeSetting('policy', p),
       weight: (w_c) => this.queueWeight(w_c),
       seed: (raw) => this.changeSeed(raw),
@@ -50,7 +47,6 @@ export class FrontierChaser extends ChapterWidget {
         this.speedOut.textContent = `${v}/s`;
       },
     });
-    const { rows, ...refs } = parts;
     this.body.append(...rows);
     Object.assign(this, refs);
   }
@@ -69,7 +65,6 @@ export class FrontierChaser extends ChapterWidget {
     const scratch = h('canvas', { width: 1, height: 1 }).getContext('2d', { willReadFrequently: true });
     this.theme = paint.chaserTheme((name) => style.getPropertyValue(name).trim(), scratch);
   }
-
 
   /** A fresh run with the current settings, showing its first decision at once. */
   startRun(replaySteps = 0) {
@@ -170,7 +165,6 @@ export class FrontierChaser extends ChapterWidget {
     const best = decision?.candidates[0];
     if (best) this.announce(paint.decisionText(best));
   }
-
 
   /**
    * Policy, w_C and seed are fixed for a run (the engine has no way to change a
@@ -292,7 +286,6 @@ export class FrontierChaser extends ChapterWidget {
     this.tooltip.classList.toggle('below', cy < this.run.height * 0.25);
   }
 
-
   fillCandidateTable(decision) {
     const rows = paint.candidateRows(h, decision?.candidates ?? [], this.settings.policy, (k) => this.setHighlight(k));
     this.candidateBody.replaceChildren(...rows);
@@ -314,7 +307,6 @@ export class FrontierChaser extends ChapterWidget {
     this.announce(this.stopLine.textContent, true);
   }
 
-
   draw() {
     if (!this.run) return;
     paint.shadeBelief(this.logOdds(), this.image.data, this.theme);
@@ -328,7 +320,6 @@ export class FrontierChaser extends ChapterWidget {
     }, this.theme);
     paint.drawSparkline(this.spark.getContext('2d'), this.trace, this.theme);
   }
-
 
   /** The current decision: `{ candidates, chosen, target, best_rate, stop, number }`. */
   decision() {
