@@ -3,7 +3,8 @@
 // It owns what every widget needs and none should re-invent:
 //  * lazy start: the wasm core loads when the widget comes within a screen or two
 //    of the viewport, and animation pauses while the widget is offscreen;
-//  * attributes parsed against a schema, with clamps and errors shown in the widget;
+//  * attributes parsed against a schema built from the core's limits (so they are read
+//    once the core has loaded), with clamps and errors shown in the widget;
 //  * failures, including a panic inside the wasm core, shown in the widget and logged;
 //  * prefers-reduced-motion, and the chapter's theme through CSS custom properties;
 //  * a polite live region for readouts that does not chatter.
@@ -11,36 +12,49 @@
 // `attributesChanged(values)`, `pause()` and `resume()`.
 
 import { loadCore } from './core.js';
-import { parseAttributes } from './attributes.js';
+import { parseAttributes, schemaFrom } from './attributes.js';
 import { restoreFromLink, saveToLink, linkTo } from './permalink.js';
 
 const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
 const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
 const connected = new Set();
 
-/** Create an element with attributes and children, the only DOM helper the widgets need. */
-export function h(tag, attrs = {}, ...children) {
-  const el = document.createElement(tag);
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/**
+ * Fills `el` with attributes and children: `on…` listens, `text` sets the text, `style`
+ * (an object) sets CSSOM properties, which the page's CSP allows where a style attribute
+ * is refused.
+ */
+function build(el, attrs, children) {
   for (const [k, v] of Object.entries(attrs)) {
     if (v === false || v === null || v === undefined) continue;
     if (k.startsWith('on')) el.addEventListener(k.slice(2), v);
     else if (k === 'text') el.textContent = v;
+    else if (k === 'style') Object.assign(el.style, v);
     else el.setAttribute(k, v === true ? '' : v);
   }
   el.append(...children.flat().filter((c) => c !== null && c !== undefined));
   return el;
 }
 
+/** An HTML element with attributes and children. */
+export const h = (tag, attrs = {}, ...children) => build(document.createElement(tag), attrs, children);
+
+/** An SVG element, the same way; presentation attributes are allowed under the page's CSP. */
+export const svg = (tag, attrs = {}, ...children) => build(document.createElementNS(SVG_NS, tag), attrs, children);
+
 export class ChapterWidget extends HTMLElement {
-  /** Attribute schema (see attributes.js); subclasses override. */
-  static schema = {};
   /** Shown before the widget starts and if it cannot: what the widget would teach. */
   static fallbackText = '';
   /** Attributes that a shared link carries (see permalink.js). */
   static permalink = [];
 
+  /** The widget's attributes: its entry in attributes.js's ATTRIBUTES; subclasses set it. */
+  static attributeSpecs = {};
+
   static get observedAttributes() {
-    return Object.keys(this.schema);
+    return Object.keys(this.attributeSpecs);
   }
 
   constructor() {
@@ -65,7 +79,6 @@ export class ChapterWidget extends HTMLElement {
     this.reflecting = true;
     restoreFromLink(this, this.constructor.permalink);
     this.reflecting = false;
-    this.readAttributes();
     // One observer a couple of screens ahead gets the widget ready before the reader
     // arrives; a second one tracks whether it is on screen at all.
     this.nearObserver = new IntersectionObserver(
@@ -92,13 +105,13 @@ export class ChapterWidget extends HTMLElement {
   }
 
   attributeChangedCallback() {
-    if (!this.isConnected || this.reflecting) return;
+    if (!this.isConnected || this.reflecting || !this.schema) return;
     this.readAttributes();
     if (this.state === 'ready') this.guard(() => this.attributesChanged(this.values));
   }
 
   readAttributes() {
-    const { values, notes, errors } = parseAttributes(this.constructor.schema, (n) => this.getAttribute(n));
+    const { values, notes, errors } = parseAttributes(this.schema, (n) => this.getAttribute(n));
     this.values = values;
     this.attributeNotes = notes;
     this.attributeErrors = errors;
@@ -120,6 +133,8 @@ export class ChapterWidget extends HTMLElement {
     this.nearObserver.disconnect();
     try {
       this.core = await loadCore();
+      this.schema = schemaFrom(this.constructor.attributeSpecs, this.core.widgetLimits());
+      this.readAttributes();
       this.body.replaceChildren();
       this.setup(this.core, this.values);
       this.state = 'ready';
