@@ -40,3 +40,6 @@ pub mod graph_optimizer;
 pub mod optimality;
 pub mod pose_graph;
 pub mod se2;
+
+// Fidelity: the run-dependent figures beside the chapter's.
+pub mod fidelity;

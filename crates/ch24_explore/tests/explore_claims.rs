@@ -8,6 +8,7 @@
 //! doorway, and the run reports completion with a wing unmapped.
 
 use ch24_explore::explorer::{Config, Explorer, StopReason, Summary};
+use ch24_explore::fidelity::{cheapest_share, Model};
 use ch24_explore::info_gain::expected_gain;
 use ch24_explore::policy::Policy;
 use ch24_explore::world::World;
@@ -138,36 +139,7 @@ fn nearest_stalls_with_frontiers_still_on_the_map() {
 #[test]
 fn high_cost_weight_makes_utility_choose_like_nearest() {
     // Share of decisions whose choice is also the cheapest candidate.
-    let agreement = |w_c: f64| {
-        let (mut agree, mut total) = (0usize, 0usize);
-        for seed in 1..=10 {
-            let mut e = Explorer::new(
-                World::apartment(),
-                Config::new(Policy::Utility).with_w_c(w_c),
-                seed,
-            )
-            .unwrap();
-            let mut seen = 0;
-            while e.step() {
-                if e.decisions() == seen {
-                    continue;
-                }
-                seen = e.decisions();
-                let Some(d) = e.last_decision() else { continue };
-                if d.candidates.len() < 2 || d.chosen.is_none() {
-                    continue;
-                }
-                total += 1;
-                let cheapest = d
-                    .candidates
-                    .iter()
-                    .min_by(|a, b| a.cost_m.total_cmp(&b.cost_m))
-                    .unwrap();
-                agree += usize::from(cheapest.target == d.candidates[0].target);
-            }
-        }
-        agree as f64 / total as f64
-    };
+    let agreement = |w_c: f64| cheapest_share(&Model::default(), w_c, 10).unwrap();
     let (low, high, top) = (agreement(0.35), agreement(1.5), agreement(2.0));
     // At w_C = 1.5 the cheapest candidate wins most decisions: the
     // information term has been priced out of the argmax.
