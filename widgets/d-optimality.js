@@ -30,8 +30,8 @@ const ROOM_LABELS = [['A', 1.0, 0.6], ['B', 6.0, 0.6], ['C', 10.5, 0.6], ['D', 1
 // Slider ranges. The maxima are the core's limits (active_slam::*_MAX, checked against
 // dOptLimits() at setup); the minima keep σ positive and the defaults on the step grid.
 const SIGMAS = {
-  'odometry-sigma': { label: 'odometry σxy', unit: 'm', min: 0.005, max: 0.5, step: 0.005, default: 0.03, limit: 'odometry_sigma_xy_max' },
-  'odometry-sigma-theta': { label: 'odometry σθ', unit: 'rad', min: 0.002, max: 0.2, step: 0.002, default: 0.02, limit: 'odometry_sigma_theta_max' },
+  'odometry-sigma': { label: 'odometry σxy', unit: 'm', min: 0.005, max: 0.5, step: 0.001, default: 0.029, limit: 'odometry_sigma_xy_max' },
+  'odometry-sigma-theta': { label: 'odometry σθ', unit: 'rad', min: 0.002, max: 0.2, step: 0.001, default: 0.025, limit: 'odometry_sigma_theta_max' },
   'loop-sigma': { label: 'loop closure σxy', unit: 'm', min: 0.01, max: 1.0, step: 0.01, default: 0.05, limit: 'loop_sigma_xy_max' },
   'loop-sigma-theta': { label: 'loop closure σθ', unit: 'rad', min: 0.005, max: 0.5, step: 0.005, default: 0.02, limit: 'loop_sigma_theta_max' },
 };

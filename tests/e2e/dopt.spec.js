@@ -61,10 +61,10 @@ const num = (el, metric, branch, which) =>
 test('the widget draws the decision graph: nodes, odometry edges, ellipses, truth', async ({ page }) => {
   const problems = watch(page);
   const el = await openWidget(page);
-  await expect(el.locator('.dopt-node')).toHaveCount(37);
-  await expect(el.locator('.dopt-edge.odometry')).toHaveCount(36);
+  await expect(el.locator('.dopt-node')).toHaveCount(23);
+  await expect(el.locator('.dopt-edge.odometry')).toHaveCount(22);
   await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(0);
-  await expect(el.locator('.dopt-ellipse')).toHaveCount(36);
+  await expect(el.locator('.dopt-ellipse')).toHaveCount(22);
   await expect(el.locator('.dopt-truth-path')).toHaveCount(1);
   await expect(el.locator('.dopt-legend')).toContainText(/1σ position ellipse, drawn ×\d/);
   expect(problems).toEqual([]);
@@ -76,25 +76,25 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
   const close = el.locator('button.branch.close_loop');
 
   await push.hover();
-  await expect(el.locator('.dopt-node.branch-node')).toHaveCount(24);
+  await expect(el.locator('.dopt-node.branch-node')).toHaveCount(30);
   await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(0);
   const dBefore = await num(el, 'd_opt', 'push_on', 'before').textContent();
   const dAfter = await num(el, 'd_opt', 'push_on', 'after').textContent();
-  expect(dBefore).toBe('1455.97');
+  expect(dBefore).toBe('1312.73');
   expect(dAfter).toBe(dBefore);
   await expect(el.locator('.metric-d_opt .push_on .delta')).toHaveText('Δ ±0.00');
-  await expect(el.locator('.digest')).toHaveText(/push_on c5339a51b3ca54b8/);
+  await expect(el.locator('.digest')).toHaveText(/push_on 8b661a49c22b9e1a/);
 
   await close.focus(); // keyboard focus previews too
   await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(1);
   const before = Number(await num(el, 'd_opt', 'close_loop', 'before').textContent());
   const after = Number(await num(el, 'd_opt', 'close_loop', 'after').textContent());
   expect(after).toBeGreaterThan(before);
-  expect([before, after]).toEqual([1455.97, 1557.38]);
+  expect([before, after]).toEqual([1312.73, 1424.23]);
   const errBefore = Number(await num(el, 'error', 'close_loop', 'before').textContent());
   const errAfter = Number(await num(el, 'error', 'close_loop', 'after').textContent());
   expect(errAfter).toBeLessThan(errBefore);
-  expect([errBefore, errAfter]).toEqual([0.77, 0.36]);
+  expect([errBefore, errAfter]).toEqual([0.84, 0.34]);
 
   // Enter takes the branch: the attribute, the pressed state and the event follow.
   // The listener is in place before the key goes down.
@@ -173,7 +173,7 @@ test('bad attributes get a note or a clear message, and the widget still works',
   const problems = watch(page);
   await openWidget(page);
   const cases = [
-    [{ 'odometry-sigma': 'abc' }, /odometry-sigma="abc" is not a number; using 0\.03/],
+    [{ 'odometry-sigma': 'abc' }, /odometry-sigma="abc" is not a number; using 0\.029/],
     [{ 'odometry-sigma': '-3' }, /odometry-sigma="-3" is outside .*clamped to 0\.005/],
     [{ 'odometry-sigma': 'NaN' }, /odometry-sigma="NaN" is not a number/],
     [{ 'loop-sigma': '7' }, /loop-sigma="7" is outside .*clamped to 1/],
@@ -183,7 +183,7 @@ test('bad attributes get a note or a clear message, and the widget still works',
     const r = await freshWidget(page, attrs);
     expect(r.messages, JSON.stringify(attrs)).toMatch(message);
     expect(r.failed).toBe(false);
-    expect(r.nodes).toBeGreaterThan(36);
+    expect(r.nodes).toBeGreaterThan(22);
     expect(r.bars).toBe(5);
     expect(r.preview).toMatch(/^[0-9a-f]{16}$/);
   }

@@ -40,11 +40,14 @@ pub const LOOP_SIGMA_THETA_MAX: f64 = 0.5;
 pub const APARTMENT_WIDTH: f64 = 12.0;
 pub const APARTMENT_HEIGHT: f64 = 9.0;
 
-/// Distance the robot covers per odometry step on the way to the decision.
-const STEP_M: f64 = 0.4;
+/// Distance the robot covers per odometry step on the way to the decision:
+/// 0.65 m makes the 14.5 m route 22 steps (23 nodes), the size of graph the
+/// chapter's close-the-loop figures imply.
+const STEP_M: f64 = 0.65;
 /// Odometry steps in each branch (the same for both, so raw log det mostly
-/// counts them and only the normalised criterion tells the branches apart).
-pub const BRANCH_STEPS: usize = 24;
+/// counts them and only the normalised criterion tells the branches apart):
+/// the chapter's 646 nats of pushing on are 30 factors of 21.54 nats.
+pub const BRANCH_STEPS: usize = 30;
 
 /// A → B → C along the south wall, then north into D, to the door of E.
 const DECISION_PATH: [(f64, f64); 4] = [(1.0, 1.5), (6.0, 1.5), (10.5, 1.5), (10.5, 6.5)];
@@ -67,7 +70,9 @@ impl Default for ScenarioConfig {
     fn default() -> Self {
         Self {
             seed: 24,
-            odometry: Sigmas::new(0.03, 0.03, 0.02),
+            // σx²σy²σθ² gives 21.54 nats per factor (the chapter's Dopt of 1314);
+            // heading noise is the larger share, as it is for a wheeled base.
+            odometry: Sigmas::new(0.029, 0.029, 0.025),
             loop_closure: Sigmas::new(0.05, 0.05, 0.02),
         }
     }

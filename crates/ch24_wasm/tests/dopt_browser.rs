@@ -12,7 +12,7 @@ use wasm_bindgen_test::*;
 wasm_bindgen_test_configure!(run_in_browser);
 
 /// The example's default noise (`ScenarioConfig::default()`).
-const ODOMETRY: (f64, f64) = (0.03, 0.02);
+const ODOMETRY: (f64, f64) = (0.029, 0.025);
 const LOOP: (f64, f64) = (0.05, 0.02);
 
 #[derive(Deserialize)]
