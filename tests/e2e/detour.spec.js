@@ -100,7 +100,7 @@ test('runTrials(200) reproduces the golden digests and the native example', asyn
     expect(p.digest, g.name).toBe(g.digest);
     expect(p.trials).toBe(200);
   }
-  expect(got.policies.find((p) => p.policy === 'entropy_greedy').success_rate).toBe(0.995);
+  expect(got.policies.find((p) => p.policy === 'entropy_greedy').success_rate).toBe(0.975);
   expect(got.policies.find((p) => p.policy === 'goal_greedy').success_rate).toBe(0.475);
 
   // The native example, same flags: the same figures and digests, number for number.
@@ -122,7 +122,7 @@ test('runTrials(200) reproduces the golden digests and the native example', asyn
 
   // The button shows both success rates and digests.
   await el.locator('.trials-button').click();
-  await expect(el.locator('table.trials tr[data-policy="entropy_greedy"] [data-field="success"]')).toHaveText('99.5 %');
+  await expect(el.locator('table.trials tr[data-policy="entropy_greedy"] [data-field="success"]')).toHaveText('97.5 %');
   await expect(el.locator('table.trials tr[data-policy="goal_greedy"] [data-field="digest"]')).toHaveText(
     expected.find((g) => g.name.includes('goal_greedy')).digest,
   );

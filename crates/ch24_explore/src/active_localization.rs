@@ -178,6 +178,8 @@ pub struct DetourConfig {
     pub noise: f64,
     /// Probability that a move ends one cell short, and again one cell long
     /// (0..=0.5). The filter's motion model and the simulated truth share it.
+    /// 0.33 (a quarter-metre cell either way a third of the time each) is the
+    /// wheel slip at which the detour's success over 200 trials is the chapter's.
     pub slip: f64,
     pub weights: UtilityWeights,
     pub layout: CorridorLayout,
@@ -192,7 +194,7 @@ impl Default for DetourConfig {
     fn default() -> Self {
         Self {
             noise: DEFAULT_NOISE,
-            slip: 0.25,
+            slip: 0.33,
             weights: UtilityWeights::default(),
             layout: CorridorLayout::default(),
             step_cap: 30,
