@@ -5,31 +5,19 @@
 //! ```text
 //! cargo run --release -p ch24_explore --example fidelity
 //! cargo run --release -p ch24_explore --example fidelity -- --json
+//! cargo run --release -p ch24_explore --example fidelity -- --markdown  # the README's table
 //! ```
 
-use ch24_explore::fidelity::{figures, Figure, Model};
-
-fn number(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    let a = x.abs();
-    if a != 0.0 && a < 10.0 && x.fract() != 0.0 {
-        format!("{x:.3}")
-    } else if x.fract() == 0.0 {
-        format!("{x:.0}")
-    } else {
-        format!("{x:.1}")
-    }
-}
+use ch24_explore::fidelity::{figures, number, Figure, Model};
 
 fn main() {
-    let mut json = false;
+    let (mut json, mut markdown) = (false, false);
     for flag in std::env::args().skip(1) {
         match flag.as_str() {
             "--json" => json = true,
+            "--markdown" => markdown = true,
             other => {
-                eprintln!("fidelity: unknown flag {other:?} (use --json)");
+                eprintln!("fidelity: unknown flag {other:?} (use --json or --markdown)");
                 std::process::exit(2);
             }
         }
@@ -47,6 +35,14 @@ fn main() {
             "{}",
             serde_json::to_string(&out).expect("figures serialise")
         );
+        return;
+    }
+    if markdown {
+        println!("| figure | chapter | ours | band | holds |");
+        println!("| --- | --- | --- | --- | --- |");
+        for f in &figs {
+            println!("{}", f.markdown_row());
+        }
         return;
     }
     let w = figs

@@ -79,6 +79,19 @@ impl Figure {
         Self::new(figure, 1.0, if holds { 1.0 } else { 0.0 }, 1.0, 1.0)
     }
 
+    /// The figure as a row of the README's fidelity table.
+    pub fn markdown_row(&self) -> String {
+        format!(
+            "| {} | {} | {} | {} – {} | {} |",
+            self.figure,
+            number(self.chapter),
+            number(self.ours),
+            number(self.low),
+            number(self.high),
+            if self.holds { "yes" } else { "**no**" }
+        )
+    }
+
     /// How far outside its band the figure is, in band widths (0 when it holds).
     pub fn miss(&self) -> f64 {
         if self.holds {
@@ -96,6 +109,20 @@ impl Figure {
             self.ours - self.high
         };
         (out / width).min(10.0)
+    }
+}
+
+/// A figure's number as the table prints it: whole numbers bare, small
+/// fractions to three decimals, the rest to one.
+pub fn number(x: f64) -> String {
+    if !x.is_finite() {
+        format!("{x}")
+    } else if x.fract() == 0.0 {
+        format!("{x:.0}")
+    } else if x.abs() < 10.0 {
+        format!("{x:.3}")
+    } else {
+        format!("{x:.1}")
     }
 }
 

@@ -1,0 +1,145 @@
+//! The fidelity table (`examples/fidelity.rs`) as an exact regression test:
+//! the runs are seeded, so every figure that holds must keep holding, and the
+//! figures that do not hold are named here, each with the reason in one
+//! sentence. A change that makes one of them hold fails too, until it is
+//! taken off the list.
+
+use ch24_explore::explorer::Config;
+use ch24_explore::fidelity::{figures, Model, W_C};
+use ch24_explore::policy::Policy;
+
+/// The figures our model does not reproduce, and why.
+const NOT_HOLDING: [(&str, &str); 21] = [
+    (
+        "lawnmower: median distance to 4000 b (m)",
+        "the inverse model needs two passes to call a cell free, and a blind sweep pays for that on every lane",
+    ),
+    (
+        "lawnmower: final H(m) (b)",
+        "the sweep's lanes resolve more of the apartment than the chapter's lawnmower ends with",
+    ),
+    (
+        "lawnmower: cells resolved (%)",
+        "the sweep leaves the rooms' far corners just outside its 4.5 m range",
+    ),
+    (
+        "nearest: runs reaching 4000 b",
+        "our stall rule ends fewer nearest-frontier runs before 4000 bits than the chapter's",
+    ),
+    (
+        "nearest: median distance to 4000 b (m)",
+        "the nearest-frontier runs that reach 4000 bits do so early, before they stall",
+    ),
+    (
+        "nearest: total distance (m)",
+        "nearest-frontier stalls sooner: within four cells of a frontier it rescans in place",
+    ),
+    (
+        "nearest: bits per metre",
+        "short stalled runs divide their bits by few metres",
+    ),
+    (
+        "utility: median distance to 4000 b (m)",
+        "twelve modelled beams give a candidate about 8 bits, so utility drives further per decision than the chapter's",
+    ),
+    (
+        "utility: final H(m) (b)",
+        "the gain-per-cost floor of 0.5 b/m lets utility keep clearing the apartment longer",
+    ),
+    (
+        "utility: cells resolved (%)",
+        "utility runs on to the floor and resolves more than the chapter's",
+    ),
+    (
+        "utility: bits per metre",
+        "utility's long tail at a low floor lowers its mean bits per metre",
+    ),
+    (
+        "utility's median to 4000 b below the lawnmower's (%)",
+        "the lawnmower's median is too long (see its row), so the ratio is too large",
+    ),
+    (
+        "share of cheapest choices at w_C = 1.1 (%)",
+        "the planner's gains differ by more than w_C = 1.1 prices the metres between candidates",
+    ),
+    (
+        "w_C at which the share crosses 1/2",
+        "the same: metres outweigh our gain differences only from w_C ≈ 1.25",
+    ),
+    (
+        "ε = 15: stops after (m)",
+        "twelve modelled beams keep every I/C below 15 b/m, so ε = 15 stops at the first decision",
+    ),
+    (
+        "ε = 15: holds (%)",
+        "the same: it stops at the first decision, holding the first scan's bits",
+    ),
+    (
+        "ε = 4: stops after (m)",
+        "our I/C is about a third of the chapter's, so ε = 4 bites where the chapter's ε = 15 does",
+    ),
+    (
+        "ε = 4: holds (%)",
+        "the same early stop holds about half of the bits",
+    ),
+    (
+        "ε = 4: the rest of the run (m)",
+        "the same early stop leaves most of the run after it",
+    ),
+    (
+        "ε = 4: the rest buys (%)",
+        "the same early stop leaves about half of the bits to the rest",
+    ),
+    (
+        "doorways closed by inflation: completion reported at (% of cells)",
+        "the planner may cross inflated cells on the way out of the robot's own zone, so three cells of inflation do not close our doorways",
+    ),
+];
+
+/// As the row above, the completion claim: the run does not stop for lack of frontiers.
+const ALSO_NOT_HOLDING: [&str; 1] = ["doorways closed by inflation: the run reports completion"];
+
+#[test]
+fn the_fidelity_runs_are_the_widgets_runs() {
+    let model = Model::default();
+    for policy in Policy::ALL {
+        for w_c in [0.0, W_C, 1.1] {
+            assert_eq!(model.config(policy, w_c), Config::new(policy).with_w_c(w_c));
+        }
+    }
+}
+
+#[test]
+fn every_figure_that_holds_keeps_holding_and_the_others_are_named() {
+    let figs = figures(&Model::default()).unwrap();
+    let mut wrong = Vec::new();
+    for f in &figs {
+        let listed = NOT_HOLDING.iter().any(|(name, _)| *name == f.figure)
+            || ALSO_NOT_HOLDING.contains(&f.figure.as_str());
+        if f.holds == listed {
+            wrong.push(format!(
+                "{}: chapter {}, ours {}, band [{}, {}], holds {} but listed as {}",
+                f.figure,
+                f.chapter,
+                f.ours,
+                f.low,
+                f.high,
+                f.holds,
+                if listed { "not holding" } else { "holding" }
+            ));
+        }
+    }
+    for (name, _) in NOT_HOLDING {
+        assert!(
+            figs.iter().any(|f| f.figure == name),
+            "no figure named {name:?}"
+        );
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    // The README's table is this one.
+    let readme = include_str!("../../../README.md");
+    for f in &figs {
+        let row = f.markdown_row();
+        assert!(readme.contains(&row), "README should have the row {row}");
+    }
+}
