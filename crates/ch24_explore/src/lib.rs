@@ -26,3 +26,6 @@ pub mod dopt;
 
 /// Every widget's ranges, defaults and vocabularies, from the constants the checks use.
 pub mod limits;
+
+/// Fidelity: the run-dependent figures beside the chapter's.
+pub mod fidelity;

@@ -33,9 +33,11 @@ pub const NOISE_STEP: f64 = 0.005;
 /// Trials in one batch as the widget opens (the golden batch's size).
 pub const DEFAULT_TRIALS: usize = 200;
 /// The σ sliders' smallest values and steps: `(min, step)` for odometry σxy,
-/// odometry σθ, loop closure σxy, loop closure σθ.
-pub const ODOMETRY_SIGMA_XY_SLIDER: (f64, f64) = (0.005, 0.005);
-pub const ODOMETRY_SIGMA_THETA_SLIDER: (f64, f64) = (0.002, 0.002);
+/// odometry σθ, loop closure σxy, loop closure σθ. The odometry steps are
+/// 1 mm and 1 mrad so that the scenario's defaults (0.029 m, 0.025 rad) sit on
+/// the slider.
+pub const ODOMETRY_SIGMA_XY_SLIDER: (f64, f64) = (0.005, 0.001);
+pub const ODOMETRY_SIGMA_THETA_SLIDER: (f64, f64) = (0.002, 0.001);
 pub const LOOP_SIGMA_XY_SLIDER: (f64, f64) = (0.01, 0.01);
 pub const LOOP_SIGMA_THETA_SLIDER: (f64, f64) = (0.005, 0.005);
 
