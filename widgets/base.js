@@ -44,6 +44,27 @@ export const h = (tag, attrs = {}, ...children) => build(document.createElement(
 /** An SVG element, the same way; presentation attributes are allowed under the page's CSP. */
 export const svg = (tag, attrs = {}, ...children) => build(document.createElementNS(SVG_NS, tag), attrs, children);
 
+/**
+ * Calls `fn(width)` after `target`'s content width changes, in the next animation frame
+ * rather than inside the observer's delivery: a redraw that changes the layout there would
+ * loop the observer, which Firefox and WebKit report as an error on the page.
+ */
+export function onResize(target, fn) {
+  let frame = 0;
+  let width = 0;
+  const observer = new ResizeObserver(([entry]) => {
+    width = entry.contentRect.width;
+    if (!frame) {
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        fn(width);
+      });
+    }
+  });
+  observer.observe(target);
+  return observer;
+}
+
 export class ChapterWidget extends HTMLElement {
   /** Shown before the widget starts and if it cannot: what the widget would teach. */
   static fallbackText = '';

@@ -8,7 +8,7 @@
 //    with the argmax marked. They move with the noise slider, so the flip point of
 //    exercise 4 can be found by hand;
 //  * a batch of seeded trials of every policy, run in a Web Worker so that the page stays live.
-import { ChapterWidget, h, svg } from './base.js';
+import { ChapterWidget, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES, clampNumber } from './attributes.js';
 import * as paint from './render/detour.js';
@@ -34,8 +34,7 @@ export class DisambiguationDetour extends ChapterWidget {
     this.table = view.table;
     this.trialPanel = this.buildTrialPanel(view.trials, values);
     this.body.append(this.figure, view.legend, this.readouts.root, this.controls, this.table.root, this.trialPanel.root);
-    this.resizer = new ResizeObserver(([entry]) => this.resized(entry.contentRect.width));
-    this.resizer.observe(this.body);
+    this.resizer = onResize(this.body, (width) => this.resized(width));
     this.reset();
   }
 

@@ -5,7 +5,7 @@
 //
 // The core (ch24_explore::stopping) does all the arithmetic: it returns the curve and
 // the "bands" of ε that stop at the same point, so moving the slider only picks a band.
-import { ChapterWidget, h, svg } from './base.js';
+import { ChapterWidget, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 
@@ -65,8 +65,7 @@ export class StoppingCurve extends ChapterWidget {
       this.status,
     );
     // Redraw at the element's own width so that text keeps its size on a phone.
-    this.resizer = new ResizeObserver(() => this.draw());
-    this.resizer.observe(this.body);
+    this.resizer = onResize(this.body, () => this.draw());
     this.attributesChanged(values);
   }
 
