@@ -41,6 +41,12 @@ fi
 
 stage "native tests"
 cargo test --workspace 2>&1 | tee "$log/native.txt"
+# cargo test writes the TypeScript declarations of the core's types: the committed ones must match.
+if [ -n "$(git status --porcelain -- widgets/generated)" ]; then
+  git status --porcelain -- widgets/generated >&2
+  echo "widgets/generated/ differs from what the Rust types give: commit what cargo test wrote" >&2
+  exit 1
+fi
 
 # wasm-bindgen-test-runner (the cargo runner for wasm32) picks the browser from the driver
 # named in its environment; WebKitGTK is not headless, so it gets a virtual display.

@@ -1,5 +1,21 @@
 // Type declarations for the chapter's widgets, as an author or a page script sees them.
 // Import `widgets/index.js` once; every element below is then defined.
+// The shapes of the core's results are generated from its Rust types (widgets/generated/,
+// written by `cargo test`); this file declares the elements around them.
+
+import type { Summary } from './generated/Summary';
+import type { Policy } from './generated/Policy';
+import type { StopReason } from './generated/StopReason';
+import type { Candidate } from './generated/Candidate';
+import type { Decision } from './generated/Decision';
+import type { StopPoint } from './generated/StopPoint';
+import type { DetourPolicy } from './generated/DetourPolicy';
+import type { CandidateScore } from './generated/CandidateScore';
+import type { TrialSummary } from './generated/TrialSummary';
+import type { BranchSummary } from './generated/BranchSummary';
+import type { Branch } from './generated/Branch';
+
+export type { Summary, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary, BranchSummary, Branch };
 
 /** Events of `ChapterWidget`: name → event (listen with addEventListener). */
 export interface ChapterWidgetEvents {
@@ -17,48 +33,15 @@ export declare class ChapterWidget extends HTMLElement {
   playing: boolean;
 }
 
-export type Policy = 'lawnmower' | 'nearest' | 'utility';
-export type StopReason = 'no_frontiers' | 'gain_rate' | 'budget' | 'step_cap' | 'stalled' | 'sweep_done';
 
 /** One exploration run; the same fields and digest as a line of `autonomous_explore --json`. */
-export interface ExplorationSummary {
-  policy: Policy;
-  seed: number;
-  w_c: number;
-  reached_target: boolean;
-  distance_to_target_m: number | null;
-  total_distance_m: number;
-  final_entropy_bits: number;
-  cells_resolved: number;
-  bits_per_metre: number;
-  stop_reason: StopReason;
-  /** FNV-1a 64 of the run's state, 16 hex digits. */
-  digest: string;
-  distance_to_90_m: number | null;
-  distance_to_99_m: number | null;
-}
+export type ExplorationSummary = Summary;
 
-export interface FrontierCandidate {
-  frontier: number;
-  /** Grid cell [x, y]; x to the right, y down, 0.15 m per cell. */
-  target: [number, number];
-  heading: number;
-  info_bits: number;
-  cost_m: number;
-  graph_gain: number;
-  utility: number;
-  chosen: boolean;
-}
+/** A candidate as the widget hands it out: the core's, and whether it was chosen. */
+export type FrontierCandidate = Candidate & { chosen: boolean };
 
-export interface FrontierDecision {
-  candidates: FrontierCandidate[];
-  chosen: number | null;
-  target: [number, number] | null;
-  path: [number, number][];
-  best_rate: number | null;
-  stop: StopReason | null;
-  number: number;
-}
+/** The current decision: the core's, with its candidates marked and its ordinal. */
+export type FrontierDecision = Omit<Decision, 'candidates'> & { candidates: FrontierCandidate[]; number: number };
 
 /** Events of `FrontierChaser`: name → event (listen with addEventListener). */
 export interface FrontierChaserEvents {
@@ -76,18 +59,6 @@ export declare class FrontierChaser extends ChapterWidget {
   readonly run: unknown;
 }
 
-export interface StopPoint {
-  /** Index of the trace point where the run stops. */
-  point: number;
-  distance_m: number;
-  cleared_bits: number;
-  share: number;
-  remaining_m: number;
-  remaining_share: number;
-  reason: StopReason;
-  /** The best I/C of the decision that fired the floor (null if the run ended otherwise). */
-  decision_rate: number | null;
-}
 
 /** Events of `StoppingCurve`: name → event (listen with addEventListener). */
 export interface StoppingCurveEvents {
@@ -119,23 +90,13 @@ export declare class AblationTable extends ChapterWidget {
   readonly ms: number | null;
 }
 
-export type DetourPolicy = 'entropy_greedy' | 'goal_greedy';
 
-export interface DetourCandidate {
-  name: string;
-  displacement_m: number;
-  whole_spacings: boolean;
-  info_bits: number;
-  net_bits: number;
-  cost_m: number;
-  task_cost_m: number;
-  utility: number;
-}
+export type DetourCandidate = CandidateScore;
 
 export interface DetourTrials {
   noise: number;
   base_seed: number;
-  policies: { policy: DetourPolicy; noise: number; trials: number; successes: number; success_rate: number; mean_steps: number; digest: string }[];
+  policies: TrialSummary[];
 }
 
 /** Events of `DisambiguationDetour`: name → event (listen with addEventListener). */
@@ -151,20 +112,7 @@ export declare class DisambiguationDetour extends ChapterWidget {
   candidates(): DetourCandidate[];
 }
 
-export type Branch = 'push_on' | 'close_loop';
 
-/** One branch at the decision point; the fields of `d_optimality --json`'s scenario entries. */
-export interface BranchSummary {
-  delta_log_det: number;
-  d_opt_before: number;
-  d_opt_after: number;
-  a_opt_after: number;
-  e_opt_after: number;
-  error_before_m: number;
-  error_after_m: number;
-  digest: string;
-  [more: string]: unknown;
-}
 
 /** Events of `DOptimality`: name → event (listen with addEventListener). */
 export interface DOptimalityEvents {

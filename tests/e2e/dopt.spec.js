@@ -153,13 +153,14 @@ test('moving a noise slider by keyboard recomputes the figures', async ({ page }
   const logDet = num(el, 'log_det', 'close_loop', 'after');
   const start = await logDet.textContent();
   await slider.focus();
+  // From the default 0.029 m, four steps of 1 mm.
   for (let i = 0; i < 4; i += 1) await page.keyboard.press('ArrowRight');
-  await expect(el.locator('.dopt-slider-value').first()).toHaveText('0.05 m');
+  await expect(el.locator('.dopt-slider-value').first()).toHaveText('0.033 m');
   await expect(logDet).not.toHaveText(start);
   // Still the theorem: identical odometry factors, so pushing on leaves Dopt where it was.
   const pushBefore = await num(el, 'd_opt', 'push_on', 'before').textContent();
   await expect(num(el, 'd_opt', 'push_on', 'after')).toHaveText(pushBefore);
-  await expect(page.locator('#dopt')).toHaveAttribute('odometry-sigma', '0.05');
+  await expect(page.locator('#dopt')).toHaveAttribute('odometry-sigma', '0.033');
 
   const loop = el.locator('input[name="loop-sigma-theta"]');
   const closeD = num(el, 'd_opt', 'close_loop', 'after');

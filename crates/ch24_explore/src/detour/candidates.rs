@@ -63,6 +63,7 @@ fn expected_posterior_entropy(predicted: &Belief, model: &Model) -> f64 {
 /// The motions on offer at each decision.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub enum CandidateKind {
     HoldAndScan,
     /// Whole door spacings toward the goal's end of the corridor.
@@ -114,9 +115,11 @@ impl CandidateKind {
 /// Not named `Candidate`: that is the Frontier Chaser's (`explore::Candidate`),
 /// the chapter's listing; this one is a motion with its entropy bookkeeping.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct CandidateScore {
     pub name: String,
     pub kind: CandidateKind,
+    #[cfg_attr(test, ts(type = "number"))]
     pub displacement_cells: i64,
     pub displacement_m: f64,
     /// The displacement is a whole number of door spacings (hold counts: zero).
@@ -181,6 +184,7 @@ fn score_one(
 /// How the robot picks among the candidates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export, rename = "DetourPolicy"))]
 pub enum Policy {
     /// Argmax of the utility `U`.
     EntropyGreedy,

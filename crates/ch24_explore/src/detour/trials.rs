@@ -9,6 +9,7 @@ use serde::Serialize;
 
 /// A seeded batch, summarised.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct TrialSummary {
     pub policy: Policy,
     pub noise: f64,

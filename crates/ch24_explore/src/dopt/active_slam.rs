@@ -102,6 +102,7 @@ impl ScenarioConfig {
 /// Which way the robot goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export, rename = "Branch"))]
 pub enum BranchKind {
     PushOn,
     CloseLoop,
@@ -136,6 +137,7 @@ pub struct LoopClosure {
 
 /// The figures the example's JSON and the widget's bars show for one branch.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct BranchSummary {
     pub delta_log_det: f64,
     pub d_opt_before: f64,

@@ -45,6 +45,7 @@ pub struct DecisionRate {
 
 /// Where the floor stops the run, and what it leaves on the table.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct StopPoint {
     /// Index into [`StoppingCurve::points`] of the last state of the cut run.
     pub point: usize,

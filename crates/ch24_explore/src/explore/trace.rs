@@ -11,6 +11,7 @@ use crate::explore::{Candidate, Explorer, Policy};
 /// `SweepDone`, the lawnmower's end).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub enum StopReason {
     NoFrontiers,
     GainRate,
@@ -53,6 +54,7 @@ pub struct TracePoint {
 /// `path` are `Goto`. The grid explorer has no `CloseLoop` (that decision is the
 /// D-optimality widget's `Branch`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Decision {
     /// Scored candidates, best first (empty for the lawnmower).
     pub candidates: Vec<Candidate>,
@@ -69,8 +71,10 @@ pub struct Decision {
 
 /// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Summary {
     pub policy: Policy,
+    #[cfg_attr(test, ts(type = "number"))]
     pub seed: u64,
     pub w_c: f64,
     /// Cleared at least 5/6 of the initial entropy (4000 of 4800 bits).

@@ -50,6 +50,7 @@ impl Default for UtilityWeights {
 
 /// One scored sensing action.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Candidate {
     /// Index into the frontier list the candidate was built from.
     pub frontier: usize,
