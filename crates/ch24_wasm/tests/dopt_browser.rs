@@ -115,8 +115,19 @@ fn decision_graph_and_summary_are_plain_objects() {
     }
     let summary: Summary = from_js(s.summary().unwrap());
     assert_eq!(summary.seed, 24);
-    assert_eq!(summary.push_on.digest, "c5339a51b3ca54b8");
-    assert_eq!(summary.close_loop.digest, "b000c4bf5cf69e3b");
+    // The summary carries the golden digests of both branches (one owner: the golden file).
+    let golden = ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/dopt.txt"));
+    let want = |branch: &str| {
+        let name = format!("dopt/scenario/branch={branch}/seed=24");
+        golden
+            .iter()
+            .find(|(n, _)| *n == name)
+            .expect("in dopt.txt")
+            .1
+            .clone()
+    };
+    assert_eq!(summary.push_on.digest, want("push_on"));
+    assert_eq!(summary.close_loop.digest, want("close_loop"));
 }
 
 #[wasm_bindgen_test]
