@@ -79,7 +79,8 @@ stage "done"
 
 cargo_passed() { grep -ho 'test result: ok\. [0-9]* passed' "$@" | awk '{s+=$4} END {print s+0}'; }
 node_passed() { awk '/^# pass/ {s+=$3} END {print s+0}' "$@"; }
-printf '\n%s\n' "${times[@]}"
+printf '\nstage times:\n'
+printf '%s\n' "${times[@]}"
 printf 'by engine: wasm tests Chromium %d, Firefox %d, WebKit %d; page tests Chromium %d, Firefox %d, WebKit %d\n' \
   "$(cargo_passed "$log/wasm-chromium.txt")" "$(cargo_passed "$log/wasm-firefox.txt")" "$(cargo_passed "$log/wasm-webkit.txt")" \
   "$(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}')" \
