@@ -9,7 +9,7 @@ use ch24_explore::explore::Policy;
 use ch24_explore::fidelity::{figures, Model, W_C};
 
 /// The figures our model does not reproduce, and why.
-const NOT_HOLDING: [(&str, &str); 21] = [
+const NOT_HOLDING: [(&str, &str); 18] = [
     (
         "lawnmower: median distance to 4000 b (m)",
         "the inverse model needs two passes to call a cell free, and a blind sweep pays for that on every lane",
@@ -21,10 +21,6 @@ const NOT_HOLDING: [(&str, &str); 21] = [
     (
         "lawnmower: cells resolved (%)",
         "the sweep leaves the rooms' far corners just outside its 4.5 m range",
-    ),
-    (
-        "nearest: runs reaching 4000 b",
-        "our stall rule ends fewer nearest-frontier runs before 4000 bits than the chapter's",
     ),
     (
         "nearest: median distance to 4000 b (m)",
@@ -63,10 +59,6 @@ const NOT_HOLDING: [(&str, &str); 21] = [
         "the planner's gains differ by more than w_C = 1.1 prices the metres between candidates",
     ),
     (
-        "w_C at which the share crosses 1/2",
-        "the same: metres outweigh our gain differences only from w_C ≈ 1.25",
-    ),
-    (
         "ε = 15: stops after (m)",
         "twelve modelled beams keep every I/C below 15 b/m, so ε = 15 stops at the first decision",
     ),
@@ -90,13 +82,13 @@ const NOT_HOLDING: [(&str, &str); 21] = [
         "ε = 4: the rest buys (%)",
         "the same early stop leaves about half of the bits to the rest",
     ),
-    (
-        "doorways closed by inflation: completion reported at (% of cells)",
-        "the planner may cross inflated cells on the way out of the robot's own zone, so three cells of inflation do not close our doorways",
-    ),
 ];
 
-/// As the row above, the completion claim: the run does not stop for lack of frontiers.
+/// The completion claim, whose reason does not fit the table's shape: with the
+/// doorways closed, the target rule still finds a reachable cell four cells back
+/// from each one, worth a fraction of a bit per metre, so the run ends on the
+/// gain-rate floor (ε = 0.5 b/m) at the coverage the chapter gives, not for lack
+/// of frontiers.
 const ALSO_NOT_HOLDING: [&str; 1] = ["doorways closed by inflation: the run reports completion"];
 
 #[test]

@@ -10,8 +10,10 @@
 //!   cells it squeezes between to be free, so paths never cut a wall corner.
 //! * Inflation: free cells within `inflate` cells (Chebyshev) of an occupied
 //!   cell are avoided. Inflation must never strand the robot, so the source
-//!   is seeded whatever its own status, and inflated cells may be crossed on
-//!   the way *out* of the inflated zone around the source.
+//!   is seeded whatever its own status, and inflated cells within `inflate`
+//!   cells (Chebyshev) of the source may be crossed on the way out of it.
+//!   Nowhere else: a wall's inflated band is not a road, and a doorway that
+//!   inflation has closed stays closed unless the robot stands in it.
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
@@ -79,6 +81,9 @@ impl NavField {
         } else {
             usize::MAX
         };
+        let (sx, sy) = (psource % pw, psource / pw);
+        // An inflated cell may be entered only near the source: the way out.
+        let near_source = |j: usize| (j % pw).abs_diff(sx).max((j / pw).abs_diff(sy)) <= inflate;
         if source < n {
             pcost[psource] = 0.0;
             ring[0].push(psource);
@@ -96,12 +101,10 @@ impl NavField {
             }
             done[i] = true;
             let c = pcost[i];
-            // Inflated cells may only be entered while escaping the source's zone.
-            let escaping = i == psource || state[i] & 2 != 0;
             for &(off, step, sa, sb) in &moves {
                 let j = (i as isize + off) as usize;
                 let sj = state[j];
-                if sj & 1 == 0 || done[j] || (sj & 2 != 0 && !escaping) {
+                if sj & 1 == 0 || done[j] || (sj & 2 != 0 && !near_source(j)) {
                     continue;
                 }
                 if sa != 0
@@ -304,6 +307,27 @@ mod tests {
         assert!(nav.is_reachable(g.index(3, 4)));
         // Without escape the field would be a single cell.
         assert!(nav.costs().iter().filter(|c| c.is_finite()).count() > 10);
+    }
+
+    #[test]
+    fn a_doorway_closed_by_inflation_stays_closed_unless_the_robot_stands_in_it() {
+        // A wall across the room with a one-cell doorway at x = 3: with
+        // inflation 1 every cell of the doorway and beside the wall is
+        // inflated, so the band along the wall must not lead through it.
+        let g = grid_from(&[
+            "fffffff", "fffffff", "fffffff", "###f###", "fffffff", "fffffff", "fffffff",
+        ]);
+        let th = ClassThresholds::default();
+        let far = NavField::new(&g, g.index(0, 0), &th, 1);
+        assert!(!far.is_reachable(g.index(3, 6)));
+        // From beside the wall (inflated), the robot still gets out, and no further.
+        let beside = NavField::new(&g, g.index(0, 2), &th, 1);
+        assert!(beside.is_reachable(g.index(6, 0)));
+        assert!(!beside.is_reachable(g.index(3, 6)));
+        // Standing in the doorway, it may leave by either side.
+        let inside = NavField::new(&g, g.index(3, 3), &th, 1);
+        assert!(inside.is_reachable(g.index(3, 6)));
+        assert!(inside.is_reachable(g.index(3, 0)));
     }
 
     #[test]
