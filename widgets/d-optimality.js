@@ -10,7 +10,7 @@
 // branch (none, or a branch the core names). JS API (after `await el.whenReady()`):
 // preview(branch), take(branch), scenario(), loadG2o(text, name). Event: `branch` when the taken branch changes.
 import { ChapterWidget, h, svg } from './base.js';
-import { runInPool } from './worker-pool.js';
+import { runInPool, warmPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/dopt.js';
 
@@ -277,29 +277,32 @@ export class DOptimality extends ChapterWidget {
       if (f) this.loadG2o(await f.text(), f.name);
     });
     view.run.addEventListener('click', () => this.loadG2o(view.text.value, 'pasted text'));
+    // Opening the panel starts the workers, so that their wasm is compiled before a file comes.
+    view.root.addEventListener('toggle', () => view.root.open && warmPool());
     return view.root;
   }
 
   /**
-   * Reads the file here (fast, and a bad line is named at once), draws it, then
-   * factors Ω in a worker: a graph of thousands of nodes takes a second or two,
-   * during which the page keeps scrolling. The newest file wins. Resolves to the
-   * criteria shown, or null when the file was refused (the reason is shown) or
-   * superseded.
+   * Reads the file in a worker, draws it, then factors Ω in another: the page's
+   * own thread only draws (a first read of a large file in a fresh wasm instance
+   * takes a tenth of a second, a factorisation a second or two). The newest file
+   * wins. Resolves to the criteria shown, or null when the file was refused (the
+   * reason is shown) or superseded.
    */
   async loadG2o(text, source = 'pasted text') {
     const ticket = (this.g2oTicket = (this.g2oTicket ?? 0) + 1);
-    const shape = this.guard(() => {
-      try {
-        return this.core.g2oGraph(text);
-      } catch (err) {
-        if (this.core.takePanicMessage?.()) throw err;
-        this.g2oResult(`${source}: ${err.message}`, true);
-        return null;
-      }
-    });
-    if (!shape) {
-      this.g2oFigure.hidden = true;
+    // Both jobs start at once; each settles into a value, so that a refusal
+    // landing before it is awaited (or after a newer file took over) is never an
+    // unhandled rejection.
+    const settle = (job) => job.then(({ result }) => ({ result }), (error) => ({ error }));
+    const read = settle(runInPool('g2oGraph', text));
+    const job = settle(runInPool('g2oCriteria', text));
+    this.g2oResult(`${source}: reading…`, false);
+    this.g2oOut.classList.add('busy');
+    const { result: shape, error: refused } = await read;
+    if (ticket !== this.g2oTicket) return null;
+    if (refused) {
+      this.g2oResult(`${source}: ${refused.message}`, true);
       return null;
     }
     const drawn = shape.nodes.length <= MAX_DRAWN_NODES;
@@ -307,11 +310,7 @@ export class DOptimality extends ChapterWidget {
       (drawn ? '' : ` (not drawn: more than ${MAX_DRAWN_NODES} nodes)`);
     this.g2oResult(`${counts} · computing the criteria…`, false);
     this.g2oOut.classList.add('busy');
-    // Settled at once into a value, so that a refusal landing before it is awaited
-    // (or after a newer file took over) is never an unhandled rejection.
-    const job = runInPool('g2oCriteria', text).then(({ result }) => ({ result }), (error) => ({ error }));
-    // Draw in a task of its own: reading and drawing a large graph in one would
-    // hold the page twice as long.
+    // Draw in a task of its own, after the counts are on screen.
     await new Promise((resolve) => setTimeout(resolve));
     if (ticket !== this.g2oTicket) return null;
     if (drawn) this.drawG2o(shape);

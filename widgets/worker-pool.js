@@ -34,9 +34,14 @@ export function poolSize() {
   return Math.max(1, Math.min(MAX_WORKERS, navigator.hardwareConcurrency || 1));
 }
 
+/** Starts the pool's workers (each compiles its wasm core) ahead of the first job. */
+export function warmPool() {
+  while (workers.length < poolSize()) workers.push(spawn());
+}
+
 /** Calls the core's exported `fn(...args)` in the next worker of the pool; resolves `{ result, ms }`. */
 export function runInPool(fn, ...args) {
-  while (workers.length < poolSize()) workers.push(spawn());
+  warmPool();
   const worker = workers[turn++ % workers.length];
   const id = nextId++;
   return new Promise((resolve, reject) => {

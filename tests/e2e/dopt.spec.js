@@ -242,22 +242,39 @@ test('a graph of thousands of nodes is drawn at once and its criteria, equal to 
   }));
   const el = await openWidget(page);
   await el.locator('.dopt-g2o summary').click();
+  // The file is put in the input from inside the page: Playwright's setInputFiles
+  // decodes the file on the page's thread itself (a 200 ms task for 200 KB before the
+  // widget sees a byte), which would be measured as the widget's.
+  await page.evaluate((text) => { window.g2oFile = new File([text], 'spiral.g2o', { type: 'text/plain' }); }, text);
   // Watch the main thread (a 10 ms timer) and every text the result line shows.
   await page.evaluate(() => {
-    const out = document.getElementById('dopt').shadowRoot.querySelector('.g2o-result');
+    const root = document.getElementById('dopt').shadowRoot;
+    const out = root.querySelector('.g2o-result');
     const watch = { texts: [], maxGap: 0, last: performance.now(), started: performance.now() };
     watch.timer = setInterval(() => {
       const now = performance.now();
       watch.maxGap = Math.max(watch.maxGap, now - watch.last);
       watch.last = now;
     }, 10);
-    new MutationObserver(() => watch.texts.push(out.textContent)).observe(out, { childList: true, characterData: true, subtree: true });
+    // The end is awaited here, in the page: Playwright's polling of a locator runs on
+    // the page's thread too, and would be measured as the widget's.
+    watch.done = new Promise((resolve) => {
+      new MutationObserver(() => {
+        watch.texts.push(out.textContent);
+        if (out.matches('.ok:not(.busy)') && out.textContent.includes('log det')) resolve();
+      }).observe(out, { childList: true, characterData: true, subtree: true });
+      setTimeout(resolve, 20_000);
+    });
     window.g2oWatch = watch;
+    const input = root.querySelector('input.g2o-file');
+    const files = new DataTransfer();
+    files.items.add(window.g2oFile);
+    input.files = files.files;
+    input.dispatchEvent(new Event('change'));
   });
-  await el.locator('input.g2o-file').setInputFiles({ name: 'spiral.g2o', mimeType: 'text/plain', buffer: Buffer.from(text) });
-  await expect(el.locator('.g2o-result.ok:not(.busy)')).toContainText('log det', { timeout: 20_000 });
-  const r = await page.evaluate(() => {
+  const r = await page.evaluate(async () => {
     const watch = window.g2oWatch;
+    await watch.done;
     clearInterval(watch.timer);
     const root = document.getElementById('dopt').shadowRoot;
     return {
@@ -271,7 +288,7 @@ test('a graph of thousands of nodes is drawn at once and its criteria, equal to 
   console.log(`[dopt] 3000-node g2o: criteria in ${r.ms.toFixed(0)} ms, longest main-thread gap ${r.maxGap.toFixed(0)} ms`);
   // The widget prints E-opt to four decimals, or four significant digits when that would read 0.
   const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
-  expect(r.texts[0]).toBe('spiral.g2o: 3000 nodes, 3072 edges · computing the criteria…');
+  expect(r.texts.slice(0, 2)).toEqual(['spiral.g2o: reading…', 'spiral.g2o: 3000 nodes, 3072 edges · computing the criteria…']);
   expect(r.dots).toBe(3000);
   expect(r.final).toBe(
     `spiral.g2o: ${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
