@@ -177,12 +177,14 @@ export function readoutTexts(last, h0) {
 }
 
 const STOP_TEXT = {
-  no_frontiers: 'no reachable frontier is left',
+  no_frontiers: 'no frontier is left on the map',
   gain_rate: 'no candidate buys enough bits per metre (I/C below ε)',
   budget: 'the distance budget is spent',
   step_cap: 'the step cap was reached',
   stalled: 'stalled: it kept rescanning the frontier under its wheels',
   sweep_done: 'the lawnmower finished its script',
+  unreachable: 'frontiers remain, but none can be reached through the mapped (inflated) free space',
+  all_blacklisted: 'frontiers remain, every reachable one blacklisted',
 };
 
 /** Why the run ended, in words (an unknown reason prints as it is). */

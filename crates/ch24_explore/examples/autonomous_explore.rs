@@ -9,18 +9,52 @@
 //! Flags: `--seeds N` (runs per policy, seeds 1..=N, default 10), `--w-c X`
 //! (cost weight of the utility and nearest policies, default 0.35), `--json`,
 //! `--golden` (digests for seeds 1–3 at w_C = 0.35, golden-file format).
+//!
+//! The ways exploration fails, and the remedies (each prints the table with
+//! every run's stop reason): `--window` (the apartment with two windows),
+//! `--inflate N` (obstacle inflation, cells; 3 closes the 0.9 m doorways),
+//! `--blacklist` (targets that fail to grow the map are listed), `--d-min X`
+//! (minimum target distance, metres); `--exercise-6` prints the table for
+//! `d_min` ∈ {0, 0.5, 1.5} m.
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, median, run_one};
-use ch24_explore::explore::{Config, Explorer, Summary};
+use ch24_explore::explore::{ablation, ablation_configured, median, run_one, Ablation};
+use ch24_explore::explore::{BlacklistRule, Config, Explorer, Summary};
 
 struct Args {
     seeds: u64,
     w_c: f64,
     json: bool,
     golden: bool,
+    window: bool,
+    inflate: Option<usize>,
+    blacklist: bool,
+    d_min: f64,
+    exercise_6: bool,
+}
+
+impl Args {
+    fn failure_modes(&self) -> bool {
+        self.window || self.inflate.is_some() || self.blacklist || self.d_min > 0.0
+    }
+    fn world(&self) -> World {
+        if self.window {
+            World::apartment_with_windows()
+        } else {
+            World::apartment()
+        }
+    }
+    fn config(&self, policy: Policy, d_min: f64) -> Config {
+        let mut c = Config::new(policy).with_w_c(self.w_c);
+        if let Some(n) = self.inflate {
+            c.inflation = n;
+        }
+        c.blacklist = self.blacklist.then(BlacklistRule::default);
+        c.d_min_m = d_min;
+        c
+    }
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -28,6 +62,11 @@ fn parse_args() -> Result<Args, String> {
         seeds: 10,
         w_c: 0.35,
         json: false,
+        window: false,
+        inflate: None,
+        blacklist: false,
+        d_min: 0.0,
+        exercise_6: false,
         golden: false,
     };
     let mut it = std::env::args().skip(1);
@@ -50,9 +89,25 @@ fn parse_args() -> Result<Args, String> {
             }
             "--json" => a.json = true,
             "--golden" => a.golden = true,
+            "--window" => a.window = true,
+            "--blacklist" => a.blacklist = true,
+            "--exercise-6" => a.exercise_6 = true,
+            "--inflate" => {
+                let v = it.next().ok_or("--inflate needs a number of cells")?;
+                a.inflate = Some(
+                    v.parse()
+                        .map_err(|_| format!("--inflate {v:?} is not a whole number"))?,
+                );
+            }
+            "--d-min" => {
+                let v = it.next().ok_or("--d-min needs a number of metres")?;
+                a.d_min = v
+                    .parse()
+                    .map_err(|_| format!("--d-min {v:?} is not a number"))?;
+            }
             other => {
                 return Err(format!(
-                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden)"
+                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden, --window, --inflate N, --blacklist, --d-min X, --exercise-6)"
                 ))
             }
         }
@@ -93,6 +148,10 @@ fn main() {
         }
         return;
     }
+    if args.exercise_6 || args.failure_modes() {
+        failure_modes(&args);
+        return;
+    }
     let started = std::time::Instant::now();
     // The table's numbers come from the core, as the page's live table does.
     let table = match ablation(&World::apartment(), args.w_c, args.seeds) {
@@ -117,35 +176,7 @@ fn main() {
         "Frontier Chaser ablation: apartment 80 × 60 at 0.15 m, seeds 1–{n}, w_C = {}",
         args.w_c
     );
-    println!(
-        "{:<11} {:>9} {:>10} {:>9} {:>8} {:>7} {:>6} {:>9} {:>9} {:>11}",
-        "policy",
-        "≥4000 b",
-        "median d",
-        "total",
-        "H(m)",
-        "cells",
-        "b/m",
-        "d 90 %",
-        "d 99 %",
-        "stall steps"
-    );
-    for row in &table.rows {
-        println!(
-            "{:<11} {:>9} {:>10} {:>7.1} m {:>6.0} b {:>6.1}% {:>6.1} {:>9} {:>9} {:>5}/{:<5}",
-            row.policy.as_str(),
-            format!("{}/{}", row.reached, row.runs),
-            metres(row.median_distance_to_target_m),
-            row.mean_total_distance_m,
-            row.mean_final_entropy_bits,
-            100.0 * row.mean_cells_resolved,
-            row.mean_bits_per_metre,
-            metres(row.median_distance_to_90_m),
-            metres(row.median_distance_to_99_m),
-            row.stall_steps,
-            row.steps,
-        );
-    }
+    print_rows(&table);
     println!("(median d: median distance to 4000 bits cleared over the runs that got there; total, H(m), cells, b/m: means; d 90 %/99 %: median distance to that share of cells resolved)");
     println!("chapter:    lawnmower 10/10 46.0 m 92.6 m 586 b 96.0% 45.5 | nearest 2/10 75.2 m 42.5 m 1722 b 72.7% 83.2 | utility 9/10 33.6 m 71.3 m 370 b 94.9% 76.8");
     println!(
@@ -200,6 +231,87 @@ fn main() {
         curve.full_cleared_bits,
         curve.stop_reason.as_str()
     );
+}
+
+/// The table's header and rows.
+fn print_rows(table: &Ablation) {
+    println!(
+        "{:<11} {:>9} {:>10} {:>9} {:>8} {:>7} {:>6} {:>9} {:>9} {:>11}",
+        "policy",
+        "≥4000 b",
+        "median d",
+        "total",
+        "H(m)",
+        "cells",
+        "b/m",
+        "d 90 %",
+        "d 99 %",
+        "stall steps"
+    );
+    for row in &table.rows {
+        println!(
+            "{:<11} {:>9} {:>10} {:>7.1} m {:>6.0} b {:>6.1}% {:>6.1} {:>9} {:>9} {:>5}/{:<5}",
+            row.policy.as_str(),
+            format!("{}/{}", row.reached, row.runs),
+            metres(row.median_distance_to_target_m),
+            row.mean_total_distance_m,
+            row.mean_final_entropy_bits,
+            100.0 * row.mean_cells_resolved,
+            row.mean_bits_per_metre,
+            metres(row.median_distance_to_90_m),
+            metres(row.median_distance_to_99_m),
+            row.stall_steps,
+            row.steps,
+        );
+    }
+}
+
+/// Every run's stop reason, counted per policy.
+fn print_stops(table: &Ablation) {
+    for row in &table.rows {
+        let mut counts: Vec<(&str, usize)> = Vec::new();
+        for r in table.runs.iter().filter(|r| r.summary.policy == row.policy) {
+            let reason = r.summary.stop_reason.as_str();
+            match counts.iter_mut().find(|(k, _)| *k == reason) {
+                Some((_, n)) => *n += 1,
+                None => counts.push((reason, 1)),
+            }
+        }
+        let list: Vec<String> = counts.iter().map(|(k, n)| format!("{k} {n}")).collect();
+        println!("  {:<11} stops: {}", row.policy.as_str(), list.join(", "));
+    }
+}
+
+/// The failure-mode and remedy tables.
+fn failure_modes(args: &Args) {
+    let world = args.world();
+    let d_mins: Vec<f64> = if args.exercise_6 {
+        vec![0.0, 0.5, 1.5]
+    } else {
+        vec![args.d_min]
+    };
+    for d_min in d_mins {
+        let table = match ablation_configured(&world, &Policy::ALL, args.seeds, |p| {
+            args.config(p, d_min)
+        }) {
+            Ok(t) => t,
+            Err(e) => {
+                eprintln!("autonomous_explore: {e}");
+                std::process::exit(2);
+            }
+        };
+        println!(
+            "Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {d_min} m",
+            args.seeds,
+            args.w_c,
+            if args.window { "apartment with windows" } else { "apartment" },
+            args.config(Policy::Utility, d_min).inflation,
+            if args.blacklist { "on" } else { "off" },
+        );
+        print_rows(&table);
+        print_stops(&table);
+        println!();
+    }
 }
 
 /// Runs the utility policy and counts decisions whose choice is also the

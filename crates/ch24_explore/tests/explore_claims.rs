@@ -237,14 +237,15 @@ fn one_cell_too_much_inflation_closes_a_doorway_and_the_run_reports_completion_e
     // Inflated by two cells the doorway keeps a two-cell lane and both rooms get mapped.
     let (open, _) = run(2);
     // By three it closes: the east room's frontiers are still on the map, but none is
-    // reachable, so the explorer stops as if there were nothing left to explore.
+    // reachable, so the explorer stops as if there were nothing left to explore, and
+    // its stop reason says which: frontiers remain, none reachable.
     let (closed, frontiers_left) = run(3);
     assert!(
         open.cells_resolved > 0.9,
         "open doorway: {}",
         open.cells_resolved
     );
-    assert_eq!(closed.stop_reason, StopReason::NoFrontiers);
+    assert_eq!(closed.stop_reason, StopReason::Unreachable);
     assert!(frontiers_left > 0, "the east room's frontiers stay drawn");
     assert!(
         closed.cells_resolved < 0.75 && closed.cells_resolved < open.cells_resolved - 0.2,

@@ -159,14 +159,19 @@ proptest! {
 /// means the same 4-connected-without-corner-cutting moves for the world,
 /// the planner and the robot), and a positive-range guarantee (standing on a
 /// frontier cell, the scan resolves its unknown 4-neighbour). The run must
-/// then stop because no frontier is left — not stall — with every cell
-/// reachable from the start classified.
+/// then stop because no reachable frontier is left — not stall — with every
+/// cell reachable from the start classified. Frontiers the robot cannot reach
+/// may stay (a free cell seen through a diagonal gap between two walls): the
+/// run then says `Unreachable` rather than `NoFrontiers`.
 fn check_completeness(world: World, seed: u64, policy: usize) -> Result<(), String> {
     let reachable = world.reachable_from_start();
     let mut e =
         Explorer::new(world, ideal(Policy::ALL[policy]), seed).map_err(|e| e.to_string())?;
     let s = e.run_to_end();
-    if s.stop_reason != StopReason::NoFrontiers {
+    if !matches!(
+        s.stop_reason,
+        StopReason::NoFrontiers | StopReason::Unreachable
+    ) {
         return Err(format!("stopped with {:?}", s.stop_reason));
     }
     let th = ClassThresholds::default();

@@ -9,7 +9,7 @@
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, AblationRow};
+use ch24_explore::explore::{ablation, ablation_configured, AblationRow};
 use ch24_explore::explore::{Config, Explorer};
 
 const README: &str = include_str!("../../../README.md");
@@ -173,4 +173,21 @@ fn the_d_optimality_figures_are_the_ones_the_core_computes() {
         closure.log_det_after, closure.d_opt_after, closure.increment, closure.closed_form
     );
     assert!(README.contains(&text), "README should say: {text}");
+}
+
+#[test]
+fn the_exercise_6_table_is_the_one_the_core_computes() {
+    let header = "| policy, `d_min` | runs reaching 4000 of 4800 bits";
+    for d_min in [0.0, 0.5, 1.5] {
+        let table = ablation_configured(&World::apartment(), &Policy::ALL, 10, |p| {
+            let mut c = Config::new(p);
+            c.d_min_m = d_min;
+            c
+        })
+        .unwrap();
+        for row in &table.rows {
+            let label = format!("{}, {d_min} m |", row.policy.as_str());
+            assert_eq!(ours(&label, header), row_cells(row), "{label}");
+        }
+    }
 }

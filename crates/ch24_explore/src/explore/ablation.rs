@@ -66,7 +66,12 @@ pub struct Ablation {
 
 /// One seeded run to its end, with the default configuration but `w_C`.
 pub fn run_one(world: &World, policy: Policy, seed: u64, w_c: f64) -> Result<AblationRun, String> {
-    let mut e = Explorer::new(world.clone(), Config::new(policy).with_w_c(w_c), seed)?;
+    run_configured(world, Config::new(policy).with_w_c(w_c), seed)
+}
+
+/// One seeded run of any configuration, to its end.
+pub fn run_configured(world: &World, config: Config, seed: u64) -> Result<AblationRun, String> {
+    let mut e = Explorer::new(world.clone(), config, seed)?;
     let summary = e.run_to_end();
     Ok(AblationRun {
         summary,
@@ -92,17 +97,35 @@ pub fn ablation_of(
     w_c: f64,
     seeds: u64,
 ) -> Result<Ablation, String> {
+    ablation_configured(world, policies, seeds, |p| Config::new(p).with_w_c(w_c))
+}
+
+/// [`ablation_of`] with each policy's configuration made by `config` (the
+/// failure modes and their remedies change more than `w_C`). The table's
+/// `w_C` is the first policy's.
+pub fn ablation_configured(
+    world: &World,
+    policies: &[Policy],
+    seeds: u64,
+    config: impl Fn(Policy) -> Config,
+) -> Result<Ablation, String> {
     if seeds == 0 {
         return Err("the ablation needs at least one seed (got 0)".into());
     }
-    // Refuse a bad w_C before any run, with the explorer's own message.
-    Config::new(Policy::Utility).with_w_c(w_c).validate()?;
+    // Refuse a bad configuration before any run, with the explorer's own message.
+    let configs: Vec<Config> = policies.iter().map(|&p| config(p)).collect();
+    for c in &configs {
+        c.validate()?;
+    }
+    let w_c = configs
+        .first()
+        .map_or(crate::explore::W_C_DEFAULT, |c| c.weights.w_c);
     let mut rows = Vec::with_capacity(policies.len());
     let mut runs = Vec::with_capacity(policies.len() * seeds as usize);
-    for &policy in policies {
+    for (&policy, config) in policies.iter().zip(&configs) {
         let first = runs.len();
         for seed in 1..=seeds {
-            runs.push(run_one(world, policy, seed, w_c)?);
+            runs.push(run_configured(world, config.clone(), seed)?);
         }
         rows.push(aggregate(policy, &runs[first..]));
     }

@@ -4,7 +4,8 @@
 use serde::Serialize;
 
 use crate::explore::{
-    ClassThresholds, InverseModel, Policy, RangeSensor, SensingParams, UtilityWeights,
+    BlacklistRule, ClassThresholds, InverseModel, Policy, RangeSensor, SensingParams,
+    UtilityWeights,
 };
 
 /// `w_C`, the price of one metre of path in bits: the least `validate` accepts.
@@ -15,6 +16,8 @@ pub const W_C_MAX: f64 = 2.0;
 pub const W_C_DEFAULT: f64 = 0.35;
 /// The `w_C` slider's step.
 pub const W_C_STEP: f64 = 0.05;
+/// The largest minimum target distance `validate` accepts, metres.
+pub const D_MIN_MAX: f64 = 5.0;
 
 /// Everything a run is parameterised by, apart from the world and the seed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -49,6 +52,11 @@ pub struct Config {
     pub lane_margin: usize,
     /// Log-odds clamp of the belief.
     pub clamp: f64,
+    /// The blacklist of targets that failed to grow the known set (off when
+    /// `None`; see [`crate::explore::Blacklist`]).
+    pub blacklist: Option<BlacklistRule>,
+    /// Minimum target distance `d_min`, metres of path (0 = off).
+    pub d_min_m: f64,
 }
 
 impl Config {
@@ -75,6 +83,8 @@ impl Config {
             lane_spacing: 12,
             lane_margin: 3,
             clamp: crate::explore::LOG_ODDS_CLAMP,
+            blacklist: None,
+            d_min_m: 0.0,
         }
     }
 
@@ -114,6 +124,15 @@ impl Config {
                 "budget must be positive metres (got {})",
                 self.budget_m
             ));
+        }
+        if !(self.d_min_m.is_finite() && (0.0..=D_MIN_MAX).contains(&self.d_min_m)) {
+            return Err(format!(
+                "d_min must be a number of metres in [0, {D_MIN_MAX}] (got {})",
+                self.d_min_m
+            ));
+        }
+        if let Some(rule) = &self.blacklist {
+            rule.validate()?;
         }
         if self.max_steps == 0 {
             return Err("max_steps must be at least 1".into());

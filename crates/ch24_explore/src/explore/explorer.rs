@@ -35,8 +35,11 @@
 //! Stop rules, checked at each decision (and the first two before each move):
 //! * `Budget` — distance travelled reached `budget_m`;
 //! * `StepCap` — `max_steps` steps taken (moves and in-place rescans);
-//! * `NoFrontiers` — no frontier region of `min_frontier_size` cells has a
-//!   reachable target;
+//! * `NoFrontiers` — no frontier region is left on the map;
+//! * `Unreachable` — frontier regions remain, none with a reachable target
+//!   (what an over-inflated map reports as completion);
+//! * `AllBlacklisted` — frontier regions remain, every reachable one on the
+//!   blacklist (when it is on, see [`crate::explore::Blacklist`]);
 //! * `GainRate` — the best `I / C` over the candidates is below `ε`. A
 //!   candidate under the wheels has `C ≈ 0`; its cost is floored at one cell
 //!   (the grid resolution) so the rate stays finite and "I bits for one step";
@@ -50,6 +53,7 @@ use crate::explore::lawnmower::Lawnmower;
 use crate::explore::InfoGainEstimator;
 use crate::explore::NavField;
 use crate::explore::World;
+use crate::explore::{apply_min_distance, Blacklist};
 use crate::explore::{detect_frontiers, Frontier};
 use crate::explore::{gain_rate, score_candidates, Candidate};
 use crate::explore::{integrate_scan, simulate_scan, Pose, ScanScratch};
@@ -83,6 +87,7 @@ pub struct Explorer {
     initial_entropy: f64,
     scan_scratch: ScanScratch,
     gain: InfoGainEstimator,
+    blacklist: Blacklist,
 }
 
 impl Explorer {
@@ -119,6 +124,7 @@ impl Explorer {
             initial_entropy,
             scan_scratch: ScanScratch::default(),
             gain: InfoGainEstimator::new(),
+            blacklist: Blacklist::default(),
         };
         e.scan();
         e.record(false);
@@ -200,6 +206,10 @@ impl Explorer {
     pub fn decisions(&self) -> usize {
         self.decisions
     }
+    /// Targets the blacklist has listed (empty when it is off).
+    pub fn blacklisted(&self) -> &[[usize; 2]] {
+        self.blacklist.listed()
+    }
     pub fn initial_entropy_bits(&self) -> f64 {
         self.initial_entropy
     }
@@ -244,7 +254,7 @@ impl Explorer {
             self.frontiers = detect_frontiers(&self.grid, &th, 1);
         }
         let nav = NavField::new(&self.grid, self.cell, &th, self.config.inflation);
-        let candidates = score_candidates(
+        let mut candidates = score_candidates(
             &self.grid,
             &self.frontiers,
             &nav,
@@ -254,8 +264,28 @@ impl Explorer {
             &mut self.gain,
         );
         if candidates.is_empty() {
-            d.stop = Some(StopReason::NoFrontiers);
+            d.stop = Some(if self.frontiers.is_empty() {
+                StopReason::NoFrontiers
+            } else {
+                StopReason::Unreachable
+            });
             return d;
+        }
+        apply_min_distance(&mut candidates, self.config.d_min_m);
+        if let Some(rule) = self.config.blacklist {
+            let (list, frontiers) = (&mut self.blacklist, &self.frontiers);
+            let known = self.grid.resolved_count(&th);
+            candidates.retain(|c| !list.covers(&frontiers[c.frontier], &rule));
+            while let Some(best) = candidates.first() {
+                if !list.judge(best.target, known, &rule) {
+                    break;
+                }
+                candidates.retain(|c| !list.covers(&frontiers[c.frontier], &rule));
+            }
+            if candidates.is_empty() {
+                d.stop = Some(StopReason::AllBlacklisted);
+                return d;
+            }
         }
         let res = self.grid.resolution();
         let best_rate = candidates

@@ -3,6 +3,7 @@
 //! ablation table over the three policies and the stopping curve.
 
 mod ablation;
+mod blacklist;
 mod config;
 mod explorer;
 mod frontier;
@@ -19,10 +20,11 @@ mod utility;
 mod world;
 
 pub use self::ablation::{
-    ablation, ablation_of, aggregate, median, run_one, Ablation, AblationRow, AblationRun,
-    DEFAULT_SEEDS, MAX_SEEDS,
+    ablation, ablation_configured, ablation_of, aggregate, median, run_configured, run_one,
+    Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
 };
-pub use self::config::{Config, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
+pub use self::blacklist::{apply_min_distance, Blacklist, BlacklistRule};
+pub use self::config::{Config, D_MIN_MAX, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
 pub use self::explorer::Explorer;
 pub use self::frontier::{detect_frontiers, frontier_mask, Frontier};
 pub use self::grid::{
@@ -49,4 +51,4 @@ pub use self::trace::{Decision, StopReason, Summary, TracePoint};
 pub use self::utility::{
     gain_rate, region_target, score_candidates, sort_candidates, Candidate, UtilityWeights,
 };
-pub use self::world::{MapError, World, APARTMENT, MAX_SIDE};
+pub use self::world::{MapError, World, APARTMENT, APARTMENT_WINDOWS, MAX_SIDE};

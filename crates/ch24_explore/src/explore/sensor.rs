@@ -230,6 +230,9 @@ pub fn simulate_scan(
                 break;
             }
         }
+        if hit.is_some_and(|(x, y)| world.is_glass(x, y)) {
+            continue; // no echo: nothing to integrate
+        }
         let beam = match hit {
             Some((hx, hy)) => {
                 let centre = [

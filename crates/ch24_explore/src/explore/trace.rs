@@ -6,9 +6,10 @@ use serde::Serialize;
 use crate::digest::Digest;
 use crate::explore::{Candidate, Explorer, Policy};
 
-/// Why a run ended: the chapter's three (`NoFrontiers`, `GainRate`, `Budget`)
-/// and three more that a bounded, steppable run needs (`StepCap`, `Stalled`,
-/// `SweepDone`, the lawnmower's end).
+/// Why a run ended: the chapter's three (`NoFrontiers`, `GainRate`, `Budget`),
+/// three more that a bounded, steppable run needs (`StepCap`, `Stalled`,
+/// `SweepDone`, the lawnmower's end), and two that say why frontiers are
+/// still drawn (`Unreachable`, `AllBlacklisted`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
@@ -19,6 +20,11 @@ pub enum StopReason {
     StepCap,
     Stalled,
     SweepDone,
+    /// Frontiers remain, but none has a reachable target (an over-inflated
+    /// map closes doorways: the run believes it is done).
+    Unreachable,
+    /// Frontiers remain, every reachable one blacklisted.
+    AllBlacklisted,
 }
 
 impl StopReason {
@@ -30,6 +36,8 @@ impl StopReason {
             StopReason::StepCap => "step_cap",
             StopReason::Stalled => "stalled",
             StopReason::SweepDone => "sweep_done",
+            StopReason::Unreachable => "unreachable",
+            StopReason::AllBlacklisted => "all_blacklisted",
         }
     }
 }

@@ -2,7 +2,8 @@
 //!
 //! Floorplans are data. The chapter's apartment ships as an ASCII drawing
 //! (`assets/apartment.txt`, 80 columns × 60 rows at 0.15 m): `#` is a wall,
-//! `.` free floor and `R` the free cell the robot starts on. Seven rooms open
+//! `.` free floor, `g` a window (glass: it stops the robot but returns no echo,
+//! see [`World::is_glass`]) and `R` the free cell the robot starts on. Seven rooms open
 //! off one corridor through 6-cell (0.9 m) doorways, and the robot starts at
 //! the corridor's midpoint.
 //!
@@ -20,6 +21,10 @@ use crate::explore::{parse_pgm, trinary, OccGrid, Trinary, RESOLUTION};
 
 /// The chapter's apartment floorplan.
 pub const APARTMENT: &str = include_str!("../../assets/apartment.txt");
+
+/// The windows of [`World::apartment_with_windows`]: two panes of 1.2 m in
+/// outside walls, `(x, y, length)` along the wall's row.
+pub const APARTMENT_WINDOWS: [(usize, usize, usize); 2] = [(6, 0, 8), (34, 59, 8)];
 
 /// Largest side a map may have, so that a corrupt header cannot ask for
 /// gigabytes.
@@ -71,6 +76,8 @@ pub struct World {
     height: usize,
     resolution: f64,
     wall: Vec<bool>,
+    /// Walls that are glass: every one is also in `wall`.
+    glass: Vec<bool>,
     start: (usize, usize),
 }
 
@@ -78,6 +85,18 @@ impl World {
     /// The chapter's apartment (80 × 60 cells at 0.15 m).
     pub fn apartment() -> Self {
         Self::from_ascii(APARTMENT, RESOLUTION).expect("the shipped apartment parses")
+    }
+
+    /// The apartment with two windows in its outside walls
+    /// ([`APARTMENT_WINDOWS`]): the chapter's first way completeness fails.
+    pub fn apartment_with_windows() -> Self {
+        let mut w = Self::apartment();
+        for (x0, y, len) in APARTMENT_WINDOWS {
+            for x in x0..x0 + len {
+                w.glass[y * w.width + x] = true;
+            }
+        }
+        w
     }
 
     /// Builds a world directly (used by tests and generators). Errors if the
@@ -105,6 +124,7 @@ impl World {
             width,
             height,
             resolution,
+            glass: vec![false; wall.len()],
             wall,
             start: (0, 0),
         };
@@ -112,8 +132,8 @@ impl World {
         Ok(w)
     }
 
-    /// Parses an ASCII floorplan: `#` wall, `.` free, exactly one `R` (free,
-    /// the start). Every line must have the same length; a trailing `\r` and
+    /// Parses an ASCII floorplan: `#` wall, `.` free, `g` glass (a wall that
+    /// returns no echo), exactly one `R` (free, the start). Every line must have the same length; a trailing `\r` and
     /// trailing blank lines are ignored.
     pub fn from_ascii(text: &str, resolution: f64) -> Result<Self, MapError> {
         check_resolution(resolution)?;
@@ -135,6 +155,7 @@ impl World {
             )));
         }
         let mut wall = Vec::with_capacity(width * lines.len());
+        let mut glass = Vec::new();
         let mut start = None;
         for (y, line) in lines.iter().enumerate() {
             let n = line.chars().count();
@@ -148,6 +169,10 @@ impl World {
             for (x, c) in line.chars().enumerate() {
                 match c {
                     '#' => wall.push(true),
+                    'g' => {
+                        glass.push(y * width + x);
+                        wall.push(true);
+                    }
                     '.' => wall.push(false),
                     'R' => {
                         if let Some((sx, sy)) = start {
@@ -168,7 +193,7 @@ impl World {
                         return Err(MapError::at(
                             y + 1,
                             Some(x + 1),
-                            format!("unexpected character {other:?} (use '#', '.' or 'R')"),
+                            format!("unexpected character {other:?} (use '#', '.', 'g' or 'R')"),
                         ))
                     }
                 }
@@ -177,7 +202,11 @@ impl World {
         let Some(start) = start else {
             return Err(MapError::new("no start marker 'R' in the floorplan"));
         };
-        Self::from_cells(width, lines.len(), resolution, wall, start)
+        let mut w = Self::from_cells(width, lines.len(), resolution, wall, start)?;
+        for i in glass {
+            w.glass[i] = true;
+        }
+        Ok(w)
     }
 
     /// Reads a trinary PGM as ground truth: occupied pixels are walls and so
@@ -238,6 +267,23 @@ impl World {
             return true;
         }
         self.wall[y as usize * self.width + x as usize]
+    }
+
+    /// True for glass: the robot cannot pass it, and a beam that meets it
+    /// returns no echo at all. The scanner reports nothing for that beam (a
+    /// real driver reports an invalid range, which mappers drop), so nothing
+    /// is learnt along it: the pane stays unknown, a frontier no scan resolves.
+    pub fn is_glass(&self, x: i64, y: i64) -> bool {
+        x >= 0
+            && y >= 0
+            && (x as usize) < self.width
+            && (y as usize) < self.height
+            && self.glass[y as usize * self.width + x as usize]
+    }
+
+    /// Row-major glass flags (each also a wall).
+    pub fn glass(&self) -> &[bool] {
+        &self.glass
     }
 
     /// A virgin belief of the same shape.
