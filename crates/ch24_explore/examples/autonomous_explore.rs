@@ -14,8 +14,10 @@
 //! every run's stop reason): `--window` (the apartment with two windows),
 //! `--inflate N` (obstacle inflation, cells; 3 closes the 0.9 m doorways),
 //! `--blacklist` (targets that fail to grow the map are listed), `--d-min X`
-//! (minimum target distance, metres); `--exercise-6` prints the table for
-//! `d_min` ∈ {0, 0.5, 1.5} m.
+//! (minimum target distance, metres), `--hysteresis B` (bits a candidate must
+//! beat the current target by), `--split-centroids N` (regions of more than N
+//! cells split along their principal axis); `--exercise-6` prints the table
+//! for `d_min` ∈ {0, 0.5, 1.5} m, then with centroid splitting (12 cells).
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
@@ -32,12 +34,19 @@ struct Args {
     inflate: Option<usize>,
     blacklist: bool,
     d_min: f64,
+    hysteresis: f64,
+    split: usize,
     exercise_6: bool,
 }
 
 impl Args {
     fn failure_modes(&self) -> bool {
-        self.window || self.inflate.is_some() || self.blacklist || self.d_min > 0.0
+        self.window
+            || self.inflate.is_some()
+            || self.blacklist
+            || self.d_min > 0.0
+            || self.hysteresis > 0.0
+            || self.split > 0
     }
     fn world(&self) -> World {
         if self.window {
@@ -46,13 +55,15 @@ impl Args {
             World::apartment()
         }
     }
-    fn config(&self, policy: Policy, d_min: f64) -> Config {
+    fn config(&self, policy: Policy, d_min: f64, split: usize) -> Config {
         let mut c = Config::new(policy).with_w_c(self.w_c);
         if let Some(n) = self.inflate {
             c.inflation = n;
         }
         c.blacklist = self.blacklist.then(BlacklistRule::default);
         c.d_min_m = d_min;
+        c.hysteresis_bits = self.hysteresis;
+        c.split_cells = split;
         c
     }
 }
@@ -66,6 +77,8 @@ fn parse_args() -> Result<Args, String> {
         inflate: None,
         blacklist: false,
         d_min: 0.0,
+        hysteresis: 0.0,
+        split: 0,
         exercise_6: false,
         golden: false,
     };
@@ -99,6 +112,18 @@ fn parse_args() -> Result<Args, String> {
                         .map_err(|_| format!("--inflate {v:?} is not a whole number"))?,
                 );
             }
+            "--hysteresis" => {
+                let v = it.next().ok_or("--hysteresis needs a number of bits")?;
+                a.hysteresis = v
+                    .parse()
+                    .map_err(|_| format!("--hysteresis {v:?} is not a number"))?;
+            }
+            "--split-centroids" => {
+                let v = it.next().ok_or("--split-centroids needs a number of cells")?;
+                a.split = v
+                    .parse()
+                    .map_err(|_| format!("--split-centroids {v:?} is not a whole number"))?;
+            }
             "--d-min" => {
                 let v = it.next().ok_or("--d-min needs a number of metres")?;
                 a.d_min = v
@@ -107,7 +132,7 @@ fn parse_args() -> Result<Args, String> {
             }
             other => {
                 return Err(format!(
-                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden, --window, --inflate N, --blacklist, --d-min X, --exercise-6)"
+                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --exercise-6)"
                 ))
             }
         }
@@ -282,17 +307,20 @@ fn print_stops(table: &Ablation) {
     }
 }
 
+/// The region size over which exercise 6's centroid splitting cuts, cells.
+const EXERCISE_6_SPLIT: usize = 12;
+
 /// The failure-mode and remedy tables.
 fn failure_modes(args: &Args) {
     let world = args.world();
-    let d_mins: Vec<f64> = if args.exercise_6 {
-        vec![0.0, 0.5, 1.5]
+    let settings: Vec<(f64, usize)> = if args.exercise_6 {
+        vec![(0.0, 0), (0.5, 0), (1.5, 0), (0.0, EXERCISE_6_SPLIT)]
     } else {
-        vec![args.d_min]
+        vec![(args.d_min, args.split)]
     };
-    for d_min in d_mins {
+    for (d_min, split) in settings {
         let table = match ablation_configured(&world, &Policy::ALL, args.seeds, |p| {
-            args.config(p, d_min)
+            args.config(p, d_min, split)
         }) {
             Ok(t) => t,
             Err(e) => {
@@ -301,12 +329,14 @@ fn failure_modes(args: &Args) {
             }
         };
         println!(
-            "Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {d_min} m",
+            "Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {d_min} m, hysteresis {} b, split regions over {} cells",
             args.seeds,
             args.w_c,
             if args.window { "apartment with windows" } else { "apartment" },
-            args.config(Policy::Utility, d_min).inflation,
+            args.config(Policy::Utility, d_min, split).inflation,
             if args.blacklist { "on" } else { "off" },
+            args.hysteresis,
+            if split == 0 { "no".to_string() } else { split.to_string() },
         );
         print_rows(&table);
         print_stops(&table);

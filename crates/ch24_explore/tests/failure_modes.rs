@@ -192,3 +192,51 @@ fn the_readme_counts_of_the_window_runs_hold() {
     // With it: nearest 10/10, every run ends all_blacklisted; utility never stalls.
     assert_eq!(stops(true), (10, 0, 10, 0));
 }
+
+#[test]
+fn hysteresis_keeps_the_current_target_and_splitting_offers_more_candidates() {
+    // Utility, seed 1, re-scoring every few steps: with a margin of 5 bits
+    // the robot changes its target less often than with a token one.
+    let switches = |hysteresis_bits: f64| {
+        let mut c = Config::new(Policy::Utility);
+        c.hysteresis_bits = hysteresis_bits;
+        let mut e = Explorer::new(World::apartment(), c, 1).unwrap();
+        let (mut last, mut switches, mut seen) = (None, 0usize, 0usize);
+        while e.step() {
+            if e.decisions() != seen {
+                seen = e.decisions();
+                let target = e.last_decision().and_then(|d| d.target);
+                if target.is_some() && last.is_some() && target != last {
+                    switches += 1;
+                }
+                last = target.or(last);
+            }
+        }
+        switches
+    };
+    let (free, sticky) = (switches(0.01), switches(5.0));
+    assert!(
+        sticky < free,
+        "switches: {sticky} with 5 b of hysteresis, {free} without"
+    );
+    // Splitting: over the first ten decisions of the run, the regions cut at
+    // 12 cells are scored as more candidates than the regions found whole.
+    let first = |split_cells: usize| {
+        let mut c = Config::new(Policy::Utility);
+        c.split_cells = split_cells;
+        let mut e = Explorer::new(World::apartment(), c, 1).unwrap();
+        let (mut n, mut seen) = (0, 0);
+        while e.decisions() < 10 && e.step() {
+            if e.decisions() != seen {
+                seen = e.decisions();
+                n += e.candidates().len();
+            }
+        }
+        n
+    };
+    assert!(first(12) > first(0), "{} vs {}", first(12), first(0));
+    let mut c = Config::new(Policy::Utility);
+    c.hysteresis_bits = f64::NAN;
+    let err = Explorer::new(World::apartment(), c, 1).unwrap_err();
+    assert!(err.contains("hysteresis"), "{err}");
+}

@@ -177,16 +177,22 @@ fn the_d_optimality_figures_are_the_ones_the_core_computes() {
 
 #[test]
 fn the_exercise_6_table_is_the_one_the_core_computes() {
-    let header = "| policy, `d_min` | runs reaching 4000 of 4800 bits";
-    for d_min in [0.0, 0.5, 1.5] {
+    let header = "| policy, remedy | runs reaching 4000 of 4800 bits";
+    for (d_min, split) in [(0.0, 0), (0.5, 0), (1.5, 0), (0.0, 12)] {
         let table = ablation_configured(&World::apartment(), &Policy::ALL, 10, |p| {
             let mut c = Config::new(p);
             c.d_min_m = d_min;
+            c.split_cells = split;
             c
         })
         .unwrap();
         for row in &table.rows {
-            let label = format!("{}, {d_min} m |", row.policy.as_str());
+            let remedy = if split == 0 {
+                format!("d_min {d_min} m")
+            } else {
+                format!("split over {split} cells")
+            };
+            let label = format!("{}, {remedy} |", row.policy.as_str());
             assert_eq!(ours(&label, header), row_cells(row), "{label}");
         }
     }

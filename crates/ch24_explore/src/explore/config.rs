@@ -18,6 +18,8 @@ pub const W_C_DEFAULT: f64 = 0.35;
 pub const W_C_STEP: f64 = 0.05;
 /// The largest minimum target distance `validate` accepts, metres.
 pub const D_MIN_MAX: f64 = 5.0;
+/// The largest hysteresis margin `validate` accepts, bits.
+pub const HYSTERESIS_MAX: f64 = 50.0;
 
 /// Everything a run is parameterised by, apart from the world and the seed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -57,6 +59,16 @@ pub struct Config {
     pub blacklist: Option<BlacklistRule>,
     /// Minimum target distance `d_min`, metres of path (0 = off).
     pub d_min_m: f64,
+    /// Hysteresis, bits of utility. Off (0), a target is pursued until its
+    /// frontier clears. On, the robot re-scores every `replan_every` steps
+    /// and keeps its target unless another candidate beats it by this much:
+    /// it can turn to a better frontier seen on the way, and the margin stops
+    /// it from dithering between two. Cost: a re-scoring every few steps.
+    pub hysteresis_bits: f64,
+    /// Centroid splitting: regions of more cells than this are split along
+    /// their principal axis, one candidate per part (0 = off; see
+    /// [`crate::explore::split_frontier`]). Cost: more candidates to score.
+    pub split_cells: usize,
 }
 
 impl Config {
@@ -85,6 +97,8 @@ impl Config {
             clamp: crate::explore::LOG_ODDS_CLAMP,
             blacklist: None,
             d_min_m: 0.0,
+            hysteresis_bits: 0.0,
+            split_cells: 0,
         }
     }
 
@@ -133,6 +147,14 @@ impl Config {
         }
         if let Some(rule) = &self.blacklist {
             rule.validate()?;
+        }
+        if !(self.hysteresis_bits.is_finite()
+            && (0.0..=HYSTERESIS_MAX).contains(&self.hysteresis_bits))
+        {
+            return Err(format!(
+                "the hysteresis must be a number of bits in [0, {HYSTERESIS_MAX}] (got {})",
+                self.hysteresis_bits
+            ));
         }
         if self.max_steps == 0 {
             return Err("max_steps must be at least 1".into());

@@ -54,7 +54,7 @@ use crate::explore::InfoGainEstimator;
 use crate::explore::NavField;
 use crate::explore::World;
 use crate::explore::{apply_min_distance, Blacklist};
-use crate::explore::{detect_frontiers, Frontier};
+use crate::explore::{detect_frontiers, split_frontier, Frontier};
 use crate::explore::{gain_rate, score_candidates, Candidate};
 use crate::explore::{integrate_scan, simulate_scan, Pose, ScanScratch};
 use crate::explore::{Config, Decision, OccGrid, Policy, StopReason, Summary, TracePoint};
@@ -177,7 +177,8 @@ impl Explorer {
             self.config.min_frontier_size,
         )
     }
-    /// Candidates of the last decision, best first.
+    /// Candidates of the last decision, the chosen one first (the best, unless
+    /// hysteresis kept the current target).
     pub fn candidates(&self) -> &[Candidate] {
         self.decision.as_ref().map_or(&[], |d| &d.candidates)
     }
@@ -253,6 +254,14 @@ impl Explorer {
             // never declares the map finished with a reachable frontier left.
             self.frontiers = detect_frontiers(&self.grid, &th, 1);
         }
+        if self.config.split_cells > 0 {
+            let n = self.config.split_cells;
+            self.frontiers = self
+                .frontiers
+                .iter()
+                .flat_map(|f| split_frontier(f, n))
+                .collect();
+        }
         let nav = NavField::new(&self.grid, self.cell, &th, self.config.inflation);
         let mut candidates = score_candidates(
             &self.grid,
@@ -273,9 +282,13 @@ impl Explorer {
         }
         apply_min_distance(&mut candidates, self.config.d_min_m);
         if let Some(rule) = self.config.blacklist {
+            let (list, frontiers) = (&self.blacklist, &self.frontiers);
+            candidates.retain(|c| !list.covers(&frontiers[c.frontier], &rule));
+        }
+        self.keep_current_target(&mut candidates);
+        if let Some(rule) = self.config.blacklist {
             let (list, frontiers) = (&mut self.blacklist, &self.frontiers);
             let known = self.grid.resolved_count(&th);
-            candidates.retain(|c| !list.covers(&frontiers[c.frontier], &rule));
             while let Some(best) = candidates.first() {
                 if !list.judge(best.target, known, &rule) {
                     break;
@@ -307,6 +320,31 @@ impl Explorer {
         d.path = self.path();
         d.candidates = candidates;
         d
+    }
+
+    /// Hysteresis: at a replan, the candidate aiming where the robot is
+    /// already driving (its target within `target_radius` cells of the
+    /// current goal) goes first unless the best beats it by the margin.
+    fn keep_current_target(&self, candidates: &mut Vec<Candidate>) {
+        let margin = self.config.hysteresis_bits;
+        let Some(&goal) = self.path.first() else {
+            return;
+        };
+        if margin <= 0.0 || candidates.is_empty() {
+            return;
+        }
+        let (gx, gy) = self.grid.xy(goal);
+        let r = self.config.target_radius;
+        let same = |c: &Candidate| {
+            let (dx, dy) = (c.target[0].abs_diff(gx), c.target[1].abs_diff(gy));
+            dx * dx + dy * dy <= r * r
+        };
+        if let Some(k) = candidates.iter().position(same) {
+            if k > 0 && candidates[0].utility < candidates[k].utility + margin {
+                let current = candidates.remove(k);
+                candidates.insert(0, current);
+            }
+        }
     }
 
     fn limits_reached(&self) -> Option<StopReason> {
@@ -370,9 +408,12 @@ impl Explorer {
             self.stop = Some(r);
             return false;
         }
+        // By default a target is pursued until its frontier clears; with
+        // hysteresis the robot re-scores every `replan_every` steps and keeps
+        // its target unless another beats it by the margin.
         let replan = self.config.policy != Policy::Lawnmower
             && self.since_decide >= self.config.replan_every.max(1)
-            && !self.target_still_open();
+            && (self.config.hysteresis_bits > 0.0 || !self.target_still_open());
         if self.path.is_empty() || replan {
             self.decide();
             if self.stop.is_some() {

@@ -95,17 +95,20 @@ pub fn detect_frontiers(grid: &OccGrid, th: &ClassThresholds, min_size: usize) -
 }
 
 fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
-    let n = members.len() as f64;
-    let (mut sx, mut sy) = (0.0, 0.0);
-    let cells: Vec<[usize; 2]> = members
-        .iter()
-        .map(|&i| {
-            let (x, y) = grid.xy(i);
-            sx += x as f64;
-            sy += y as f64;
-            [x, y]
-        })
-        .collect();
+    region_of(members.iter().map(|&i| {
+        let (x, y) = grid.xy(i);
+        [x, y]
+    }))
+}
+
+/// A region from its member cells, in the order given (row-major by the
+/// callers): centroid, and the member nearest it as representative.
+fn region_of(cells: impl Iterator<Item = [usize; 2]>) -> Frontier {
+    let cells: Vec<[usize; 2]> = cells.collect();
+    let n = cells.len() as f64;
+    let (sx, sy) = cells.iter().fold((0.0, 0.0), |(sx, sy), c| {
+        (sx + c[0] as f64, sy + c[1] as f64)
+    });
     let centroid = [sx / n, sy / n];
     let mut best = cells[0];
     let mut best_d = f64::INFINITY;
@@ -123,6 +126,47 @@ fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
         representative: best,
         cells,
     }
+}
+
+/// Centroid splitting (the chapter's exercise 6): a region of more than
+/// `max_cells` cells is cut across its principal axis into
+/// `⌈size / max_cells⌉` runs of consecutive cells along that axis, one
+/// candidate each, so that a long frontier along a wall offers a target near
+/// each end rather than one at a centroid that may lie off the region. Each
+/// part keeps row-major member order. `max_cells = 0` leaves every region whole.
+pub fn split_frontier(f: &Frontier, max_cells: usize) -> Vec<Frontier> {
+    if max_cells == 0 || f.size <= max_cells {
+        return vec![f.clone()];
+    }
+    let [cx, cy] = f.centroid;
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for c in &f.cells {
+        let (dx, dy) = (c[0] as f64 - cx, c[1] as f64 - cy);
+        sxx += dx * dx;
+        syy += dy * dy;
+        sxy += dx * dy;
+    }
+    let theta = 0.5 * libm::atan2(2.0 * sxy, sxx - syy);
+    let (ux, uy) = (libm::cos(theta), libm::sin(theta));
+    let mut along: Vec<(f64, [usize; 2])> = f
+        .cells
+        .iter()
+        .map(|&c| ((c[0] as f64 - cx) * ux + (c[1] as f64 - cy) * uy, c))
+        .collect();
+    // Ties along the axis go by row-major order, so the cut is fixed by the cells alone.
+    along.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then((a.1[1], a.1[0]).cmp(&(b.1[1], b.1[0])))
+    });
+    let parts = f.size.div_ceil(max_cells);
+    (0..parts)
+        .map(|k| {
+            let (lo, hi) = (k * f.size / parts, (k + 1) * f.size / parts);
+            let mut cells: Vec<[usize; 2]> = along[lo..hi].iter().map(|a| a.1).collect();
+            cells.sort_by_key(|c| (c[1], c[0]));
+            region_of(cells.into_iter())
+        })
+        .collect()
 }
 
 /// Whether a free cell with an unknown 4-neighbour lies within `r` cells
@@ -151,6 +195,26 @@ mod tests {
     use super::*;
 
     use crate::explore::grid::sketch as grid_from;
+
+    #[test]
+    fn a_long_region_is_split_across_its_principal_axis() {
+        // A frontier of 12 cells along the top row of an open room.
+        let g = grid_from(&["????????????", "ffffffffffff", "ffffffffffff"]);
+        let f = detect_frontiers(&g, &ClassThresholds::default(), 1);
+        assert_eq!(f.len(), 1);
+        assert_eq!(f[0].size, 12);
+        let parts = split_frontier(&f[0], 5);
+        assert_eq!(parts.len(), 3);
+        assert_eq!(parts.iter().map(|p| p.size).sum::<usize>(), 12);
+        // Consecutive runs along x: [0, 4), [4, 8), [8, 12).
+        assert_eq!(parts[0].cells.first(), Some(&[0, 1]));
+        assert_eq!(parts[1].cells.first(), Some(&[4, 1]));
+        assert_eq!(parts[2].cells.last(), Some(&[11, 1]));
+        assert_eq!(parts[1].representative[1], 1);
+        // Small regions and a threshold of 0 leave the region whole.
+        assert_eq!(split_frontier(&f[0], 12), vec![f[0].clone()]);
+        assert_eq!(split_frontier(&f[0], 0), vec![f[0].clone()]);
+    }
 
     #[test]
     fn frontier_cells_are_free_with_an_unknown_4_neighbour() {

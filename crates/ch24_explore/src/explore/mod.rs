@@ -24,9 +24,11 @@ pub use self::ablation::{
     Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
 };
 pub use self::blacklist::{apply_min_distance, Blacklist, BlacklistRule};
-pub use self::config::{Config, D_MIN_MAX, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
+pub use self::config::{
+    Config, D_MIN_MAX, HYSTERESIS_MAX, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP,
+};
 pub use self::explorer::Explorer;
-pub use self::frontier::{detect_frontiers, frontier_mask, Frontier};
+pub use self::frontier::{detect_frontiers, frontier_mask, split_frontier, Frontier};
 pub use self::grid::{
     binary_entropy, bresenham, log_odds_of, probability, Bresenham, CellClass, ClassThresholds,
     OccGrid, LOG_ODDS_CLAMP, NEIGHBOURS8, RESOLUTION,
