@@ -70,7 +70,8 @@ struct Watch {
     decisions: usize,
 }
 
-fn near(a: [usize; 2], b: [usize; 2], r: usize) -> bool {
+/// Whether two cells lie within `r` cells (Euclidean) of each other.
+pub(crate) fn near(a: [usize; 2], b: [usize; 2], r: usize) -> bool {
     let (dx, dy) = (a[0].abs_diff(b[0]), a[1].abs_diff(b[1]));
     dx * dx + dy * dy <= r * r
 }
@@ -90,6 +91,16 @@ impl Blacklist {
                 .iter()
                 .any(|&c| near(c, t, rule.radius_cells))
         })
+    }
+
+    /// Drops the candidates whose region the list covers.
+    pub fn drop_covered(
+        &self,
+        candidates: &mut Vec<Candidate>,
+        frontiers: &[Frontier],
+        rule: &BlacklistRule,
+    ) {
+        candidates.retain(|c| !self.covers(&frontiers[c.frontier], rule));
     }
 
     /// Records that `target` was chosen with `known` cells resolved; returns

@@ -48,6 +48,7 @@
 //!   and rescanning does not clear it);
 //! * `SweepDone` — the lawnmower ran out of waypoints.
 
+use crate::explore::blacklist::near;
 use crate::explore::frontier::frontier_near;
 use crate::explore::lawnmower::Lawnmower;
 use crate::explore::InfoGainEstimator;
@@ -282,8 +283,8 @@ impl Explorer {
         }
         apply_min_distance(&mut candidates, self.config.d_min_m);
         if let Some(rule) = self.config.blacklist {
-            let (list, frontiers) = (&self.blacklist, &self.frontiers);
-            candidates.retain(|c| !list.covers(&frontiers[c.frontier], &rule));
+            self.blacklist
+                .drop_covered(&mut candidates, &self.frontiers, &rule);
         }
         self.keep_current_target(&mut candidates);
         if let Some(rule) = self.config.blacklist {
@@ -293,7 +294,7 @@ impl Explorer {
                 if !list.judge(best.target, known, &rule) {
                     break;
                 }
-                candidates.retain(|c| !list.covers(&frontiers[c.frontier], &rule));
+                list.drop_covered(&mut candidates, frontiers, &rule);
             }
             if candidates.is_empty() {
                 d.stop = Some(StopReason::AllBlacklisted);
@@ -335,11 +336,7 @@ impl Explorer {
         }
         let (gx, gy) = self.grid.xy(goal);
         let r = self.config.target_radius;
-        let same = |c: &Candidate| {
-            let (dx, dy) = (c.target[0].abs_diff(gx), c.target[1].abs_diff(gy));
-            dx * dx + dy * dy <= r * r
-        };
-        if let Some(k) = candidates.iter().position(same) {
+        if let Some(k) = candidates.iter().position(|c| near(c.target, [gx, gy], r)) {
             if k > 0 && candidates[0].utility < candidates[k].utility + margin {
                 let current = candidates.remove(k);
                 candidates.insert(0, current);
