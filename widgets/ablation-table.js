@@ -1,13 +1,27 @@
 // <ablation-table for="chaser">: the chapter's "Putting it together" table, live. The
-// three policies over seeds 1–10 at the w_C of the element named by `for` (normally the
+// three policies over seeds 1–10 at the w_C and robustness settings (windows, inflation,
+// blacklist, d_min, hysteresis, splitting) of the element named by `for` (normally the
 // <frontier-chaser>), recomputed in Web Workers (one policy each, see worker-pool.js)
-// ~300 ms after that element's `w-c` settles. The numbers come from
+// ~300 ms after that element's settings settle. The numbers come from
 // ch24_explore::ablation, the same code that prints the native `autonomous_explore` table.
 import { ChapterWidget, h } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
-import { ATTRIBUTES, parseAttributes } from './attributes.js';
+import { ATTRIBUTES, ROBUSTNESS_NAMES, parseAttributes, robustnessOf } from './attributes.js';
 
 const SETTLE_MS = 300;
+const FOLLOWED = ['w-c', ...ROBUSTNESS_NAMES];
+
+/** The settings that differ from the chapter's run, for the caption. */
+function settingsText(o, defaults) {
+  const parts = [];
+  if (o.windows !== defaults.windows) parts.push(o.windows ? 'with windows' : 'without windows');
+  if (o.inflation !== defaults.inflation) parts.push(`inflation ${o.inflation}`);
+  if (o.blacklist !== defaults.blacklist) parts.push(o.blacklist ? 'blacklist on' : 'blacklist off');
+  if (o.d_min_m !== defaults.d_min_m) parts.push(`d_min ${o.d_min_m} m`);
+  if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits} bits`);
+  if (o.split_cells !== defaults.split_cells) parts.push(`regions split over ${o.split_cells} cells`);
+  return parts.join(', ');
+}
 
 const w = (sub) => [h('var', {}, 'w'), h('sub', {}, sub)];
 const detail = (...parts) => h('span', { class: 'long' }, ...parts);
@@ -45,6 +59,7 @@ export class AblationTable extends ChapterWidget {
   setup(core, values) {
     this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./ablation-table.css', import.meta.url).href }));
     this.policies = core.widgetLimits().chaser.policy.values; // the core's row order
+    this.defaults = robustnessOf(Object.fromEntries(ROBUSTNESS_NAMES.map((n) => [n, this.schema[n].default])));
     this.pending = null; // the latest w_C asked for while a batch runs
     this.running = false;
     this.generation = 0;
@@ -90,15 +105,19 @@ export class AblationTable extends ChapterWidget {
     }
     this.sourceNote.textContent = '';
     this.observer = new MutationObserver(() => this.schedule(SETTLE_MS));
-    this.observer.observe(this.source, { attributes: true, attributeFilter: ['w-c'] });
+    this.observer.observe(this.source, { attributes: true, attributeFilter: FOLLOWED });
   }
 
-  /** The w_C to compute for, parsed like the chaser parses it (clamp or default, with a note). */
-  currentWc() {
-    if (!this.source) return { value: this.values['w-c'], notes: [] };
-    const { values, notes, errors } = parseAttributes({ 'w-c': this.schema['w-c'] }, (n) => this.source.getAttribute(n));
+  /**
+   * The w_C and robustness options to compute for, parsed like the chaser parses them
+   * (clamp or default, with a note): the `for` element's, else this table's own.
+   */
+  currentSettings() {
+    if (!this.source) return { w_c: this.values['w-c'], options: robustnessOf(this.values), notes: [] };
+    const schema = Object.fromEntries(FOLLOWED.map((n) => [n, this.schema[n]]));
+    const { values, notes, errors } = parseAttributes(schema, (n) => this.source.getAttribute(n));
     const where = ` (on #${this.source.id})`;
-    return { value: values['w-c'], notes: [...errors, ...notes].map((t) => t + where) };
+    return { w_c: values['w-c'], options: robustnessOf(values), notes: [...errors, ...notes].map((t) => t + where) };
   }
 
   /** Recompute once the slider has been still for `delay` ms; a newer move restarts the wait. */
@@ -108,28 +127,31 @@ export class AblationTable extends ChapterWidget {
   }
 
   request() {
-    const { value, notes } = this.currentWc();
+    const { w_c, options, notes } = this.currentSettings();
     this.sourceNote.textContent = notes.join(' ');
-    this.pending = value;
-    this.setBusy(value);
+    this.pending = { w_c, options };
+    this.setBusy(w_c);
     if (!this.running) this.drain();
   }
 
   /**
-   * One batch at a time in the shared worker; a w_C asked for meanwhile replaces any
-   * earlier waiting one, so a fast slider costs at most one stale batch.
+   * One batch at a time in the shared worker; settings asked for meanwhile replace any
+   * earlier waiting ones, so a fast slider costs at most one stale batch.
    */
   async drain() {
     this.running = true;
     while (this.pending !== null) {
-      const w_c = this.pending;
+      const { w_c, options } = this.pending;
       this.pending = null;
       const started = performance.now();
       try {
-        const parts = await Promise.all(this.policies.map((p) => runInPool('ablationRow', p, w_c, this.values.seeds)));
+        const parts = await Promise.all(this.policies.map((p) => runInPool('ablationRow', p, w_c, this.values.seeds, options)));
         if (this.pending !== null) continue; // superseded while it ran
         // Each row is complete in its part (the core aggregates per policy): lay them side by side.
-        const table = { w_c, seeds: this.values.seeds, rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs) };
+        const table = {
+          w_c, options, seeds: this.values.seeds,
+          rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs),
+        };
         this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started);
       } catch (err) {
         this.running = false;
@@ -155,15 +177,16 @@ export class AblationTable extends ChapterWidget {
       h('tr', { 'data-policy': row.policy },
         h('th', { scope: 'row' }, LABELS[row.policy](table.w_c)),
         rowCells(row).map((c) => h('td', {}, ...c)))));
+    const settings = settingsText(table.options, this.defaults);
     this.caption.replaceChildren(`${table.runs.length / table.rows.length} seeds per policy at `,
-      h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`);
+      h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`, settings ? `, ${settings}` : '');
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing');
     const workers = Math.min(poolSize(), table.rows.length);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
     this.announce(`Table updated for w_C = ${table.w_c}.`, true);
-    this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, ms, wallMs, table } }));
+    this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, options: table.options, ms, wallMs, table } }));
   }
 
   /**

@@ -79,10 +79,33 @@ export function clampNumber(value, min, max, fallback) {
 // notion of animation speed).
 const SPEED = { type: 'number', min: 1, max: 200, default: 30, step: 1 };
 const OFF = { type: 'bool', default: false };
+
+// The Frontier Chaser's failure modes and remedies: attribute → [its spec in
+// widgetLimits().chaser.robustness, the field of the core's `Robustness`, which is what
+// ExplorationRun and ablationRow take as `options`].
+const ROBUSTNESS_ATTRIBUTES = {
+  windows: ['windows', 'windows'],
+  inflation: ['inflation', 'inflation'],
+  blacklist: ['blacklist', 'blacklist'],
+  'd-min': ['d_min', 'd_min_m'],
+  hysteresis: ['hysteresis', 'hysteresis_bits'],
+  'split-cells': ['split_cells', 'split_cells'],
+};
+export const ROBUSTNESS_NAMES = Object.keys(ROBUSTNESS_ATTRIBUTES);
+const ROBUSTNESS = Object.fromEntries(Object.entries(ROBUSTNESS_ATTRIBUTES)
+  .map(([attr, [spec]]) => [attr, `chaser.robustness.${spec}`]));
+
+/** The core's `Robustness` options from parsed attribute values. */
+export function robustnessOf(values) {
+  return Object.fromEntries(Object.entries(ROBUSTNESS_ATTRIBUTES).map(([attr, [, field]]) => [field, values[attr]]));
+}
+
 export const ATTRIBUTES = {
-  'frontier-chaser': { seed: 'chaser.seed', policy: 'chaser.policy', 'w-c': 'chaser.w_c', speed: SPEED, autoplay: OFF },
+  'frontier-chaser': {
+    seed: 'chaser.seed', policy: 'chaser.policy', 'w-c': 'chaser.w_c', speed: SPEED, autoplay: OFF, ...ROBUSTNESS,
+  },
   'stopping-curve': { seed: 'chaser.seed', policy: 'chaser.policy', 'w-c': 'chaser.w_c', epsilon: 'chaser.epsilon' },
-  'ablation-table': { 'w-c': 'chaser.w_c', seeds: 'chaser.seeds' },
+  'ablation-table': { 'w-c': 'chaser.w_c', seeds: 'chaser.seeds', ...ROBUSTNESS },
   'reference-run': { seed: 'chaser.seed', steps: 'chaser.reference_steps' },
   'disambiguation-detour': { noise: 'detour.noise', policy: 'detour.policy', seed: 'detour.seed', trials: 'detour.trials' },
   'd-optimality': {

@@ -5,23 +5,29 @@
 // The map is read in place: a Float64Array view of the log odds in wasm memory, rebuilt
 // whenever memory grows (growth detaches the old view, which then reads as empty).
 import { ChapterWidget, h } from './base.js';
-import { ATTRIBUTES } from './attributes.js';
+import { ATTRIBUTES, ROBUSTNESS_NAMES, robustnessOf } from './attributes.js';
 import * as paint from './render/chaser.js';
 
 export class FrontierChaser extends ChapterWidget {
   static attributeSpecs = ATTRIBUTES['frontier-chaser'];
-  static permalink = ['seed', 'policy', 'w-c'];
+  static permalink = ['seed', 'policy', 'w-c', ...ROBUSTNESS_NAMES];
   static fallbackText =
     'A robot maps an unknown apartment by chasing frontiers; the utility weighs expected bits against metres of path.';
 
   setup(core, values) {
     this.shadowRoot.append(h('link', { rel: 'stylesheet', href: new URL('./frontier-chaser.css', import.meta.url).href }));
     this.memory = core.wasmMemory();
-    this.settings = { seed: values.seed, policy: values.policy, w_c: values['w-c'] };
+    const chaser = core.widgetLimits().chaser;
+    this.stopReasons = chaser.stop_reasons;
+    this.blacklistRule = chaser.robustness.blacklist_rule;
+    this.settings = settingsOf(values);
     this.speed = values.speed;
     this.highlight = null; // candidate index under the pointer or keyboard focus
+    this.listedHighlight = null; // blacklisted target under the pointer or keyboard focus
+    this.listed = [];
     this.buildControls();
     this.buildView();
+    this.buildRobustness();
     this.readTheme();
     matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
       this.readTheme();
@@ -51,6 +57,15 @@ export class FrontierChaser extends ChapterWidget {
     Object.assign(this, refs);
   }
 
+  buildRobustness() {
+    const { root, ...parts } = paint.robustnessControls(h, this.schema, () => this.run.resolution, {
+      change: (name, value) => this.changeSetting(name, value),
+      listed: (k) => this.setListedHighlight(k),
+    });
+    this.robustness = parts;
+    this.body.append(root);
+  }
+
   buildView() {
     const { root, ...parts } = paint.chaserView(h);
     Object.assign(this, parts);
@@ -68,10 +83,12 @@ export class FrontierChaser extends ChapterWidget {
 
   /** A fresh run with the current settings, showing its first decision at once. */
   startRun(replaySteps = 0) {
-    const { seed, policy, w_c } = this.settings;
+    const { seed, policy, w_c, options } = this.settings;
     this.generation = (this.generation ?? 0) + 1;
-    if (this.run) this.run.reset(seed, policy, w_c);
-    else this.run = new this.core.ExplorationRun(seed, policy, w_c);
+    if (this.run) this.run.reset(seed, policy, w_c, options);
+    else this.run = new this.core.ExplorationRun(seed, policy, w_c, options);
+    this.listed = [];
+    this.listedHighlight = null;
     this.view = null;
     this.trace = [];
     this.seenDecision = 0;
@@ -149,7 +166,7 @@ export class FrontierChaser extends ChapterWidget {
     if (run.isDone() && !this.doneSent) {
       this.doneSent = true;
       const summary = run.summary();
-      this.showStop(summary.stop_reason);
+      this.showStop(summary);
       this.dispatchEvent(new CustomEvent('done', { detail: { summary } }));
     }
     this.draw();
@@ -162,8 +179,18 @@ export class FrontierChaser extends ChapterWidget {
     this.regionIds = this.run.frontierRegions();
     this.highlight = null;
     this.fillCandidateTable(decision);
+    this.showListed();
     const best = decision?.candidates[0];
     if (best) this.announce(paint.decisionText(best));
+  }
+
+  /** The blacklisted targets, listed with their reasons (they only change at a decision). */
+  showListed() {
+    if (!this.settings.options.blacklist && this.listed.length === 0) return;
+    this.listed = this.run.blacklisted();
+    this.listedHighlight = null;
+    this.robustness.listedBody.replaceChildren(
+      ...paint.listedRows(h, this.listed, this.blacklistRule, (k) => this.setListedHighlight(k)));
   }
 
   /**
@@ -176,9 +203,9 @@ export class FrontierChaser extends ChapterWidget {
    */
   changeSetting(key, value) {
     this.guard(() => {
-      this.settings[key] = value;
       this.remember(key === 'w_c' ? 'w-c' : key, value);
       this.readAttributes(); // the attribute now holds a good value: clear stale notes
+      this.settings = settingsOf(this.values);
       this.restart(key === 'w_c');
     });
   }
@@ -215,12 +242,13 @@ export class FrontierChaser extends ChapterWidget {
     this.speed = values.speed;
     this.speedSlider.value = this.speed;
     this.speedOut.textContent = `${this.speed}/s`;
-    const next = { seed: values.seed, policy: values.policy, w_c: values['w-c'] };
+    const next = settingsOf(values);
     const s = this.settings;
-    if (next.seed !== s.seed || next.policy !== s.policy || next.w_c !== s.w_c) {
-      const onlyWeight = next.seed === s.seed && next.policy === s.policy;
+    const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+    const others = (x) => ({ ...x, w_c: null });
+    if (!same(next, s)) {
       this.settings = next;
-      this.restart(onlyWeight);
+      this.restart(same(others(next), others(s)));
     }
   }
 
@@ -252,6 +280,15 @@ export class FrontierChaser extends ChapterWidget {
     this.wcOut.textContent = w_c.toFixed(2);
     this.seedField.value = seed;
     this.stopLine.hidden = true;
+    for (const [name, input] of Object.entries(this.robustness.inputs)) {
+      const v = this.values[name];
+      if (input.type === 'checkbox') input.checked = v;
+      else {
+        input.value = v;
+        this.robustness.outputs[name].textContent = paint.robustnessValueText(name, v, this.run.resolution);
+      }
+    }
+    this.robustness.listedBody.replaceChildren();
   }
 
   hoverAt(event) {
@@ -260,6 +297,21 @@ export class FrontierChaser extends ChapterWidget {
     const y = ((event.clientY - rect.top) / rect.height) * this.run.height;
     const best = paint.candidateAt(this.decisionNow?.candidates ?? [], x, y);
     this.setHighlight(best);
+    this.setListedHighlight(best === null ? paint.candidateAt(this.listed, x, y) : null);
+  }
+
+  /** A blacklisted target under the pointer or focus: its cross lights up, its reason shows. */
+  setListedHighlight(k) {
+    if (k === this.listedHighlight) return;
+    this.listedHighlight = k;
+    for (const row of this.robustness.listedBody.children) row.classList.toggle('highlight', Number(row.dataset.k) === k);
+    const l = k === null ? null : this.listed[k];
+    if (l) {
+      this.tooltip.hidden = false;
+      this.tooltip.textContent = paint.listedText(l, this.blacklistRule);
+      this.placeTooltip(l.target);
+    } else if (this.highlight === null) this.tooltip.hidden = true;
+    this.draw();
   }
 
   /** Hover on the map and focus in the table share one highlight and one tooltip. */
@@ -300,9 +352,10 @@ export class FrontierChaser extends ChapterWidget {
     this.readout.steps.dataset.value = last.step;
   }
 
-  showStop(reason) {
+  showStop(summary) {
+    const reason = summary.stop_reason;
     this.stopLine.hidden = false;
-    this.stopLine.textContent = `Stopped: ${paint.stopText(reason)}.`;
+    this.stopLine.textContent = `Stopped: ${paint.stopText(summary, this.stopReasons)}.`;
     this.stopLine.dataset.reason = reason;
     this.announce(this.stopLine.textContent, true);
   }
@@ -317,6 +370,7 @@ export class FrontierChaser extends ChapterWidget {
       regionCells: this.regionCells ?? [], regionIds: this.regionIds ?? [],
       path: this.run.path(), robot: this.run.robotCell(), heading: this.run.pose().heading,
       candidates, highlight: this.highlight,
+      blacklisted: this.listed, listedHighlight: this.listedHighlight,
     }, this.theme);
     paint.drawSparkline(this.spark.getContext('2d'), this.trace, this.theme);
   }
@@ -348,6 +402,11 @@ export class FrontierChaser extends ChapterWidget {
     await this.whenReady();
     return this.guard(() => this.stepBy(n));
   }
+}
+
+/** A run's settings from parsed attribute values: what ExplorationRun is built from. */
+function settingsOf(values) {
+  return { seed: values.seed, policy: values.policy, w_c: values['w-c'], options: robustnessOf(values) };
 }
 
 customElements.define('frontier-chaser', FrontierChaser);

@@ -4,6 +4,7 @@
 // written by `cargo test`); this file declares the elements around them.
 
 import type { Summary } from './generated/Summary';
+import type { Robustness } from './generated/Robustness';
 import type { Policy } from './generated/Policy';
 import type { StopReason } from './generated/StopReason';
 import type { Candidate } from './generated/Candidate';
@@ -15,7 +16,7 @@ import type { TrialSummary } from './generated/TrialSummary';
 import type { BranchSummary } from './generated/BranchSummary';
 import type { Branch } from './generated/Branch';
 
-export type { Summary, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary, BranchSummary, Branch };
+export type { Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary, BranchSummary, Branch };
 
 /** Events of `ChapterWidget`: name → event (listen with addEventListener). */
 export interface ChapterWidgetEvents {
@@ -49,7 +50,10 @@ export interface FrontierChaserEvents {
   done: CustomEvent<{ summary: ExplorationSummary }>;
 }
 
-/** `<frontier-chaser seed policy w-c speed autoplay>` */
+/**
+ * `<frontier-chaser seed policy w-c speed autoplay windows inflation blacklist d-min
+ * hysteresis split-cells>`; the last six are the robustness panel's (the core's `Robustness`).
+ */
 export declare class FrontierChaser extends ChapterWidget {
   runToEnd(): Promise<ExplorationSummary>;
   decision(): FrontierDecision | null;
@@ -57,6 +61,19 @@ export declare class FrontierChaser extends ChapterWidget {
   startRun(): void;
   /** The underlying wasm handle (read from it; stepping it directly bypasses the drawing). */
   readonly run: unknown;
+  /** The blacklisted targets of the current run, as drawn (empty when the blacklist is off). */
+  readonly listed: Listed[];
+}
+
+/** A target the blacklist gave up, and why (the core's `Listed`). */
+export interface Listed {
+  target: [number, number];
+  /** The decision, counted from 1, that listed it. */
+  decision: number;
+  /** Decisions in a row it was chosen. */
+  choices: number;
+  /** Cells the known map grew by meanwhile (negative if it shrank). */
+  grew_cells: number;
 }
 
 
@@ -76,14 +93,17 @@ export declare class StoppingCurve extends ChapterWidget {
 /** Events of `AblationTable`: name → event (listen with addEventListener). */
 export interface AblationTableEvents {
   computing: CustomEvent<{ w_c: number }>;
-  computed: CustomEvent<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
+  computed: CustomEvent<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
 }
 
-/** `<ablation-table for="ID">`: the three policies over seeds 1–10 at the followed element's w-c. */
+/**
+ * `<ablation-table for="ID">`: the three policies over seeds 1–10 at the followed element's
+ * w-c and robustness attributes (without `for`, its own `w-c`, `seeds` and robustness attributes).
+ */
 export declare class AblationTable extends ChapterWidget {
   /** Resolves with the next table to be computed. */
   /** The next table computed; with `w_c`, the next one computed for that w_C. */
-  nextTable(w_c?: number): Promise<{ w_c: number; ms: number; wallMs: number; table: unknown }>;
+  nextTable(w_c?: number): Promise<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
   /** The last table: rows per policy and runs (each an ExplorationSummary with more fields). */
   readonly table: { rows: unknown[]; runs: unknown[] } | null;
   /** Time the last table took in the workers, in milliseconds. */

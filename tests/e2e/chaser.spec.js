@@ -6,22 +6,7 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { golden, field } from './golden.js';
-
-const chaser = (page) => page.locator('#chaser');
-const shadow = (page, css) => chaser(page).locator(css);
-
-/** Stops the autoplay and starts seed/policy/w_C afresh, at the first decision. */
-async function fresh(page, { seed = 1, policy = 'utility', wc = 0.35 } = {}) {
-  await page.evaluate(async ([seed, policy, wc]) => {
-    const el = document.querySelector('#chaser');
-    await el.whenReady();
-    el.playing = false;
-    el.setAttribute('seed', seed);
-    el.setAttribute('policy', policy);
-    el.setAttribute('w-c', wc);
-    el.startRun();
-  }, [seed, policy, wc]);
-}
+import { chaser, shadow, fresh } from './chaser-page.js';
 
 const rows = (page) =>
   page.evaluate(() =>
@@ -189,6 +174,9 @@ for (const [attr, value, expected] of [
   ['w-c', '-3', 'w-c="-3" is outside 0–2; clamped to 0'],
   ['seed', '1e99', 'seed="1e99" is outside'],
   ['policy', 'random', 'policy="random" is not one of lawnmower, nearest, utility'],
+  ['inflation', '9', 'inflation="9" is outside 0–4; clamped to 4'],
+  ['d-min', 'far', 'd-min="far" is not a number; using 0'],
+  ['split-cells', '2.5', 'split-cells="2.5" is not a whole number; using 0'],
 ]) {
   test(`bad input ${attr}="${value}" gives a visible message and a working widget`, async ({ page }) => {
     await page.goto('/');

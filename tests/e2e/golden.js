@@ -19,3 +19,14 @@ export function field(name, key) {
   if (!part) throw new Error(`${name} has no ${key}=`);
   return part.slice(key.length + 1);
 }
+
+// A robustness golden name's part → the chaser's attribute ("on"/"off" → a boolean attribute).
+const ROBUSTNESS_ATTRIBUTE = { window: 'windows', inflation: 'inflation', blacklist: 'blacklist', d_min: 'd-min', hysteresis: 'hysteresis', split: 'split-cells' };
+export const ROBUSTNESS_ATTRIBUTES = Object.values(ROBUSTNESS_ATTRIBUTE);
+
+/** The <frontier-chaser> attributes of a golden name such as `robustness/…/window=on/blacklist=on`. */
+export function robustnessAttributes(name) {
+  return Object.fromEntries(name.split('/').map((p) => p.split('='))
+    .filter(([k]) => k in ROBUSTNESS_ATTRIBUTE)
+    .map(([k, v]) => [ROBUSTNESS_ATTRIBUTE[k], v === 'on' ? 'true' : v === 'off' ? 'false' : v]));
+}

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { execFileSync, spawn } from 'node:child_process';
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { golden, field } from '../e2e/golden.js';
+import { golden, field, robustnessAttributes, ROBUSTNESS_ATTRIBUTES } from '../e2e/golden.js';
 import { freePort, launch } from './webdriver.mjs';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
@@ -109,6 +109,23 @@ test('<frontier-chaser> runToEnd() is the native run, golden digests included', 
     assert.equal(summary.digest, digest, name);
     const row = rows.find((r) => r.policy === policy && r.seed === Number(seed) && String(r.w_c) === wc);
     if (row) assert.deepEqual(summary, row, name);
+  }
+});
+
+test('<frontier-chaser> under every failure mode and remedy gives its golden digest', async () => {
+  await open();
+  for (const { name, digest } of golden('robustness.txt')) {
+    const got = await browser.run(async (seed, policy, wc, attrs, clear) => {
+      const el = document.querySelector('#chaser');
+      el.playing = false;
+      for (const n of clear) el.removeAttribute(n);
+      el.setAttribute('seed', seed);
+      el.setAttribute('policy', policy);
+      el.setAttribute('w-c', wc);
+      for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+      return (await el.runToEnd()).digest;
+    }, field(name, 'seed'), field(name, 'policy'), field(name, 'w_c'), robustnessAttributes(name), ROBUSTNESS_ATTRIBUTES);
+    assert.equal(got, digest, name);
   }
 });
 

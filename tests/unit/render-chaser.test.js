@@ -3,6 +3,8 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as paint from '../../widgets/render/chaser.js';
 import { fakeContext, el, findAll, text } from './fakes.js';
+import { limits } from './limits-fixture.js';
+import { ATTRIBUTES, ROBUSTNESS_NAMES, schemaFrom } from '../../widgets/attributes.js';
 
 const theme = {
   unknown: [100, 100, 100], free: [250, 250, 250], occupied: [0, 0, 0],
@@ -112,7 +114,48 @@ test('the view has the six readouts the element fills', () => {
   assert.equal(paint.readoutTexts({ distance_m: 1, entropy_bits: 4000, cells_resolved: 0.5, bits_per_metre: 2, step: 3 }, 4800).cleared, '800 bits');
 });
 
-test('an unknown stop reason prints as it is', () => {
-  assert.equal(paint.stopText('budget'), 'the distance budget is spent');
-  assert.equal(paint.stopText('odd_reason'), 'odd_reason');
+const reasons = limits().chaser.stop_reasons;
+const summary = (stop_reason, frontiers_left = 0, blacklisted = 0) => ({ stop_reason, frontiers_left, blacklisted });
+
+test("the stop reason is printed in the core's words, an unknown one as it is", () => {
+  assert.equal(paint.stopText(summary('budget'), reasons), 'the distance budget is spent');
+  assert.equal(paint.stopText(summary('odd_reason'), reasons), 'odd_reason');
+});
+
+test('a run that stops with frontiers drawn says how many, and how many targets it gave up', () => {
+  assert.equal(paint.stopText(summary('all_blacklisted', 2, 3), reasons),
+    'frontiers remain, every reachable one blacklisted (2 frontier regions left, 3 targets blacklisted)');
+  assert.equal(paint.stopText(summary('stalled', 1), reasons),
+    'stalled: it kept rescanning the frontier under its wheels (1 frontier region left)');
+});
+
+test('a blacklisted target is crossed out, in the focus colour when highlighted, with its reason', () => {
+  const listed = [{ target: [4, 5], decision: 12, choices: 5, grew_cells: 3 }, { target: [8, 1], decision: 20, choices: 5, grew_cells: 0 }];
+  const { ctx, calls } = fakeContext();
+  paint.drawMap(ctx, scene({ blacklisted: listed, listedHighlight: 1 }), theme);
+  const c = paint.CELL_PX;
+  const crossAt = (x, y) => calls.filter(([k, px, py]) => k === 'lineTo' && Math.abs(px - (x + 0.5) * c) === 7 && Math.abs(py - (y + 0.5) * c) === 7);
+  assert.equal(crossAt(4, 5).length, 2);
+  assert.equal(crossAt(8, 1).length, 2);
+  assert.ok(calls.some(([k, v]) => k === 'strokeStyle=' && v === 'red'));
+  const rule = limits().chaser.robustness.blacklist_rule;
+  assert.equal(paint.listedText(listed[0], rule),
+    'Blacklisted at decision 12: chosen 5 decisions in a row while the known map grew by 3 cells (the rule asks for 10 within 5).');
+  assert.match(paint.listedText({ ...listed[0], grew_cells: -2 }, rule), /while the known map shrank by 2 cells/);
+  const rows = paint.listedRows(el, listed, rule, () => {});
+  assert.equal(rows.length, 2);
+  assert.match(text(rows[1]), /^✗ 8, 1: Blacklisted at decision 20/);
+  assert.equal(rows[0].attrs.tabindex, 0);
+});
+
+test('the robustness panel has one control per attribute, and says "off" for a remedy at 0', () => {
+  const schema = schemaFrom(ATTRIBUTES['frontier-chaser'], limits());
+  const panel = paint.robustnessControls(el, schema, () => 0.15, { change: () => {}, listed: () => {} });
+  assert.deepEqual(Object.keys(panel.inputs), ROBUSTNESS_NAMES);
+  assert.equal(panel.inputs['d-min'].attrs.max, 5);
+  assert.equal(panel.inputs.inflation.attrs.max, 4);
+  assert.equal(paint.robustnessValueText('inflation', 3, 0.15), '3 cells (0.45 m)');
+  assert.equal(paint.robustnessValueText('d-min', 0, 0.15), 'off');
+  assert.equal(paint.robustnessValueText('d-min', 0.5, 0.15), '0.5 m');
+  assert.equal(paint.robustnessValueText('split-cells', 12, 0.15), '12 cells');
 });

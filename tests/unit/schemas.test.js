@@ -1,7 +1,7 @@
 // The widgets' attribute schemas are built from the core's limits, never written in JS.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { ATTRIBUTES, schemaFrom, parseAttributes } from '../../widgets/attributes.js';
+import { ATTRIBUTES, ROBUSTNESS_NAMES, schemaFrom, parseAttributes, robustnessOf } from '../../widgets/attributes.js';
 import { limits } from './limits-fixture.js';
 
 const read = (attrs) => (name) => (name in attrs ? attrs[name] : null);
@@ -61,4 +61,16 @@ test('a limit missing from the core is an error naming it, not a silent default'
   const l = limits();
   delete l.detour.noise;
   assert.throws(() => schemaFrom(ATTRIBUTES['disambiguation-detour'], l), /detour\.noise/);
+});
+
+test("the robustness attributes map to the core's Robustness fields, with the core's defaults", () => {
+  const l = limits();
+  const schema = schemaFrom(ATTRIBUTES['frontier-chaser'], l);
+  const r = parseAttributes(schema, read({ windows: '', inflation: '9', 'd-min': '0.5', 'split-cells': 'x' }));
+  assert.deepEqual(robustnessOf(r.values),
+    { windows: true, inflation: 4, blacklist: false, d_min_m: 0.5, hysteresis_bits: 0, split_cells: 0 });
+  assert.ok(r.notes.some((n) => n.includes('inflation="9" is outside 0–4')), r.notes.join(' '));
+  assert.ok(r.errors.some((n) => n.includes('split-cells="x" is not a number')), r.errors.join(' '));
+  const table = schemaFrom(ATTRIBUTES['ablation-table'], l);
+  for (const name of ROBUSTNESS_NAMES) assert.equal(table[name], schema[name], name);
 });

@@ -9,4 +9,13 @@ export type Summary = { policy: Policy, seed: number, w_c: number,
 /**
  * Cleared at least 5/6 of the initial entropy (4000 of 4800 bits).
  */
-reached_target: boolean, distance_to_target_m: number | null, total_distance_m: number, final_entropy_bits: number, cells_resolved: number, bits_per_metre: number, stop_reason: StopReason, digest: string, distance_to_90_m: number | null, distance_to_99_m: number | null, };
+reached_target: boolean, distance_to_target_m: number | null, total_distance_m: number, final_entropy_bits: number, cells_resolved: number, bits_per_metre: number, stop_reason: StopReason, digest: string, distance_to_90_m: number | null, distance_to_99_m: number | null, 
+/**
+ * Frontier regions (of at least `min_frontier_size` cells) on the final
+ * map: what a run that "finished" still leaves unexplored.
+ */
+frontiers_left: number, 
+/**
+ * Targets the blacklist listed (0 when it is off).
+ */
+blacklisted: number, };

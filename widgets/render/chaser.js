@@ -26,7 +26,8 @@ export function shadeBelief(logOdds, px, { unknown, free, occupied }) {
  * The map over the shaded cells: frontier cells, the remaining path, the candidates and
  * the robot. `scene` = { cells (an image of one pixel per cell), width (cells),
  * regionCells, regionIds, path ([x0, y0, x1, y1, …]), robot ([x, y]), heading,
- * candidates, highlight (candidate index or null) }.
+ * candidates, highlight (candidate index or null), blacklisted (run.blacklisted()),
+ * listedHighlight (index into blacklisted or null) }.
  */
 export function drawMap(ctx, scene, theme) {
   const { width: w, candidates, highlight } = scene;
@@ -87,6 +88,20 @@ export function drawMap(ctx, scene, theme) {
   ctx.moveTo(rx, ry);
   ctx.lineTo(rx + Math.cos(a) * CELL_PX * 1.8, ry + Math.sin(a) * CELL_PX * 1.8);
   ctx.stroke();
+
+  // Blacklisted targets, crossed out over everything (the robot may stand on one).
+  (scene.blacklisted ?? []).forEach((l, k) => {
+    const [x, y] = l.target.map(centre);
+    const on = k === scene.listedHighlight;
+    ctx.strokeStyle = on ? theme.focus : theme.fg;
+    ctx.lineWidth = on ? 4 : 2.5;
+    ctx.beginPath();
+    for (const [dx, dy] of [[1, 1], [1, -1]]) {
+      ctx.moveTo(x - 7 * dx, y - 7 * dy);
+      ctx.lineTo(x + 7 * dx, y + 7 * dy);
+    }
+    ctx.stroke();
+  });
 }
 
 /** Bits per metre against distance; `trace` is the run's points ({ distance_m, bits_per_metre }). */
@@ -176,19 +191,27 @@ export function readoutTexts(last, h0) {
   };
 }
 
-const STOP_TEXT = {
-  no_frontiers: 'no frontier is left on the map',
-  gain_rate: 'no candidate buys enough bits per metre (I/C below ε)',
-  budget: 'the distance budget is spent',
-  step_cap: 'the step cap was reached',
-  stalled: 'stalled: it kept rescanning the frontier under its wheels',
-  sweep_done: 'the lawnmower finished its script',
-  unreachable: 'frontiers remain, but none can be reached through the mapped (inflated) free space',
-  all_blacklisted: 'frontiers remain, every reachable one blacklisted',
-};
+const plural = (n, one) => `${n} ${one}${n === 1 ? '' : 's'}`;
 
-/** Why the run ended, in words (an unknown reason prints as it is). */
-export const stopText = (reason) => STOP_TEXT[reason] ?? reason;
+/**
+ * Why the run ended, in the core's words (`reasons` is widgetLimits().chaser.stop_reasons;
+ * an unknown reason prints as it is), with what it leaves: the frontier regions still on
+ * the map and the targets the blacklist gave up. `summary` is the run's summary.
+ */
+export function stopText(summary, reasons) {
+  const reason = summary.stop_reason;
+  const words = reasons.find((r) => r.value === reason)?.words ?? reason;
+  const left = [];
+  if (summary.frontiers_left > 0) left.push(`${plural(summary.frontiers_left, 'frontier region')} left`);
+  if (summary.blacklisted > 0) left.push(`${plural(summary.blacklisted, 'target')} blacklisted`);
+  return left.length ? `${words} (${left.join(', ')})` : words;
+}
+
+/** Why a target is on the blacklist: `l` is one of run.blacklisted(), `rule` the core's rule. */
+export const listedText = (l, rule) =>
+  `Blacklisted at decision ${l.decision}: chosen ${plural(l.choices, 'decision')} in a row while the known map ` +
+  `${l.grew_cells < 0 ? 'shrank' : 'grew'} by ${plural(Math.abs(l.grew_cells), 'cell')} ` +
+  `(the rule asks for ${rule.min_growth_cells} within ${rule.patience}).`;
 
 /** Any CSS colour as [r, g, b], via a 1 × 1 2D context (the theme may use any syntax). */
 function rgbOf(css, scratch) {
@@ -285,4 +308,66 @@ export function chaserControls(h, { policy, 'w-c': wc, seed, speed: steps }, spe
     h('p', { class: 'hint', text: 'Weights are fixed for a run: a new w_C replays the run with that weight up to the same step, so until the weight tips a decision you see the same candidates re-scored. A new policy or seed starts over.' }),
   ];
   return { rows, policySelect, wcSlider, wcOut, seedField, playButton, speedSlider, speedOut, seedNote };
+}
+
+/**
+ * The robustness panel, built with `h` from the attribute schema: the failure modes
+ * (windows, inflation) and the remedies (blacklist, d_min, hysteresis, centroid
+ * splitting), and the list of blacklisted targets; `resolution()` gives the map's cell edge
+ * in metres. `on.change(attribute, value)` is
+ * called with the new value; `on.listed(k | null)` when a listed target gains or loses
+ * focus or the pointer.
+ */
+export function robustnessControls(h, schema, resolution, on) {
+  const inputs = {};
+  const outputs = {};
+  const check = (name, label, hint) => {
+    inputs[name] = h('input', { type: 'checkbox', name, onchange: (e) => on.change(name, e.target.checked) });
+    return h('label', { class: 'check', title: hint }, inputs[name], ` ${label}`);
+  };
+  const slider = (name, label, hint) => {
+    const { min, max, step } = schema[name];
+    const read = (e) => Number(e.target.value);
+    inputs[name] = h('input', {
+      type: 'range', name, min, max, step, 'aria-label': label,
+      oninput: (e) => (outputs[name].textContent = robustnessValueText(name, read(e), resolution())),
+      onchange: (e) => on.change(name, read(e)),
+    });
+    outputs[name] = h('output', {});
+    return h('label', { title: hint }, `${label} `, inputs[name], outputs[name]);
+  };
+  const listedBody = h('ul', { class: 'listed', 'aria-label': 'blacklisted targets' });
+  const root = h('details', { class: 'robustness' },
+    h('summary', {}, 'Where exploration fails, and the remedies'),
+    h('div', { class: 'controls' },
+      check('windows', 'windows (glass returns no echo)', 'Two panes in outside walls: a frontier no scan resolves.'),
+      slider('inflation', 'inflation', 'Obstacle inflation of the planner: 3 cells close the 0.9 m doorways.')),
+    h('div', { class: 'controls' },
+      check('blacklist', 'blacklist', 'List a target the robot keeps choosing while the map does not grow.'),
+      slider('d-min', 'd_min', 'Reject targets closer than this (metres of path) while a farther one remains.'),
+      slider('hysteresis', 'hysteresis', 'Re-score every few steps; keep the target unless another beats it by this many bits.'),
+      slider('split-cells', 'split regions over', 'Split a frontier region larger than this along its principal axis.')),
+    h('p', { class: 'hint', text: 'A new setting starts the run over. The ablation table below follows these settings.' }),
+    listedBody);
+  return { root, inputs, outputs, listedBody };
+}
+
+/** What the robustness panel prints beside a slider (`resolution`: metres per cell). */
+export function robustnessValueText(name, v, resolution) {
+  switch (name) {
+    case 'inflation': return `${plural(v, 'cell')} (${fmt(v * resolution, 2)} m)`;
+    case 'd-min': return v > 0 ? `${fmt(v)} m` : 'off';
+    case 'hysteresis': return v > 0 ? `${fmt(v)} bits` : 'off';
+    case 'split-cells': return v > 0 ? plural(v, 'cell') : 'off';
+    default: return String(v);
+  }
+}
+
+/** The list of blacklisted targets, one focusable row each with its reason. */
+export function listedRows(h, listed, rule, highlight) {
+  return listed.map((l, k) => h('li', {
+    tabindex: 0, 'data-k': k,
+    onfocus: () => highlight(k), onblur: () => highlight(null),
+    onpointerenter: () => highlight(k), onpointerleave: () => highlight(null),
+  }, `✗ ${l.target.join(', ')}: ${listedText(l, rule)}`));
 }

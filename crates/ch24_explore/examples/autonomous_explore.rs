@@ -22,50 +22,18 @@
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, ablation_configured, median, run_one, Ablation};
-use ch24_explore::explore::{BlacklistRule, Config, Explorer, Summary};
+use ch24_explore::explore::{ablation, ablation_under, median, run_configured, run_one, Ablation};
+use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
 
 struct Args {
     seeds: u64,
     w_c: f64,
     json: bool,
     golden: bool,
-    window: bool,
-    inflate: Option<usize>,
-    blacklist: bool,
-    d_min: f64,
-    hysteresis: f64,
-    split: usize,
+    golden_robustness: bool,
+    /// The failure modes and remedies the flags ask for.
+    robustness: Robustness,
     exercise_6: bool,
-}
-
-impl Args {
-    fn failure_modes(&self) -> bool {
-        self.window
-            || self.inflate.is_some()
-            || self.blacklist
-            || self.d_min > 0.0
-            || self.hysteresis > 0.0
-            || self.split > 0
-    }
-    fn world(&self) -> World {
-        if self.window {
-            World::apartment_with_windows()
-        } else {
-            World::apartment()
-        }
-    }
-    fn config(&self, policy: Policy, d_min: f64, split: usize) -> Config {
-        let mut c = Config::new(policy).with_w_c(self.w_c);
-        if let Some(n) = self.inflate {
-            c.inflation = n;
-        }
-        c.blacklist = self.blacklist.then(BlacklistRule::default);
-        c.d_min_m = d_min;
-        c.hysteresis_bits = self.hysteresis;
-        c.split_cells = split;
-        c
-    }
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -73,15 +41,12 @@ fn parse_args() -> Result<Args, String> {
         seeds: 10,
         w_c: 0.35,
         json: false,
-        window: false,
-        inflate: None,
-        blacklist: false,
-        d_min: 0.0,
-        hysteresis: 0.0,
-        split: 0,
+        robustness: Robustness::default(),
         exercise_6: false,
         golden: false,
+        golden_robustness: false,
     };
+    let r = &mut a.robustness;
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         match flag.as_str() {
@@ -102,41 +67,42 @@ fn parse_args() -> Result<Args, String> {
             }
             "--json" => a.json = true,
             "--golden" => a.golden = true,
-            "--window" => a.window = true,
-            "--blacklist" => a.blacklist = true,
+            "--golden-robustness" => a.golden_robustness = true,
+            "--window" => r.windows = true,
+            "--blacklist" => r.blacklist = true,
             "--exercise-6" => a.exercise_6 = true,
             "--inflate" => {
                 let v = it.next().ok_or("--inflate needs a number of cells")?;
-                a.inflate = Some(
-                    v.parse()
-                        .map_err(|_| format!("--inflate {v:?} is not a whole number"))?,
-                );
+                r.inflation = v
+                    .parse()
+                    .map_err(|_| format!("--inflate {v:?} is not a whole number"))?;
             }
             "--hysteresis" => {
                 let v = it.next().ok_or("--hysteresis needs a number of bits")?;
-                a.hysteresis = v
+                r.hysteresis_bits = v
                     .parse()
                     .map_err(|_| format!("--hysteresis {v:?} is not a number"))?;
             }
             "--split-centroids" => {
                 let v = it.next().ok_or("--split-centroids needs a number of cells")?;
-                a.split = v
+                r.split_cells = v
                     .parse()
                     .map_err(|_| format!("--split-centroids {v:?} is not a whole number"))?;
             }
             "--d-min" => {
                 let v = it.next().ok_or("--d-min needs a number of metres")?;
-                a.d_min = v
+                r.d_min_m = v
                     .parse()
                     .map_err(|_| format!("--d-min {v:?} is not a number"))?;
             }
             other => {
                 return Err(format!(
-                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --exercise-6)"
+                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden, --golden-robustness, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --exercise-6)"
                 ))
             }
         }
     }
+    a.robustness.validate()?;
     Ok(a)
 }
 
@@ -173,7 +139,11 @@ fn main() {
         }
         return;
     }
-    if args.exercise_6 || args.failure_modes() {
+    if args.golden_robustness {
+        golden_robustness();
+        return;
+    }
+    if args.exercise_6 || args.robustness != Robustness::default() {
         failure_modes(&args);
         return;
     }
@@ -310,37 +280,124 @@ fn print_stops(table: &Ablation) {
 /// The region size over which exercise 6's centroid splitting cuts, cells.
 const EXERCISE_6_SPLIT: usize = 12;
 
-/// The failure-mode and remedy tables.
+/// The failure-mode and remedy tables (with `--json`, every run's summary).
 fn failure_modes(args: &Args) {
-    let world = args.world();
-    let settings: Vec<(f64, usize)> = if args.exercise_6 {
-        vec![(0.0, 0), (0.5, 0), (1.5, 0), (0.0, EXERCISE_6_SPLIT)]
+    let base = args.robustness;
+    let settings: Vec<Robustness> = if args.exercise_6 {
+        let with = |d_min_m, split_cells| Robustness {
+            d_min_m,
+            split_cells,
+            ..base
+        };
+        vec![
+            with(0.0, 0),
+            with(0.5, 0),
+            with(1.5, 0),
+            with(0.0, EXERCISE_6_SPLIT),
+        ]
     } else {
-        vec![(args.d_min, args.split)]
+        vec![base]
     };
-    for (d_min, split) in settings {
-        let table = match ablation_configured(&world, &Policy::ALL, args.seeds, |p| {
-            args.config(p, d_min, split)
-        }) {
+    for r in settings {
+        let table = match ablation_under(&r, &Policy::ALL, args.w_c, args.seeds) {
             Ok(t) => t,
             Err(e) => {
                 eprintln!("autonomous_explore: {e}");
                 std::process::exit(2);
             }
         };
+        if args.json {
+            for run in &table.runs {
+                println!(
+                    "{}",
+                    serde_json::to_string(&run.summary).expect("a summary serialises")
+                );
+            }
+            continue;
+        }
         println!(
-            "Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {d_min} m, hysteresis {} b, split regions over {} cells",
+            "Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {} m, hysteresis {} b, split regions over {} cells",
             args.seeds,
             args.w_c,
-            if args.window { "apartment with windows" } else { "apartment" },
-            args.config(Policy::Utility, d_min, split).inflation,
-            if args.blacklist { "on" } else { "off" },
-            args.hysteresis,
-            if split == 0 { "no".to_string() } else { split.to_string() },
+            if r.windows { "apartment with windows" } else { "apartment" },
+            r.inflation,
+            if r.blacklist { "on" } else { "off" },
+            r.d_min_m,
+            r.hysteresis_bits,
+            if r.split_cells == 0 { "no".to_string() } else { r.split_cells.to_string() },
         );
         print_rows(&table);
         print_stops(&table);
         println!();
+    }
+}
+
+/// The golden runs of the failure modes and their remedies: each mode
+/// without and with the remedy the chapter pairs it with.
+const GOLDEN_ROBUSTNESS: [(Policy, u64, Robustness); 7] = {
+    const fn with(windows: bool, inflation: usize, blacklist: bool) -> Robustness {
+        Robustness {
+            windows,
+            inflation,
+            blacklist,
+            d_min_m: 0.0,
+            hysteresis_bits: 0.0,
+            split_cells: 0,
+        }
+    }
+    let chapter = with(false, 1, false);
+    [
+        // Seed 2: utility stalls at a pane without the blacklist.
+        (Policy::Utility, 2, with(true, 1, false)),
+        (Policy::Utility, 2, with(true, 1, true)),
+        (Policy::Nearest, 2, with(false, 3, false)),
+        // Seed 1: nearest stalls rescanning in place.
+        (Policy::Nearest, 1, with(false, 1, true)),
+        (
+            Policy::Nearest,
+            1,
+            Robustness {
+                d_min_m: 0.5,
+                ..chapter
+            },
+        ),
+        (
+            Policy::Nearest,
+            1,
+            Robustness {
+                split_cells: EXERCISE_6_SPLIT,
+                ..chapter
+            },
+        ),
+        (
+            Policy::Utility,
+            1,
+            Robustness {
+                hysteresis_bits: 2.0,
+                ..chapter
+            },
+        ),
+    ]
+};
+
+fn golden_robustness() {
+    println!("# Frontier Chaser runs under the failure modes and their remedies (w_C = 0.35).");
+    println!("# Regenerate: cargo run --release -p ch24_explore --example autonomous_explore -- --golden-robustness > tests/golden/robustness.txt");
+    for (policy, seed, r) in GOLDEN_ROBUSTNESS {
+        let name = format!(
+            "robustness/policy={policy}/seed={seed}/w_c=0.35/{}",
+            r.describe().join("/")
+        );
+        let run = r
+            .config(policy, 0.35)
+            .and_then(|c| run_configured(&r.world(), c, seed));
+        match run {
+            Ok(run) => println!("{name} {}", run.summary.digest),
+            Err(e) => {
+                eprintln!("{name}: {e}");
+                std::process::exit(1);
+            }
+        }
     }
 }
 

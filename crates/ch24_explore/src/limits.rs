@@ -16,6 +16,7 @@ use crate::dopt::{
     LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
 };
 use crate::explore::{self, DEFAULT_SEEDS, MAX_SEEDS, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP};
+use crate::explore::{D_MIN_MAX, HYSTERESIS_MAX, INFLATION_MAX, SPLIT_CELLS_MAX};
 use crate::rng::SEED_MAX;
 
 /// The Frontier Chaser's first seed (and the stopping curve's, and the reference run's).
@@ -28,6 +29,10 @@ pub const EPSILON_SLIDER_MAX: f64 = 30.0;
 pub const EPSILON_STEP: f64 = 0.5;
 /// Steps of the determinism harness's reference walk on the page.
 pub const REFERENCE_STEPS_DEFAULT: usize = 100;
+/// The `d_min` slider's step, metres (exercise 6's 0.5 and 1.5 sit on it).
+pub const D_MIN_STEP: f64 = 0.1;
+/// The hysteresis slider's step, bits.
+pub const HYSTERESIS_STEP: f64 = 0.5;
 /// The detector noise slider's step.
 pub const NOISE_STEP: f64 = 0.005;
 /// Trials in one batch as the widget opens (the golden batch's size).
@@ -99,6 +104,47 @@ impl Choice {
     }
 }
 
+/// An on/off attribute (`type` is `"bool"`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Flag {
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    pub default: bool,
+}
+
+impl Flag {
+    fn new(default: bool) -> Self {
+        Self {
+            kind: "bool",
+            default,
+        }
+    }
+}
+
+/// A stop reason's value (as in the summary's `stop_reason`) and its words.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StopWords {
+    pub value: &'static str,
+    pub words: &'static str,
+}
+
+/// The robustness panel: [`explore::Robustness`]'s fields, with the
+/// blacklist's rule so that the widget can say why a target was listed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RobustnessLimits {
+    pub windows: Flag,
+    /// Obstacle inflation, cells.
+    pub inflation: Range,
+    pub blacklist: Flag,
+    pub blacklist_rule: explore::BlacklistRule,
+    /// Minimum target distance, metres.
+    pub d_min: Range,
+    /// Hysteresis margin, bits.
+    pub hysteresis: Range,
+    /// Centroid splitting's region size, cells (0 = off).
+    pub split_cells: Range,
+}
+
 /// `<frontier-chaser>`, `<ablation-table>`, `<stopping-curve>`, `<reference-run>`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ChaserLimits {
@@ -112,6 +158,9 @@ pub struct ChaserLimits {
     pub seeds: Range,
     /// Steps of the reference walk.
     pub reference_steps: Range,
+    pub robustness: RobustnessLimits,
+    /// Every stop reason, in [`explore::StopReason::ALL`]'s order.
+    pub stop_reasons: Vec<StopWords>,
 }
 
 /// `<disambiguation-detour>`.
@@ -165,6 +214,27 @@ pub fn chaser_limits() -> ChaserLimits {
             REFERENCE_WALK_MAX_STEPS as u64,
             REFERENCE_STEPS_DEFAULT as u64,
         ),
+        robustness: robustness_limits(),
+        stop_reasons: explore::StopReason::ALL
+            .iter()
+            .map(|r| StopWords {
+                value: r.as_str(),
+                words: r.words(),
+            })
+            .collect(),
+    }
+}
+
+fn robustness_limits() -> RobustnessLimits {
+    let d = explore::Robustness::default();
+    RobustnessLimits {
+        windows: Flag::new(d.windows),
+        inflation: Range::int(0, INFLATION_MAX as u64, d.inflation as u64),
+        blacklist: Flag::new(d.blacklist),
+        blacklist_rule: explore::BlacklistRule::default(),
+        d_min: Range::number(0.0, D_MIN_MAX, d.d_min_m, D_MIN_STEP),
+        hysteresis: Range::number(0.0, HYSTERESIS_MAX, d.hysteresis_bits, HYSTERESIS_STEP),
+        split_cells: Range::int(0, SPLIT_CELLS_MAX as u64, d.split_cells as u64),
     }
 }
 
@@ -233,6 +303,10 @@ mod tests {
             l.chaser.epsilon,
             l.chaser.seeds,
             l.chaser.reference_steps,
+            l.chaser.robustness.inflation,
+            l.chaser.robustness.d_min,
+            l.chaser.robustness.hysteresis,
+            l.chaser.robustness.split_cells,
             l.detour.seed,
             l.detour.noise,
             l.detour.trials,
@@ -250,6 +324,31 @@ mod tests {
         assert!(cfg.with_w_c(l.chaser.w_c.max + 0.01).validate().is_err());
         assert_eq!(l.chaser.seed.max, 9_007_199_254_740_991.0);
         assert!(ScenarioConfig::default().validate().is_ok());
+        let r = &l.chaser.robustness;
+        let top = explore::Robustness {
+            windows: true,
+            inflation: r.inflation.max as usize,
+            blacklist: true,
+            d_min_m: r.d_min.max,
+            hysteresis_bits: r.hysteresis.max,
+            split_cells: r.split_cells.max as usize,
+        };
+        assert!(top.config(explore::Policy::Utility, W_C_DEFAULT).is_ok());
+        let over = explore::Robustness {
+            inflation: r.inflation.max as usize + 1,
+            ..top
+        };
+        assert!(over.config(explore::Policy::Utility, W_C_DEFAULT).is_err());
+    }
+
+    #[test]
+    fn every_stop_reason_has_words() {
+        let reasons = chaser_limits().stop_reasons;
+        assert_eq!(reasons.len(), explore::StopReason::ALL.len());
+        let mut values: Vec<_> = reasons.iter().map(|r| r.value).collect();
+        values.dedup();
+        assert_eq!(values.len(), reasons.len());
+        assert!(reasons.iter().all(|r| !r.words.is_empty()));
     }
 
     #[test]

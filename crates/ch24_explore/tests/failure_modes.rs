@@ -5,7 +5,7 @@
 //! The options are off by default: the chapter's table is unchanged.
 
 use ch24_explore::explore::Policy;
-use ch24_explore::explore::{ablation_configured, BlacklistRule, Config, Explorer};
+use ch24_explore::explore::{ablation_configured, BlacklistRule, Config, Explorer, Robustness};
 use ch24_explore::explore::{CellClass, StopReason, World, APARTMENT_WINDOWS};
 
 /// Free cells beside a window pane that are still frontier cells (the pane
@@ -239,4 +239,27 @@ fn hysteresis_keeps_the_current_target_and_splitting_offers_more_candidates() {
     c.hysteresis_bits = f64::NAN;
     let err = Explorer::new(World::apartment(), c, 1).unwrap_err();
     assert!(err.contains("hysteresis"), "{err}");
+}
+
+#[test]
+fn a_decision_shown_before_the_first_step_is_that_steps_decision() {
+    // The widget decides before its first step, to draw the first candidates.
+    // Counted again by the step, the blacklist would judge it twice.
+    let r = Robustness {
+        windows: true,
+        blacklist: true,
+        ..Robustness::default()
+    };
+    let make = || Explorer::new(r.world(), r.config(Policy::Utility, 0.35).unwrap(), 1).unwrap();
+    let (mut plain, mut shown) = (make(), make());
+    shown.decide();
+    for _ in 0..200 {
+        plain.step();
+        shown.step();
+    }
+    assert_eq!(plain.decisions(), shown.decisions());
+    plain.run_to_end();
+    shown.run_to_end();
+    assert_eq!(plain.blacklisted(), shown.blacklisted());
+    assert_eq!(plain.digest(), shown.digest());
 }

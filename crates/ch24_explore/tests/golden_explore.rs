@@ -4,7 +4,7 @@
 use ch24_explore::digest::parse_golden;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{Config, Explorer};
+use ch24_explore::explore::{Config, Explorer, Robustness};
 
 fn field<'a>(name: &'a str, key: &str) -> &'a str {
     name.split('/')
@@ -29,6 +29,35 @@ fn explore_runs_match_golden_digests() {
             Explorer::new(World::apartment(), Config::new(policy).with_w_c(w_c), seed).unwrap();
         let s = e.run_to_end();
         assert_eq!(s.digest, expected, "{name}");
+    }
+}
+
+#[test]
+fn failure_mode_and_remedy_runs_match_golden_digests() {
+    let path = format!(
+        "{}/../../tests/golden/robustness.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let entries = parse_golden(&text);
+    assert_eq!(
+        entries.len(),
+        7,
+        "each failure mode with and without its remedy"
+    );
+    let mut digests: Vec<&str> = entries.iter().map(|(_, d)| d.as_str()).collect();
+    digests.sort_unstable();
+    digests.dedup();
+    assert_eq!(digests.len(), entries.len(), "every option changes its run");
+    for (name, expected) in &entries {
+        let policy = Policy::parse(field(name, "policy=")).unwrap();
+        let seed: u64 = field(name, "seed=").parse().unwrap();
+        let w_c: f64 = field(name, "w_c=").parse().unwrap();
+        let r = Robustness::from_description(name).unwrap();
+        assert_ne!(r, Robustness::default(), "{name}");
+        let config = r.config(policy, w_c).unwrap();
+        let mut e = Explorer::new(r.world(), config, seed).unwrap();
+        assert_eq!(&e.run_to_end().digest, expected, "{name}");
     }
 }
 

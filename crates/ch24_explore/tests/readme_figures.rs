@@ -93,11 +93,13 @@ fn the_w_c_example_flips_where_the_readme_says() {
     let decision_at = |w_c: f64| {
         let config = Config::new(Policy::Utility).with_w_c(w_c);
         let mut e = Explorer::new(World::apartment(), config, 1).unwrap();
-        e.decide(); // as the widget does, so that its decision count matches
+        // The widget shows the first decision before the first step; that
+        // decision is the first step's, so the count is the native run's.
+        e.decide();
         for _ in 0..35 {
             e.step();
         }
-        assert_eq!(e.decisions(), 10);
+        assert_eq!(e.decisions(), 9);
         e.last_decision().unwrap().clone()
     };
     let (low, high) = (decision_at(0.9), decision_at(1.0));

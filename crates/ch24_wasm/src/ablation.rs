@@ -5,11 +5,11 @@
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, ablation_of};
+use ch24_explore::explore::{ablation, ablation_under};
 use ch24_explore::explore::{stopping_chart, StoppingCurve};
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{seed_from_js, to_js, to_js_error};
+use crate::convert::{robustness_from_js, seed_from_js, to_js, to_js_error};
 
 fn seeds_from_js(seeds: f64) -> Result<u64, JsError> {
     const MAX_SEEDS: f64 = ch24_explore::explore::MAX_SEEDS as f64;
@@ -34,11 +34,19 @@ pub fn ablation_table(w_c: f64, seeds: f64) -> Result<JsValue, JsError> {
 
 /// The table's row for one policy (`lawnmower`, `nearest` or `utility`), in the
 /// same shape as `ablationTable`; the page runs the three in parallel workers.
+/// `options` are the chaser's robustness settings (as for `ExplorationRun`;
+/// omitted, the chapter's run).
 #[wasm_bindgen(js_name = ablationRow)]
-pub fn ablation_row(policy: &str, w_c: f64, seeds: f64) -> Result<JsValue, JsError> {
+pub fn ablation_row(
+    policy: &str,
+    w_c: f64,
+    seeds: f64,
+    options: JsValue,
+) -> Result<JsValue, JsError> {
     let seeds = seeds_from_js(seeds)?;
     let policy = Policy::parse(policy).map_err(to_js_error)?;
-    let table = ablation_of(&World::apartment(), &[policy], w_c, seeds).map_err(to_js_error)?;
+    let robustness = robustness_from_js(options)?;
+    let table = ablation_under(&robustness, &[policy], w_c, seeds).map_err(to_js_error)?;
     to_js(&table)
 }
 

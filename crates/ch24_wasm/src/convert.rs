@@ -1,6 +1,7 @@
 //! The conversions every binding shares: seeds from JavaScript numbers, core
 //! errors to JavaScript `Error`s, plain data to plain objects.
 
+use ch24_explore::explore::Robustness;
 use ch24_explore::rng::SEED_MAX;
 use wasm_bindgen::prelude::*;
 
@@ -25,4 +26,17 @@ pub(crate) fn to_js_error(e: impl std::fmt::Display) -> JsError {
 pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
     let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
     value.serialize(&serializer).map_err(to_js_error)
+}
+
+/// The robustness panel's settings: `undefined` or `null` is the chapter's
+/// run, an object gives [`Robustness`]'s fields (missing ones default;
+/// unknown ones and wrong types are refused with serde's message).
+pub(crate) fn robustness_from_js(options: JsValue) -> Result<Robustness, JsError> {
+    if options.is_undefined() || options.is_null() {
+        return Ok(Robustness::default());
+    }
+    let r: Robustness = serde_wasm_bindgen::from_value(options)
+        .map_err(|e| JsError::new(&format!("robustness options: {e}")))?;
+    r.validate().map_err(to_js_error)?;
+    Ok(r)
 }

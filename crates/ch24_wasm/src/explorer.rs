@@ -9,12 +9,11 @@
 
 use ch24_explore::explore::Candidate;
 use ch24_explore::explore::Policy;
-use ch24_explore::explore::World;
-use ch24_explore::explore::{Config, Explorer, Summary};
+use ch24_explore::explore::{Explorer, Summary};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{seed_from_js, to_js, to_js_error};
+use crate::convert::{robustness_from_js, seed_from_js, to_js, to_js_error};
 
 /// The wasm module's memory, so that JS can view the map in place.
 #[wasm_bindgen(js_name = wasmMemory)]
@@ -51,11 +50,12 @@ struct DecisionView<'a> {
     number: usize,
 }
 
-fn build(seed: f64, policy: &str, w_c: f64) -> Result<Explorer, JsError> {
+fn build(seed: f64, policy: &str, w_c: f64, options: JsValue) -> Result<Explorer, JsError> {
     let seed = seed_from_js(seed)?;
     let policy = Policy::parse(policy).map_err(to_js_error)?;
-    let config = Config::new(policy).with_w_c(w_c);
-    Explorer::new(World::apartment(), config, seed).map_err(to_js_error)
+    let robustness = robustness_from_js(options)?;
+    let config = robustness.config(policy, w_c).map_err(to_js_error)?;
+    Explorer::new(robustness.world(), config, seed).map_err(to_js_error)
 }
 
 /// Cells `[x, y]` as a flat `[x0, y0, x1, y1, …]` array.
@@ -74,18 +74,38 @@ pub struct ExplorationRun {
 #[wasm_bindgen]
 impl ExplorationRun {
     /// A fresh run: the robot at the corridor midpoint after its first scan.
-    /// Bad seed, policy or `w_C` → an `Error` with the core's message.
+    /// `options` are the robustness settings, `{ windows, inflation,
+    /// blacklist, d_min_m, hysteresis_bits, split_cells }` (any subset;
+    /// omitted, the chapter's run). Bad seed, policy, `w_C` or option → an
+    /// `Error` with the core's message.
     #[wasm_bindgen(constructor)]
-    pub fn new(seed: f64, policy: &str, w_c: f64) -> Result<ExplorationRun, JsError> {
+    pub fn new(
+        seed: f64,
+        policy: &str,
+        w_c: f64,
+        options: JsValue,
+    ) -> Result<ExplorationRun, JsError> {
         Ok(Self {
-            explorer: build(seed, policy, w_c)?,
+            explorer: build(seed, policy, w_c, options)?,
         })
     }
 
     /// Starts over; on bad input the current run is kept.
-    pub fn reset(&mut self, seed: f64, policy: &str, w_c: f64) -> Result<(), JsError> {
-        self.explorer = build(seed, policy, w_c)?;
+    pub fn reset(
+        &mut self,
+        seed: f64,
+        policy: &str,
+        w_c: f64,
+        options: JsValue,
+    ) -> Result<(), JsError> {
+        self.explorer = build(seed, policy, w_c, options)?;
         Ok(())
+    }
+
+    /// Targets the blacklist listed, `[{ target: [x, y], decision, choices,
+    /// grew_cells }]` in the order listed (empty when it is off).
+    pub fn blacklisted(&self) -> Result<JsValue, JsError> {
+        to_js(&self.explorer.blacklisted())
     }
 
     /// One move (or in-place rescan) and a scan; `false` once stopped.

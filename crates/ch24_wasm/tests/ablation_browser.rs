@@ -60,7 +60,7 @@ fn ablation_runs_match_the_native_golden_digests() {
 #[wasm_bindgen_test]
 fn one_policy_row_is_the_same_row_and_runs_as_the_whole_table() {
     let whole = ch24_wasm::ablation_table(0.35, 2.0).unwrap();
-    let part = ch24_wasm::ablation_row("nearest", 0.35, 2.0).unwrap();
+    let part = ch24_wasm::ablation_row("nearest", 0.35, 2.0, JsValue::UNDEFINED).unwrap();
     let (rows, runs) = (items(&whole, "rows"), items(&whole, "runs"));
     let (row, part_runs) = (items(&part, "rows"), items(&part, "runs"));
     assert_eq!(row.len(), 1);
@@ -74,8 +74,8 @@ fn one_policy_row_is_the_same_row_and_runs_as_the_whole_table() {
     }
     let digests = |rs: &[JsValue]| rs.iter().map(|r| text(r, "digest")).collect::<Vec<_>>();
     assert_eq!(digests(&part_runs), digests(&runs[2..4]));
-    assert!(ch24_wasm::ablation_row("spiral", 0.35, 2.0).is_err());
-    assert!(ch24_wasm::ablation_row("utility", 0.35, 0.0).is_err());
+    assert!(ch24_wasm::ablation_row("spiral", 0.35, 2.0, JsValue::UNDEFINED).is_err());
+    assert!(ch24_wasm::ablation_row("utility", 0.35, 0.0, JsValue::UNDEFINED).is_err());
 }
 
 #[wasm_bindgen_test]

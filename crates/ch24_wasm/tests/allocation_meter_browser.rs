@@ -2,6 +2,7 @@
 //! release, byte for byte, and a handle that is dropped gives its bytes back.
 
 use ch24_wasm::{live_heap_bytes, ExplorationRun};
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
@@ -20,10 +21,12 @@ fn counts_allocations_reallocations_and_frees() {
 #[wasm_bindgen_test]
 fn a_finished_run_gives_back_all_it_held() {
     let start = live_heap_bytes();
-    let mut run = ExplorationRun::new(3.0, "utility", 0.35).expect("valid settings");
+    let mut run =
+        ExplorationRun::new(3.0, "utility", 0.35, JsValue::UNDEFINED).expect("valid settings");
     run.step_many(200);
     assert!(live_heap_bytes() > start, "a run holds its map");
-    run.reset(4.0, "nearest", 0.0).expect("valid settings");
+    run.reset(4.0, "nearest", 0.0, JsValue::UNDEFINED)
+        .expect("valid settings");
     run.step_many(50);
     drop(run);
     assert_eq!(live_heap_bytes(), start);

@@ -5,6 +5,7 @@
 //! `tests/golden/explore.txt` is the file `cargo test` checks natively, so a
 //! pass means the widget's handle reproduces the native runs bit for bit.
 
+use ch24_explore::explore::Robustness;
 use ch24_wasm::ExplorationRun;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -33,7 +34,8 @@ fn run_to_end_reproduces_every_native_golden_digest() {
     for (name, expected) in golden() {
         let seed: f64 = field(&name, "seed").parse().unwrap();
         let w_c: f64 = field(&name, "w_c").parse().unwrap();
-        let mut run = ExplorationRun::new(seed, field(&name, "policy"), w_c).unwrap();
+        let mut run =
+            ExplorationRun::new(seed, field(&name, "policy"), w_c, JsValue::UNDEFINED).unwrap();
         let summary = run.run_to_end().unwrap();
         assert_eq!(
             get(&summary, "digest").as_string().unwrap(),
@@ -50,7 +52,8 @@ fn deciding_before_the_first_step_leaves_the_run_unchanged() {
     // make its run differ from the native one.
     for (name, expected) in golden() {
         let seed: f64 = field(&name, "seed").parse().unwrap();
-        let mut run = ExplorationRun::new(seed, field(&name, "policy"), 0.35).unwrap();
+        let mut run =
+            ExplorationRun::new(seed, field(&name, "policy"), 0.35, JsValue::UNDEFINED).unwrap();
         run.decide().unwrap();
         run.run_to_end().unwrap();
         assert_eq!(run.digest(), expected, "{name}");
@@ -59,7 +62,7 @@ fn deciding_before_the_first_step_leaves_the_run_unchanged() {
 
 #[wasm_bindgen_test]
 fn summary_has_the_fields_of_the_native_json_row() {
-    let mut run = ExplorationRun::new(1.0, "nearest", 0.35).unwrap();
+    let mut run = ExplorationRun::new(1.0, "nearest", 0.35, JsValue::UNDEFINED).unwrap();
     let s = run.run_to_end().unwrap();
     for key in [
         "policy",
@@ -90,7 +93,7 @@ fn summary_has_the_fields_of_the_native_json_row() {
 
 #[wasm_bindgen_test]
 fn the_map_view_covers_every_cell_and_decisions_carry_candidates() {
-    let mut run = ExplorationRun::new(2.0, "utility", 0.35).unwrap();
+    let mut run = ExplorationRun::new(2.0, "utility", 0.35, JsValue::UNDEFINED).unwrap();
     assert_eq!(run.cell_count(), run.width() * run.height());
     assert_eq!((run.width(), run.height()), (80, 60));
     assert!(!run.log_odds_ptr().is_null());
@@ -124,14 +127,106 @@ fn bad_seed_policy_and_w_c_are_refused_with_the_cores_message() {
         let e: JsValue = r.err().expect("refused").into();
         get(&e, "message").as_string().unwrap()
     };
-    assert!(message(ExplorationRun::new(1.0, "random", 0.35)).contains("unknown policy"));
-    assert!(message(ExplorationRun::new(1.0, "utility", -3.0)).contains("w_C"));
-    assert!(message(ExplorationRun::new(1.0, "utility", f64::NAN)).contains("w_C"));
-    assert!(message(ExplorationRun::new(1.0, "utility", 2.5)).contains("w_C"));
-    assert!(message(ExplorationRun::new(1e99, "utility", 0.35)).contains("seed"));
-    assert!(message(ExplorationRun::new(1.5, "utility", 0.35)).contains("seed"));
+    assert!(
+        message(ExplorationRun::new(1.0, "random", 0.35, JsValue::UNDEFINED))
+            .contains("unknown policy")
+    );
+    assert!(message(ExplorationRun::new(
+        1.0,
+        "utility",
+        -3.0,
+        JsValue::UNDEFINED
+    ))
+    .contains("w_C"));
+    assert!(message(ExplorationRun::new(
+        1.0,
+        "utility",
+        f64::NAN,
+        JsValue::UNDEFINED
+    ))
+    .contains("w_C"));
+    assert!(message(ExplorationRun::new(1.0, "utility", 2.5, JsValue::UNDEFINED)).contains("w_C"));
+    assert!(message(ExplorationRun::new(
+        1e99,
+        "utility",
+        0.35,
+        JsValue::UNDEFINED
+    ))
+    .contains("seed"));
+    assert!(message(ExplorationRun::new(
+        1.5,
+        "utility",
+        0.35,
+        JsValue::UNDEFINED
+    ))
+    .contains("seed"));
     // A refused reset keeps the current run.
-    let mut run = ExplorationRun::new(3.0, "utility", 0.35).unwrap();
-    assert!(run.reset(1.0, "utility", 9.0).is_err());
+    let mut run = ExplorationRun::new(3.0, "utility", 0.35, JsValue::UNDEFINED).unwrap();
+    assert!(run.reset(1.0, "utility", 9.0, JsValue::UNDEFINED).is_err());
     assert_eq!(run.seed(), 3.0);
+}
+
+/// The options object the widget builds from its attributes.
+fn options_of(r: &Robustness) -> JsValue {
+    let o = js_sys::Object::new();
+    let set = |k: &str, v: JsValue| js_sys::Reflect::set(&o, &JsValue::from_str(k), &v).unwrap();
+    set("windows", r.windows.into());
+    set("inflation", (r.inflation as f64).into());
+    set("blacklist", r.blacklist.into());
+    set("d_min_m", r.d_min_m.into());
+    set("hysteresis_bits", r.hysteresis_bits.into());
+    set("split_cells", (r.split_cells as f64).into());
+    o.into()
+}
+
+#[wasm_bindgen_test]
+fn failure_mode_and_remedy_runs_reproduce_their_native_golden_digests() {
+    let entries =
+        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/robustness.txt"));
+    assert_eq!(entries.len(), 7);
+    for (name, expected) in entries {
+        let r = Robustness::from_description(&name).unwrap();
+        let seed: f64 = field(&name, "seed").parse().unwrap();
+        let w_c: f64 = field(&name, "w_c").parse().unwrap();
+        let mut run =
+            ExplorationRun::new(seed, field(&name, "policy"), w_c, options_of(&r)).unwrap();
+        run.run_to_end().unwrap();
+        assert_eq!(run.digest(), expected, "{name}");
+        let listed: js_sys::Array = run.blacklisted().unwrap().into();
+        // Every golden run with the blacklist on lists a target; off, none.
+        assert_eq!(listed.length() > 0, r.blacklist, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn bad_robustness_options_are_refused_with_a_message() {
+    let message = |options: JsValue| -> String {
+        let e: JsValue = ExplorationRun::new(1.0, "utility", 0.35, options)
+            .err()
+            .expect("refused")
+            .into();
+        get(&e, "message").as_string().unwrap()
+    };
+    let with = |k: &str, v: JsValue| {
+        let o = js_sys::Object::new();
+        js_sys::Reflect::set(&o, &JsValue::from_str(k), &v).unwrap();
+        JsValue::from(o)
+    };
+    assert!(message(with("inflation", 9.0.into())).contains("inflation"));
+    assert!(message(with("inflation", 1.5.into())).contains("robustness options"));
+    assert!(message(with("d_min_m", f64::NAN.into())).contains("d_min"));
+    assert!(message(with("hysteresis_bits", (-1.0).into())).contains("hysteresis"));
+    assert!(message(with("split_cells", 61.0.into())).contains("60"));
+    assert!(message(with("window", true.into())).contains("unknown field"));
+    assert!(message(JsValue::from_str("windows")).contains("robustness options"));
+    // An empty object and null are the chapter's run.
+    for options in [js_sys::Object::new().into(), JsValue::NULL] {
+        let mut run = ExplorationRun::new(2.0, "nearest", 0.35, options).unwrap();
+        run.run_to_end().unwrap();
+        let (_, expected) = golden()
+            .into_iter()
+            .find(|(n, _)| n == "explore/policy=nearest/seed=2/w_c=0.35")
+            .unwrap();
+        assert_eq!(run.digest(), expected);
+    }
 }

@@ -15,6 +15,7 @@
 use serde::Serialize;
 
 use crate::explore::Policy;
+use crate::explore::Robustness;
 use crate::explore::World;
 use crate::explore::{Config, Explorer, Summary};
 
@@ -98,6 +99,20 @@ pub fn ablation_of(
     seeds: u64,
 ) -> Result<Ablation, String> {
     ablation_configured(world, policies, seeds, |p| Config::new(p).with_w_c(w_c))
+}
+
+/// [`ablation_of`] in the world and configuration `robustness` gives: the
+/// live table follows the chaser's robustness panel with this.
+pub fn ablation_under(
+    robustness: &Robustness,
+    policies: &[Policy],
+    w_c: f64,
+    seeds: u64,
+) -> Result<Ablation, String> {
+    robustness.validate()?;
+    ablation_configured(&robustness.world(), policies, seeds, |p| {
+        robustness.configure(Config::new(p).with_w_c(w_c))
+    })
 }
 
 /// [`ablation_of`] with each policy's configuration made by `config` (the

@@ -14,6 +14,12 @@
 //!   watch, so a long drive that maps as it goes is never listed. Cost: a
 //!   frontier that would have resolved with more patience is given up, and
 //!   a run ends with frontiers drawn but all listed (`AllBlacklisted`).
+//!   The list is kept for the whole run. Clearing it whenever the map grows
+//!   was measured on the apartment with windows (seeds 1–10): coverage moved
+//!   by under 0.3 points, but a robot that had grown the map elsewhere drove
+//!   back to the pane to list it again, and nearest-frontier's runs then
+//!   ended on the gain-per-cost floor instead of saying that every frontier
+//!   left is listed.
 //! * **Minimum target distance** `d_min` (the chapter's exercise 6):
 //!   candidates whose target is cheaper to reach than `d_min` metres are
 //!   dropped while any other remains. It ends nearest-frontier's rescans in
@@ -59,8 +65,20 @@ impl BlacklistRule {
 /// The run's listed targets and the one being watched.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Blacklist {
-    listed: Vec<[usize; 2]>,
+    listed: Vec<Listed>,
     watch: Option<Watch>,
+}
+
+/// A listed target and why: chosen `choices` decisions in a row while the
+/// known map grew by `grew_cells`, fewer than the rule asks (negative when
+/// rescans pushed known cells back into the unknown band).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Listed {
+    pub target: [usize; 2],
+    /// The decision (counted from 1) that listed it.
+    pub decision: usize,
+    pub choices: usize,
+    pub grew_cells: i64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,18 +96,18 @@ pub(crate) fn near(a: [usize; 2], b: [usize; 2], r: usize) -> bool {
 
 impl Blacklist {
     /// Targets listed so far, in the order they were listed.
-    pub fn listed(&self) -> &[[usize; 2]] {
+    pub fn listed(&self) -> &[Listed] {
         &self.listed
     }
 
     /// Whether a frontier region lies on the list: any of its cells within
     /// the radius of a listed target.
     pub fn covers(&self, frontier: &Frontier, rule: &BlacklistRule) -> bool {
-        self.listed.iter().any(|&t| {
+        self.listed.iter().any(|l| {
             frontier
                 .cells
                 .iter()
-                .any(|&c| near(c, t, rule.radius_cells))
+                .any(|&c| near(c, l.target, rule.radius_cells))
         })
     }
 
@@ -103,9 +121,16 @@ impl Blacklist {
         candidates.retain(|c| !self.covers(&frontiers[c.frontier], rule));
     }
 
-    /// Records that `target` was chosen with `known` cells resolved; returns
-    /// `true` when this choice lists it (the caller then chooses again).
-    pub fn judge(&mut self, target: [usize; 2], known: usize, rule: &BlacklistRule) -> bool {
+    /// Records that `target` was chosen at `decision` with `known` cells
+    /// resolved; returns `true` when this choice lists it (the caller then
+    /// chooses again).
+    pub fn judge(
+        &mut self,
+        target: [usize; 2],
+        known: usize,
+        decision: usize,
+        rule: &BlacklistRule,
+    ) -> bool {
         match &mut self.watch {
             Some(w) if known >= w.known_at_start + rule.min_growth_cells => {
                 // The map grew: whatever was pursued is working.
@@ -118,7 +143,12 @@ impl Blacklist {
             Some(w) if near(w.target, target, rule.radius_cells) => {
                 w.decisions += 1;
                 if w.decisions >= rule.patience {
-                    self.listed.push(w.target);
+                    self.listed.push(Listed {
+                        target: w.target,
+                        decision,
+                        choices: w.decisions,
+                        grew_cells: known as i64 - w.known_at_start as i64,
+                    });
                     self.watch = None;
                     return true;
                 }
@@ -154,10 +184,16 @@ mod tests {
             radius_cells: 2,
         };
         let mut b = Blacklist::default();
-        assert!(!b.judge([10, 10], 100, &rule));
-        assert!(!b.judge([11, 10], 105, &rule)); // the same target, 5 cells gained
-        assert!(b.judge([10, 11], 109, &rule)); // 9 < 10: listed
-        assert_eq!(b.listed(), &[[10, 10]]);
+        assert!(!b.judge([10, 10], 100, 1, &rule));
+        assert!(!b.judge([11, 10], 105, 2, &rule)); // the same target, 5 cells gained
+        assert!(b.judge([10, 11], 109, 3, &rule)); // 9 < 10: listed
+        let why = Listed {
+            target: [10, 10],
+            decision: 3,
+            choices: 3,
+            grew_cells: 9,
+        };
+        assert_eq!(b.listed(), &[why]);
     }
 
     #[test]
@@ -168,19 +204,20 @@ mod tests {
             radius_cells: 2,
         };
         let mut b = Blacklist::default();
-        assert!(!b.judge([10, 10], 100, &rule));
-        assert!(!b.judge([10, 10], 110, &rule)); // grew by 10: a fresh watch
-        assert!(!b.judge([30, 30], 111, &rule)); // another target
-        assert!(b.judge([30, 30], 112, &rule));
-        assert_eq!(b.listed(), &[[30, 30]]);
+        assert!(!b.judge([10, 10], 100, 1, &rule));
+        assert!(!b.judge([10, 10], 110, 2, &rule)); // grew by 10: a fresh watch
+        assert!(!b.judge([30, 30], 111, 3, &rule)); // another target
+        assert!(b.judge([30, 30], 112, 4, &rule));
+        assert_eq!(b.listed()[0].target, [30, 30]);
+        assert_eq!(b.listed()[0].grew_cells, 1);
     }
 
     #[test]
     fn a_region_near_a_listed_target_is_covered() {
         let rule = BlacklistRule::default();
         let mut b = Blacklist::default();
-        for _ in 0..rule.patience {
-            b.judge([5, 5], 0, &rule);
+        for k in 0..rule.patience {
+            b.judge([5, 5], 0, k + 1, &rule);
         }
         let region = |cells: Vec<[usize; 2]>| Frontier {
             size: cells.len(),

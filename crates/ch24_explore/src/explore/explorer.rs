@@ -54,7 +54,7 @@ use crate::explore::lawnmower::Lawnmower;
 use crate::explore::InfoGainEstimator;
 use crate::explore::NavField;
 use crate::explore::World;
-use crate::explore::{apply_min_distance, Blacklist};
+use crate::explore::{apply_min_distance, Blacklist, Listed};
 use crate::explore::{detect_frontiers, split_frontier, Frontier};
 use crate::explore::{gain_rate, score_candidates, Candidate};
 use crate::explore::{integrate_scan, simulate_scan, Pose, ScanScratch};
@@ -84,6 +84,9 @@ pub struct Explorer {
     consecutive_stall: usize,
     decisions: usize,
     since_decide: usize,
+    /// The step count when the last decision was made: a decision made
+    /// before a step (as the widget shows the first one) is that step's.
+    decided_at: Option<usize>,
     lawnmower: Lawnmower,
     initial_entropy: f64,
     scan_scratch: ScanScratch,
@@ -121,6 +124,7 @@ impl Explorer {
             consecutive_stall: 0,
             decisions: 0,
             since_decide: 0,
+            decided_at: None,
             lawnmower,
             initial_entropy,
             scan_scratch: ScanScratch::default(),
@@ -209,7 +213,7 @@ impl Explorer {
         self.decisions
     }
     /// Targets the blacklist has listed (empty when it is off).
-    pub fn blacklisted(&self) -> &[[usize; 2]] {
+    pub fn blacklisted(&self) -> &[Listed] {
         self.blacklist.listed()
     }
     pub fn initial_entropy_bits(&self) -> f64 {
@@ -227,6 +231,7 @@ impl Explorer {
         }
         self.decisions += 1;
         self.since_decide = 0;
+        self.decided_at = Some(self.steps);
         self.decision = Some(d);
         self.decision.as_ref().expect("just set")
     }
@@ -291,7 +296,7 @@ impl Explorer {
             let (list, frontiers) = (&mut self.blacklist, &self.frontiers);
             let known = self.grid.resolved_count(&th);
             while let Some(best) = candidates.first() {
-                if !list.judge(best.target, known, &rule) {
+                if !list.judge(best.target, known, self.decisions + 1, &rule) {
                     break;
                 }
                 list.drop_covered(&mut candidates, frontiers, &rule);
@@ -411,7 +416,10 @@ impl Explorer {
         let replan = self.config.policy != Policy::Lawnmower
             && self.since_decide >= self.config.replan_every.max(1)
             && (self.config.hysteresis_bits > 0.0 || !self.target_still_open());
-        if self.path.is_empty() || replan {
+        // A decision already made since the last step (by `decide`) is this
+        // step's: deciding again would count it twice and judge it twice.
+        let decided = self.decided_at == Some(self.steps);
+        if (self.path.is_empty() || replan) && !decided {
             self.decide();
             if self.stop.is_some() {
                 return false;

@@ -13,6 +13,7 @@ mod lawnmower;
 mod nav_field;
 mod pgm;
 mod policy;
+mod robustness;
 mod sensor;
 mod stopping;
 mod trace;
@@ -20,10 +21,10 @@ mod utility;
 mod world;
 
 pub use self::ablation::{
-    ablation, ablation_configured, ablation_of, aggregate, median, run_configured, run_one,
-    Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
+    ablation, ablation_configured, ablation_of, ablation_under, aggregate, median, run_configured,
+    run_one, Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
 };
-pub use self::blacklist::{apply_min_distance, Blacklist, BlacklistRule};
+pub use self::blacklist::{apply_min_distance, Blacklist, BlacklistRule, Listed};
 pub use self::config::{
     Config, D_MIN_MAX, HYSTERESIS_MAX, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP,
 };
@@ -41,6 +42,7 @@ pub use self::lawnmower::boustrophedon;
 pub use self::nav_field::{inflated, NavField};
 pub use self::pgm::{belief_from_pgm, parse_pgm, trinary, Pgm, Trinary};
 pub use self::policy::Policy;
+pub use self::robustness::{Robustness, INFLATION_MAX, SPLIT_CELLS_MAX};
 pub use self::sensor::{
     beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, Pose, RangeSensor,
     Scan, ScanScratch, SensingParams,

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::digest::Digest;
-use crate::explore::{Candidate, Explorer, Policy};
+use crate::explore::{detect_frontiers, Candidate, Explorer, Policy};
 
 /// Why a run ended: the chapter's three (`NoFrontiers`, `GainRate`, `Budget`),
 /// three more that a bounded, steppable run needs (`StepCap`, `Stalled`,
@@ -28,6 +28,33 @@ pub enum StopReason {
 }
 
 impl StopReason {
+    pub const ALL: [StopReason; 8] = [
+        StopReason::NoFrontiers,
+        StopReason::GainRate,
+        StopReason::Budget,
+        StopReason::StepCap,
+        StopReason::Stalled,
+        StopReason::SweepDone,
+        StopReason::Unreachable,
+        StopReason::AllBlacklisted,
+    ];
+
+    /// Why the run ended, in the words the widget prints after "Stopped: ".
+    pub fn words(&self) -> &'static str {
+        match self {
+            StopReason::NoFrontiers => "no frontier is left on the map",
+            StopReason::GainRate => "no candidate buys enough bits per metre (I/C below ε)",
+            StopReason::Budget => "the distance budget is spent",
+            StopReason::StepCap => "the step cap was reached",
+            StopReason::Stalled => "stalled: it kept rescanning the frontier under its wheels",
+            StopReason::SweepDone => "the lawnmower finished its script",
+            StopReason::Unreachable => {
+                "frontiers remain, but none can be reached through the mapped (inflated) free space"
+            }
+            StopReason::AllBlacklisted => "frontiers remain, every reachable one blacklisted",
+        }
+    }
+
     pub fn as_str(&self) -> &'static str {
         match self {
             StopReason::NoFrontiers => "no_frontiers",
@@ -96,6 +123,11 @@ pub struct Summary {
     pub digest: String,
     pub distance_to_90_m: Option<f64>,
     pub distance_to_99_m: Option<f64>,
+    /// Frontier regions (of at least `min_frontier_size` cells) on the final
+    /// map: what a run that "finished" still leaves unexplored.
+    pub frontiers_left: usize,
+    /// Targets the blacklist listed (0 when it is off).
+    pub blacklisted: usize,
 }
 
 /// What a run reports about itself, read through its accessors.
@@ -148,6 +180,13 @@ impl Explorer {
             digest: self.digest(),
             distance_to_90_m: first(&|t| t.cells_resolved >= 0.90),
             distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
+            frontiers_left: detect_frontiers(
+                self.grid(),
+                &self.config().thresholds,
+                self.config().min_frontier_size,
+            )
+            .len(),
+            blacklisted: self.blacklisted().len(),
         }
     }
 }

@@ -1,0 +1,209 @@
+//! The failure modes and remedies one Frontier Chaser run is given, as one
+//! value: what the widget's robustness panel, its attributes, the live table
+//! and the golden entries all pass to the core.
+//!
+//! The failure modes change the world or the planner (windows, inflation);
+//! the remedies change the explorer (blacklist, `d_min`, hysteresis,
+//! centroid splitting). [`Robustness::default`] is the chapter's run: no
+//! window, one cell of inflation, every remedy off.
+
+use serde::{Deserialize, Serialize};
+
+use crate::explore::{BlacklistRule, Config, Policy, World};
+
+/// The most obstacle inflation accepted, cells: at 4 (0.6 m) every doorway
+/// of the apartment is closed, so more shows nothing new.
+pub const INFLATION_MAX: usize = 4;
+/// The largest region size centroid splitting takes, cells.
+pub const SPLIT_CELLS_MAX: usize = 60;
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+#[serde(default, deny_unknown_fields)]
+pub struct Robustness {
+    /// The apartment with its two windows (glass returns no echo).
+    pub windows: bool,
+    /// Obstacle inflation of the navigation field, cells (the chapter's 1;
+    /// 3 closes the 0.9 m doorways).
+    pub inflation: usize,
+    /// The blacklist of targets that fail to grow the map, with
+    /// [`BlacklistRule::default`].
+    pub blacklist: bool,
+    /// Minimum target distance, metres of path (0 = off).
+    pub d_min_m: f64,
+    /// Hysteresis margin, bits (0 = off).
+    pub hysteresis_bits: f64,
+    /// Centroid splitting: regions over this many cells are split (0 = off).
+    pub split_cells: usize,
+}
+
+impl Default for Robustness {
+    fn default() -> Self {
+        let chapter = Config::new(Policy::Utility);
+        Self {
+            windows: false,
+            inflation: chapter.inflation,
+            blacklist: chapter.blacklist.is_some(),
+            d_min_m: chapter.d_min_m,
+            hysteresis_bits: chapter.hysteresis_bits,
+            split_cells: chapter.split_cells,
+        }
+    }
+}
+
+impl Robustness {
+    /// The world these settings explore.
+    pub fn world(&self) -> World {
+        if self.windows {
+            World::apartment_with_windows()
+        } else {
+            World::apartment()
+        }
+    }
+
+    /// `config` with these settings applied (the rest untouched).
+    pub fn configure(&self, mut config: Config) -> Config {
+        config.inflation = self.inflation;
+        config.blacklist = self.blacklist.then(BlacklistRule::default);
+        config.d_min_m = self.d_min_m;
+        config.hysteresis_bits = self.hysteresis_bits;
+        config.split_cells = self.split_cells;
+        config
+    }
+
+    /// The run's configuration for `policy` at `w_c`, checked.
+    pub fn config(&self, policy: Policy, w_c: f64) -> Result<Config, String> {
+        self.validate()?;
+        let config = self.configure(Config::new(policy).with_w_c(w_c));
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Refuses what [`Config::validate`] does not cover: inflation and split sizes.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.inflation > INFLATION_MAX {
+            return Err(format!(
+                "inflation must be a whole number of cells in [0, {INFLATION_MAX}] (got {})",
+                self.inflation
+            ));
+        }
+        if self.split_cells > SPLIT_CELLS_MAX {
+            return Err(format!(
+                "centroid splitting takes regions of 0 (off) to {SPLIT_CELLS_MAX} cells (got {})",
+                self.split_cells
+            ));
+        }
+        Ok(())
+    }
+
+    /// The settings that differ from the chapter's, as `key=value` parts of a
+    /// golden entry's name (`window=on/blacklist=on`); empty for the default.
+    pub fn describe(&self) -> Vec<String> {
+        let d = Self::default();
+        let on = |b: bool| if b { "on" } else { "off" };
+        let mut parts = Vec::new();
+        if self.windows != d.windows {
+            parts.push(format!("window={}", on(self.windows)));
+        }
+        if self.inflation != d.inflation {
+            parts.push(format!("inflation={}", self.inflation));
+        }
+        if self.blacklist != d.blacklist {
+            parts.push(format!("blacklist={}", on(self.blacklist)));
+        }
+        if self.d_min_m != d.d_min_m {
+            parts.push(format!("d_min={}", self.d_min_m));
+        }
+        if self.hysteresis_bits != d.hysteresis_bits {
+            parts.push(format!("hysteresis={}", self.hysteresis_bits));
+        }
+        if self.split_cells != d.split_cells {
+            parts.push(format!("split={}", self.split_cells));
+        }
+        parts
+    }
+
+    /// Reads the parts [`Self::describe`] writes (other `key=value` parts are
+    /// ignored, so a whole golden name can be given).
+    pub fn from_description(name: &str) -> Result<Self, String> {
+        let mut r = Self::default();
+        for part in name.split('/') {
+            let Some((key, value)) = part.split_once('=') else {
+                continue;
+            };
+            let bad = || format!("{part:?}: not a value for {key}");
+            let flag = || match value {
+                "on" => Ok(true),
+                "off" => Ok(false),
+                _ => Err(bad()),
+            };
+            match key {
+                "window" => r.windows = flag()?,
+                "inflation" => r.inflation = value.parse().map_err(|_| bad())?,
+                "blacklist" => r.blacklist = flag()?,
+                "d_min" => r.d_min_m = value.parse().map_err(|_| bad())?,
+                "hysteresis" => r.hysteresis_bits = value.parse().map_err(|_| bad())?,
+                "split" => r.split_cells = value.parse().map_err(|_| bad())?,
+                _ => {}
+            }
+        }
+        r.validate()?;
+        Ok(r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_is_the_chapters_run() {
+        let r = Robustness::default();
+        assert!(r.describe().is_empty());
+        let c = Config::new(Policy::Nearest).with_w_c(0.5);
+        assert_eq!(r.configure(c.clone()), c);
+        assert_eq!(r.world(), World::apartment());
+    }
+
+    #[test]
+    fn a_description_reads_back_to_the_same_settings() {
+        let r = Robustness {
+            windows: true,
+            inflation: 3,
+            blacklist: true,
+            d_min_m: 0.5,
+            hysteresis_bits: 2.5,
+            split_cells: 12,
+        };
+        let name = format!("explore/policy=utility/{}", r.describe().join("/"));
+        assert_eq!(Robustness::from_description(&name), Ok(r));
+        assert!(Robustness::from_description("window=maybe").is_err());
+        assert!(Robustness::from_description("inflation=9").is_err());
+    }
+
+    #[test]
+    fn out_of_range_settings_are_refused_with_the_range() {
+        let bad = |r: Robustness| r.config(Policy::Utility, 0.35).unwrap_err();
+        let base = Robustness::default();
+        assert!(bad(Robustness {
+            inflation: INFLATION_MAX + 1,
+            ..base
+        })
+        .contains("[0, 4]"));
+        assert!(bad(Robustness {
+            split_cells: SPLIT_CELLS_MAX + 1,
+            ..base
+        })
+        .contains("60"));
+        assert!(bad(Robustness {
+            d_min_m: f64::NAN,
+            ..base
+        })
+        .contains("d_min"));
+        assert!(bad(Robustness {
+            hysteresis_bits: -1.0,
+            ..base
+        })
+        .contains("hysteresis"));
+    }
+}
