@@ -3,4 +3,4 @@
 /**
  * How the robot picks among the candidates.
  */
-export type DetourPolicy = "entropy_greedy" | "goal_greedy";
+export type DetourPolicy = "entropy_greedy" | "goal_greedy" | "pomcp";

@@ -83,9 +83,9 @@ fn info_and_net_differ_by_the_entropy_the_motion_adds() {
 #[test]
 fn entropy_greedy_chooses_the_detour_at_default_noise() {
     let scores = start_candidates(&DetourConfig::default()).unwrap();
-    let chosen = &scores[Policy::EntropyGreedy.choose(&scores)];
+    let chosen = &scores[Policy::EntropyGreedy.choose(&scores).unwrap()];
     assert_eq!(chosen.kind, CandidateKind::AlcoveDetour);
-    let goal = &scores[Policy::GoalGreedy.choose(&scores)];
+    let goal = &scores[Policy::GoalGreedy.choose(&scores).unwrap()];
     assert_eq!(goal.kind, CandidateKind::DirectToGoal);
 }
 
@@ -125,7 +125,7 @@ fn flip_noise_lies_in_the_slider_range() {
     assert!(flip > 0.0 && flip < 0.5, "flip {flip}");
     let argmax = |noise: f64| {
         let s = start_candidates(&DetourConfig::with_noise(noise)).unwrap();
-        s[Policy::EntropyGreedy.choose(&s)].kind
+        s[Policy::EntropyGreedy.choose(&s).unwrap()].kind
     };
     assert_eq!(argmax(flip - 1e-4), CandidateKind::AlcoveDetour);
     assert_eq!(argmax(flip + 1e-4), CandidateKind::DirectToGoal);

@@ -86,7 +86,7 @@ impl DetourSession {
     /// Index into `candidates()` of what the session's policy would choose.
     #[wasm_bindgen(js_name = choiceIndex)]
     pub fn choice_index(&self) -> usize {
-        self.policy.choose(&self.detour.candidates())
+        self.detour.choice_index(self.policy)
     }
 
     /// One decision with the session's policy: the step record, or `undefined`

@@ -98,15 +98,18 @@ impl CandidateKind {
         }
     }
 
-    /// The commanded displacement in cells, from the robot's MAP cell.
+    /// The commanded displacement in cells, from the robot's MAP cell. Moves
+    /// toward the alcove or the goal are cut to the corridor's longest leg.
     pub fn shift(self, corridor: &Corridor, map_cell: usize) -> i64 {
         let spacing = corridor.door_spacing_cells as i64;
         match self {
             Self::HoldAndScan => 0,
             Self::Forward(k) => k as i64 * spacing,
             Self::Back(k) => -(k as i64) * spacing,
-            Self::AlcoveDetour => corridor.alcove_cell as i64 - map_cell as i64,
-            Self::DirectToGoal => corridor.goal_cell as i64 - map_cell as i64,
+            Self::AlcoveDetour => {
+                corridor.clip_to_leg(corridor.alcove_cell as i64 - map_cell as i64)
+            }
+            Self::DirectToGoal => corridor.clip_to_leg(corridor.goal_cell as i64 - map_cell as i64),
         }
     }
 }
@@ -136,7 +139,8 @@ pub struct CandidateScore {
     pub utility: f64,
 }
 
-/// Scores every candidate whose MAP end point lies inside the corridor.
+/// Scores every candidate whose MAP end point lies inside the corridor and
+/// whose move fits in one leg.
 pub fn score_candidates(belief: &Belief, model: &Model) -> Vec<CandidateScore> {
     let corridor = &model.corridor;
     let map_cell = belief.map_cell();
@@ -144,11 +148,18 @@ pub fn score_candidates(belief: &Belief, model: &Model) -> Vec<CandidateScore> {
         .iter()
         .filter_map(|&kind| {
             let shift = kind.shift(corridor, map_cell);
-            corridor
-                .reachable(map_cell, shift)
+            (corridor.reachable(map_cell, shift) && corridor.within_leg(shift))
                 .then(|| score_one(belief, model, kind, shift, map_cell))
         })
         .collect()
+}
+
+/// One candidate scored at `belief` (which must be reachable; the POMCP
+/// search scores its macro-actions through this, so both share `U`).
+pub(crate) fn score_kind(belief: &Belief, model: &Model, kind: CandidateKind) -> CandidateScore {
+    let map_cell = belief.map_cell();
+    let shift = kind.shift(&model.corridor, map_cell);
+    score_one(belief, model, kind, shift, map_cell)
 }
 
 fn score_one(
@@ -190,28 +201,45 @@ pub enum Policy {
     EntropyGreedy,
     /// Straight to the goal under the MAP hypothesis, ignoring information.
     GoalGreedy,
+    /// A POMCP search over detour / direct / wait-and-scan with the same `U`
+    /// summed over a horizon ([`crate::detour::pomcp`]; exercise 7).
+    Pomcp,
 }
 
 impl Policy {
-    pub const ALL: [Policy; 2] = [Policy::EntropyGreedy, Policy::GoalGreedy];
+    pub const ALL: [Policy; 3] = [Policy::EntropyGreedy, Policy::GoalGreedy, Policy::Pomcp];
 
     pub fn name(self) -> &'static str {
         match self {
             Policy::EntropyGreedy => "entropy_greedy",
             Policy::GoalGreedy => "goal_greedy",
+            Policy::Pomcp => "pomcp",
         }
     }
 
-    /// Index of the chosen candidate. `candidates` always holds hold-and-scan
-    /// and direct-to-goal (both end inside the corridor), so this never fails
-    /// on a list from [`score_candidates`]; an empty list gives 0.
-    pub fn choose(self, candidates: &[CandidateScore]) -> usize {
+    /// The policy with this name, or an error listing the names.
+    pub fn parse(name: &str) -> Result<Self, DetourError> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
+            .ok_or_else(|| DetourError::UnknownPolicy(name.to_string()))
+    }
+
+    /// Index of the chosen candidate for the policies that read only the
+    /// scored list; `None` for [`Policy::Pomcp`], which needs a search
+    /// ([`crate::detour::Detour::choice_index`] runs it). `candidates` always
+    /// holds hold-and-scan and direct-to-goal, so a list from
+    /// [`score_candidates`] always gets a choice; an empty list gives 0.
+    pub fn choose(self, candidates: &[CandidateScore]) -> Option<usize> {
         match self {
-            Policy::EntropyGreedy => argmax_utility(candidates),
-            Policy::GoalGreedy => candidates
-                .iter()
-                .position(|c| c.kind == CandidateKind::DirectToGoal)
-                .unwrap_or(0),
+            Policy::EntropyGreedy => Some(argmax_utility(candidates)),
+            Policy::GoalGreedy => Some(
+                candidates
+                    .iter()
+                    .position(|c| c.kind == CandidateKind::DirectToGoal)
+                    .unwrap_or(0),
+            ),
+            Policy::Pomcp => None,
         }
     }
 }

@@ -3,7 +3,8 @@
 
 use crate::detour::detector::DoorDetector;
 use crate::detour::errors::DetourError;
-use crate::detour::{Belief, Corridor, CorridorLayout, MotionKernel};
+use crate::detour::pomcp::PomcpParams;
+use crate::detour::{Belief, Corridor, CorridorLayout, LayoutName, MotionKernel};
 use serde::Serialize;
 
 /// The detector noise the chapter's figures use.
@@ -60,6 +61,8 @@ pub struct DetourConfig {
     /// A trial succeeds when the true position ends within this many metres of
     /// the goal. 1.0 m is under half a door spacing: ending at the wrong door fails.
     pub success_tolerance_m: f64,
+    /// The lookahead policy's budget ([`crate::detour::Policy::Pomcp`]).
+    pub pomcp: PomcpParams,
 }
 
 impl Default for DetourConfig {
@@ -71,6 +74,7 @@ impl Default for DetourConfig {
             layout: CorridorLayout::default(),
             step_cap: 30,
             success_tolerance_m: 1.0,
+            pomcp: PomcpParams::default(),
         }
     }
 }
@@ -83,8 +87,18 @@ impl DetourConfig {
         }
     }
 
+    /// A named layout at a given noise, every other setting at its default.
+    pub fn with_layout(layout: LayoutName, noise: f64) -> Self {
+        Self {
+            noise,
+            layout: layout.layout(),
+            ..Self::default()
+        }
+    }
+
     pub fn validate(&self) -> Result<(), DetourError> {
         DoorDetector::new(self.noise)?;
+        self.pomcp.validate()?;
         if !(0.0..=0.5).contains(&self.slip) {
             return Err(DetourError::SlipOutOfRange(self.slip));
         }

@@ -18,7 +18,16 @@
 //!
 //! Everything else is plain wall. The door detector (in
 //! [`crate::detour`]) answers with a [`Feature`].
+//!
+//! The two-away layout ([`CorridorLayout::two_away`], exercise 7) is the same
+//! corridor driven in legs of at most one door spacing (2.5 m) between scans.
+//! The alcove, 3.75 m behind the rear hypothesis, is then two macro-actions
+//! away: the first leg toward it is a whole door spacing, lands both hypotheses
+//! in front of doors and is worth exactly 0 bits, like every other first move;
+//! only the second leg (1.25 m) puts one hypothesis at the alcove and the other
+//! at plain wall.
 
+use crate::detour::errors::DetourError;
 use serde::Serialize;
 
 /// What the door detector can report about the patch of wall beside the robot.
@@ -66,6 +75,11 @@ pub struct CorridorLayout {
     pub alcove_width_m: f64,
     pub start_hypotheses_m: Vec<f64>,
     pub goal_m: f64,
+    /// The longest move one decision may command (a whole number of cells);
+    /// `None`: any move inside the corridor. A longer move toward the alcove or
+    /// the goal is cut to this leg, and door-spacing moves longer than it are
+    /// not offered.
+    pub max_leg_m: Option<f64>,
 }
 
 impl Default for CorridorLayout {
@@ -80,7 +94,58 @@ impl Default for CorridorLayout {
             alcove_width_m: 0.75,
             start_hypotheses_m: vec![7.5, 10.0],
             goal_m: 17.5,
+            max_leg_m: None,
         }
+    }
+}
+
+impl CorridorLayout {
+    /// The chapter's corridor (the default).
+    pub fn chapter() -> Self {
+        Self::default()
+    }
+
+    /// The chapter's corridor driven in legs of one door spacing, which puts the
+    /// alcove two macro-actions from the start (see the module notes).
+    pub fn two_away() -> Self {
+        Self {
+            max_leg_m: Some(2.5),
+            ..Self::default()
+        }
+    }
+}
+
+/// The layouts a reader can pick by name (`--layout`, the widget's `layout`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LayoutName {
+    Chapter,
+    TwoAway,
+}
+
+impl LayoutName {
+    pub const ALL: [LayoutName; 2] = [LayoutName::Chapter, LayoutName::TwoAway];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Chapter => "chapter",
+            Self::TwoAway => "two_away",
+        }
+    }
+
+    pub fn layout(self) -> CorridorLayout {
+        match self {
+            Self::Chapter => CorridorLayout::chapter(),
+            Self::TwoAway => CorridorLayout::two_away(),
+        }
+    }
+
+    /// The layout with this name, or an error listing the names.
+    pub fn parse(name: &str) -> Result<Self, DetourError> {
+        Self::ALL
+            .into_iter()
+            .find(|l| l.name() == name)
+            .ok_or_else(|| DetourError::UnknownLayout(name.to_string()))
     }
 }
 
@@ -93,6 +158,8 @@ pub struct Corridor {
     pub alcove_cell: usize,
     pub goal_cell: usize,
     pub start_cells: Vec<usize>,
+    /// [`CorridorLayout::max_leg_m`] in cells.
+    pub max_leg_cells: Option<usize>,
 }
 
 impl Default for Corridor {
@@ -141,6 +208,13 @@ impl Corridor {
         if start_cells.is_empty() {
             return Err("at least one start hypothesis is needed".into());
         }
+        let max_leg_cells = match layout.max_leg_m {
+            None => None,
+            Some(leg) => match whole_cells(leg, cell_m, "longest leg")? {
+                0 => return Err("the longest leg must be at least one cell".into()),
+                c => Some(c),
+            },
+        };
 
         let mut features = vec![Feature::Wall; n];
         let mut centre = first_door;
@@ -157,6 +231,7 @@ impl Corridor {
             alcove_cell,
             goal_cell,
             start_cells,
+            max_leg_cells,
         })
     }
 
@@ -192,6 +267,20 @@ impl Corridor {
     pub fn reachable(&self, cell: usize, shift: i64) -> bool {
         let target = cell as i64 + shift;
         target >= 0 && target < self.len() as i64
+    }
+
+    /// True when one decision may command `shift` (no longer than the leg).
+    pub fn within_leg(&self, shift: i64) -> bool {
+        self.max_leg_cells
+            .is_none_or(|leg| shift.unsigned_abs() <= leg as u64)
+    }
+
+    /// `shift` cut to the longest leg, keeping its direction.
+    pub fn clip_to_leg(&self, shift: i64) -> i64 {
+        match self.max_leg_cells {
+            Some(leg) => shift.clamp(-(leg as i64), leg as i64),
+            None => shift,
+        }
     }
 }
 
@@ -242,6 +331,33 @@ mod tests {
         let c = Corridor::default();
         let gap = c.start_cells[0] - c.alcove_cell;
         assert_ne!(gap % c.door_spacing_cells, 0);
+    }
+
+    #[test]
+    fn two_away_puts_the_alcove_beyond_one_leg_but_within_two() {
+        let c = Corridor::from_layout(&CorridorLayout::two_away()).unwrap();
+        let leg = c.max_leg_cells.unwrap();
+        assert_eq!(leg, c.door_spacing_cells);
+        let gap = c.start_cells[0] - c.alcove_cell;
+        assert!(gap > leg && gap <= 2 * leg);
+    }
+
+    #[test]
+    fn layouts_are_found_by_name_and_unknown_names_refused() {
+        assert_eq!(LayoutName::parse("two_away"), Ok(LayoutName::TwoAway));
+        let e = LayoutName::parse("maze").unwrap_err().to_string();
+        assert!(e.contains("chapter") && e.contains("two_away"), "{e}");
+    }
+
+    #[test]
+    fn zero_or_off_grid_leg_is_refused() {
+        for leg in [0.0, 0.3, -2.5, f64::NAN] {
+            let layout = CorridorLayout {
+                max_leg_m: Some(leg),
+                ..CorridorLayout::default()
+            };
+            assert!(Corridor::from_layout(&layout).is_err(), "{leg}");
+        }
     }
 
     #[test]

@@ -4,10 +4,19 @@ use crate::detour::candidates::{score_candidates, CandidateScore, Policy};
 use crate::detour::config::{DetourConfig, Model};
 use crate::detour::detector::DoorDetector;
 use crate::detour::errors::DetourError;
+use crate::detour::pomcp::{self, PomcpDecision};
 use crate::detour::{Belief, Corridor, Feature};
 use crate::digest::Digest;
 use crate::rng::SeededRng;
 use serde::Serialize;
+
+/// Where the search's chosen macro-action sits in the scored list. Hold,
+/// direct and detour always end inside the corridor within one leg, so each
+/// is always listed; 0 would be hold-and-scan.
+fn index_of(candidates: &[CandidateScore], decision: &PomcpDecision) -> usize {
+    let kind = decision.command;
+    candidates.iter().position(|c| c.kind == kind).unwrap_or(0)
+}
 
 /// What happened in one decision.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -49,6 +58,7 @@ pub struct Detour {
     done: bool,
     history: Vec<StepRecord>,
     digest: Digest,
+    last_search: Option<PomcpDecision>,
 }
 
 impl Detour {
@@ -103,6 +113,7 @@ impl Detour {
             done: false,
             history: Vec::new(),
             digest,
+            last_search: None,
         }
     }
 
@@ -158,14 +169,53 @@ impl Detour {
         &self.history
     }
 
+    /// The search the next [`Detour::step`] with [`Policy::Pomcp`] would run,
+    /// run now on a copy of the stream: the same seed, so the same decision.
+    pub fn lookahead(&self) -> PomcpDecision {
+        let seed = self.rng.clone().next_u64();
+        self.search(seed)
+    }
+
+    /// The search behind the last POMCP decision, if the last step made one.
+    pub fn last_search(&self) -> Option<&PomcpDecision> {
+        self.last_search.as_ref()
+    }
+
+    /// Index into [`Detour::candidates`] of what `policy` would choose next.
+    pub fn choice_index(&self, policy: Policy) -> usize {
+        let candidates = self.candidates();
+        policy
+            .choose(&candidates)
+            .unwrap_or_else(|| index_of(&candidates, &self.lookahead()))
+    }
+
+    fn search(&self, seed: u64) -> PomcpDecision {
+        pomcp::search(&self.belief, &self.model, &self.config.pomcp, seed)
+            .expect("Model::new validated the POMCP parameters")
+    }
+
     /// One decision: score, choose by `policy`, move the true robot (seeded
     /// slip), predict, read the detector (seeded), correct. `None` once done.
+    /// A POMCP decision first draws its search's seed from the episode's stream.
     pub fn step(&mut self, policy: Policy) -> Option<StepRecord> {
         if self.done {
             return None;
         }
         let candidates = self.candidates();
-        let chosen = candidates.get(policy.choose(&candidates))?.clone();
+        let index = match policy.choose(&candidates) {
+            Some(i) => {
+                self.last_search = None;
+                i
+            }
+            None => {
+                let seed = self.rng.next_u64();
+                let decision = self.search(seed);
+                let i = index_of(&candidates, &decision);
+                self.last_search = Some(decision);
+                i
+            }
+        };
+        let chosen = candidates.get(index)?.clone();
         let shift = chosen.displacement_cells;
         self.move_truth(shift);
         let reading = self.sense_and_update(shift);

@@ -1,6 +1,9 @@
 //! Why the Disambiguation Detour refuses a configuration or a request.
 
 use crate::detour::config::MAX_TRIALS;
+use crate::detour::corridor::LayoutName;
+use crate::detour::pomcp::{MAX_DEPTH, MAX_SIMULATIONS};
+use crate::detour::Policy;
 use crate::digest::NanInDigest;
 use std::fmt;
 
@@ -16,7 +19,16 @@ pub enum DetourError {
     TooManyTrials(usize),
     StartOutOfRange { index: usize, hypotheses: usize },
     Corridor(String),
+    UnknownLayout(String),
+    UnknownPolicy(String),
+    PomcpSimulations(usize),
+    PomcpDepth(usize),
+    PomcpExploration(f64),
     Nan(NanInDigest),
+}
+
+fn names(all: impl IntoIterator<Item = &'static str>) -> String {
+    all.into_iter().collect::<Vec<_>>().join(", ")
 }
 
 impl fmt::Display for DetourError {
@@ -50,6 +62,27 @@ impl fmt::Display for DetourError {
                 "start hypothesis {index} does not exist (there are {hypotheses})"
             ),
             Self::Corridor(why) => write!(f, "invalid corridor: {why}"),
+            Self::UnknownLayout(name) => write!(
+                f,
+                "layout must be one of {}, got {name:?}",
+                names(LayoutName::ALL.map(LayoutName::name))
+            ),
+            Self::UnknownPolicy(name) => write!(
+                f,
+                "policy must be one of {}, got {name:?}",
+                names(Policy::ALL.map(Policy::name))
+            ),
+            Self::PomcpSimulations(n) => write!(
+                f,
+                "POMCP simulations per decision must be in 1..={MAX_SIMULATIONS}, got {n}"
+            ),
+            Self::PomcpDepth(d) => {
+                write!(f, "POMCP search depth must be in 1..={MAX_DEPTH}, got {d}")
+            }
+            Self::PomcpExploration(c) => write!(
+                f,
+                "POMCP exploration constant must be finite and non-negative, got {c}"
+            ),
             Self::Nan(e) => write!(f, "{e}"),
         }
     }

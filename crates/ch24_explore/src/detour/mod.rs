@@ -18,7 +18,10 @@
 //! driven and `T` the metres still owed to the goal, measured from where the
 //! most probable (MAP) hypothesis says the move ends. The entropy-greedy policy
 //! takes the argmax of `U`; the goal-greedy policy always drives straight to the
-//! goal under the MAP hypothesis.
+//! goal under the MAP hypothesis. The lookahead policy ([`pomcp`], exercise 7)
+//! searches over detour / direct / wait-and-scan with the same utility summed
+//! over a horizon; the two-away layout ([`CorridorLayout::two_away`]) is the
+//! corridor where depth 1 scores every first move at 0 bits.
 //!
 //! [`Detour`] is one seeded episode that a widget can step; [`run_trials`]
 //! runs a seeded batch and folds it into a [`Digest`](crate::digest::Digest).
@@ -30,6 +33,7 @@ mod corridor;
 mod detector;
 mod episode;
 mod errors;
+pub mod pomcp;
 mod trials;
 
 pub use self::belief::{entropy_bits, Belief, MotionKernel};
@@ -40,8 +44,9 @@ pub use self::candidates::{
 pub use self::config::{
     DetourConfig, Model, UtilityWeights, DEFAULT_BASE_SEED, DEFAULT_NOISE, MAX_NOISE, MAX_TRIALS,
 };
-pub use self::corridor::{Corridor, CorridorLayout, Feature};
+pub use self::corridor::{Corridor, CorridorLayout, Feature, LayoutName};
 pub use self::detector::DoorDetector;
 pub use self::episode::{Detour, StepRecord, TrialOutcome};
 pub use self::errors::DetourError;
+pub use self::pomcp::{MacroAction, PomcpDecision, PomcpParams, RootValue};
 pub use self::trials::{run_trials, TrialSummary};
