@@ -1,22 +1,17 @@
 //! The seeded trial batches reproduce the digests in `tests/golden/detour.txt`
 //! (the wasm build is checked against the same file).
 
-use ch24_explore::detour::{run_trials, DetourConfig, Policy, DEFAULT_BASE_SEED};
+use ch24_explore::detour::{run_trials, DetourConfig, LayoutName, Policy, DEFAULT_BASE_SEED};
 use ch24_explore::digest::parse_golden;
 
 /// Reads a `key=value` field out of a name like
-/// `detour/policy=entropy_greedy/trials=200/noise=0.1`.
-fn field<'a>(name: &'a str, key: &str) -> &'a str {
-    name.split('/')
-        .find_map(|part| part.strip_prefix(key))
-        .unwrap_or_else(|| panic!("{name} has no {key}"))
+/// `detour/policy=entropy_greedy/trials=200/noise=0.1`; `None` when absent.
+fn maybe_field<'a>(name: &'a str, key: &str) -> Option<&'a str> {
+    name.split('/').find_map(|part| part.strip_prefix(key))
 }
 
-fn policy_named(name: &str) -> Policy {
-    Policy::ALL
-        .into_iter()
-        .find(|p| p.name() == name)
-        .unwrap_or_else(|| panic!("unknown policy {name}"))
+fn field<'a>(name: &'a str, key: &str) -> &'a str {
+    maybe_field(name, key).unwrap_or_else(|| panic!("{name} has no {key}"))
 }
 
 #[test]
@@ -24,13 +19,21 @@ fn detour_batches_match_the_golden_digests() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/golden/detour.txt");
     let text = std::fs::read_to_string(path).expect("tests/golden/detour.txt");
     let entries = parse_golden(&text);
-    assert_eq!(entries.len(), 4, "two policies at two noise levels");
+    assert_eq!(
+        entries.len(),
+        7,
+        "two policies at two noise levels; POMCP on both layouts; entropy-greedy on two_away"
+    );
     for (name, expected) in entries {
-        let policy = policy_named(field(&name, "policy="));
+        let policy = Policy::parse(field(&name, "policy=")).expect("policy");
+        // Entries without a layout are the chapter's corridor.
+        let layout = maybe_field(&name, "layout=")
+            .map_or(Ok(LayoutName::Chapter), LayoutName::parse)
+            .expect("layout");
         let trials: usize = field(&name, "trials=").parse().expect("trials");
         let noise: f64 = field(&name, "noise=").parse().expect("noise");
         let summary = run_trials(
-            &DetourConfig::with_noise(noise),
+            &DetourConfig::with_layout(layout, noise),
             trials,
             policy,
             DEFAULT_BASE_SEED,

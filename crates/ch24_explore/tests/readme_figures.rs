@@ -1,7 +1,8 @@
 //! The figures the README sets beside the chapter's are the ones the core
 //! computes: the Frontier Chaser's ablation table (seeds 1–10, w_C = 0.35),
 //! stopping table (utility, seed 1) and w_C example; the Disambiguation
-//! Detour's success rates, digests, alcove gain and flip noise; the
+//! Detour's success rates, digests, alcove gain and flip noise, and exercise
+//! 7's table (both layouts, entropy-greedy and POMCP); the
 //! D-optimality scenario rows and loop-closure check. Each is checked as the
 //! README rounds it, so a change that moves a figure fails here until the
 //! README says so.
@@ -149,6 +150,33 @@ fn the_detour_figures_are_the_ones_the_core_computes() {
         alcove.info_bits
     );
     assert!(README.contains(&text), "README should say: {text}");
+}
+
+#[test]
+fn the_exercise_7_table_is_the_one_the_core_computes() {
+    use ch24_explore::detour::{run_trials, DetourConfig, LayoutName, Policy, DEFAULT_BASE_SEED};
+    let header = "| layout | policy | success | decisions per trial | digest |";
+    for (layout, layout_label) in [
+        (LayoutName::Chapter, "chapter"),
+        (LayoutName::TwoAway, "two-away"),
+    ] {
+        for (policy, label) in [
+            (Policy::EntropyGreedy, "entropy-greedy"),
+            (Policy::Pomcp, "POMCP"),
+        ] {
+            let config = DetourConfig::with_layout(layout, 0.1);
+            let s = run_trials(&config, 50, policy, DEFAULT_BASE_SEED).unwrap();
+            let want = [
+                label.to_string(),
+                format!("{:.1} %", 100.0 * s.success_rate),
+                format!("{:.2}", s.mean_steps),
+                format!("`{}`", s.digest),
+            ];
+            // The last cell, milliseconds, is this machine's and not checked.
+            let row = format!("{layout_label} | {label} |");
+            assert_eq!(ours(&row, header)[..4], want[..], "{row}");
+        }
+    }
 }
 
 #[test]
