@@ -121,7 +121,8 @@ test('<disambiguation-detour> runTrials(200) is the native example', async () =>
     const p = got.policies.find((x) => x.policy === n.policy);
     assert.deepEqual([p.trials, p.success_rate, p.digest, p.mean_steps], [n.trials, n.success_rate, n.digest, n.mean_steps], n.policy);
   }
-  for (const g of golden('detour.txt').filter((x) => field(x.name, 'noise') === '0.1')) {
+  // The chapter's 200-trial batches (the lookahead's entries name a layout and run 50).
+  for (const g of golden('detour.txt').filter((x) => field(x.name, 'noise') === '0.1' && !x.name.includes('layout='))) {
     assert.equal(got.policies.find((p) => p.policy === field(g.name, 'policy')).digest, g.digest, g.name);
   }
 });

@@ -13,7 +13,8 @@ export const limits = () => ({
   },
   detour: {
     seed: seed(24),
-    policy: { type: 'enum', values: ['entropy_greedy', 'goal_greedy'], default: 'entropy_greedy' },
+    policy: { type: 'enum', values: ['entropy_greedy', 'goal_greedy', 'pomcp'], default: 'entropy_greedy' },
+    layout: { type: 'enum', values: ['chapter', 'two_away'], default: 'chapter' },
     noise: { type: 'number', min: 0, max: 0.5, default: 0.1, step: 0.005 },
     trials: { type: 'int', min: 1, max: 10000, default: 200, step: 1 },
   },

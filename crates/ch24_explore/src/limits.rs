@@ -119,6 +119,8 @@ pub struct ChaserLimits {
 pub struct DetourLimits {
     pub seed: Range,
     pub policy: Choice,
+    /// The corridor: the chapter's, or the two-away one of exercise 7.
+    pub layout: Choice,
     /// The detector's flip probability.
     pub noise: Range,
     /// Episodes in one trial batch.
@@ -174,6 +176,10 @@ pub fn detour_limits() -> DetourLimits {
         policy: Choice::new(
             detour::Policy::ALL.iter().map(|p| p.name()).collect(),
             detour::Policy::EntropyGreedy.name(),
+        ),
+        layout: Choice::new(
+            detour::LayoutName::ALL.iter().map(|l| l.name()).collect(),
+            detour::LayoutName::Chapter.name(),
         ),
         noise: Range::number(0.0, MAX_NOISE, DEFAULT_NOISE, NOISE_STEP),
         trials: Range::int(1, MAX_TRIALS as u64, DEFAULT_TRIALS as u64),
@@ -259,6 +265,9 @@ mod tests {
         assert_eq!(v["chaser"]["w_c"]["type"], "number");
         assert_eq!(v["detour"]["trials"]["max"], 10000.0);
         assert_eq!(v["detour"]["policy"]["default"], "entropy_greedy");
+        assert_eq!(v["detour"]["policy"]["values"][2], "pomcp");
+        assert_eq!(v["detour"]["layout"]["values"][1], "two_away");
+        assert_eq!(v["detour"]["layout"]["default"], "chapter");
         assert_eq!(v["dopt"]["branch"]["values"][1], "push_on");
         assert_eq!(v["dopt"]["chain_steps"][2], 12);
     }

@@ -8,25 +8,25 @@
 use ch24_explore::detour::{
     argmax_utility, flip_noise, run_trials, start_candidates, Detour, DetourConfig, Policy,
 };
-use ch24_explore::detour::{CorridorLayout, Feature};
+use ch24_explore::detour::{CorridorLayout, Feature, LayoutName};
 use ch24_explore::digest::to_hex;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{seed_from_js, to_js, to_js_error};
 
-/// Policies cross as the core's serialised names ("entropy_greedy", "goal_greedy").
+/// Policies cross as the core's serialised names ("entropy_greedy", "goal_greedy", "pomcp").
 fn policy_from_js(name: &str) -> Result<Policy, JsError> {
-    Policy::ALL
-        .into_iter()
-        .find(|p| p.name() == name)
-        .ok_or_else(|| {
-            let known: Vec<&str> = Policy::ALL.iter().map(|p| p.name()).collect();
-            JsError::new(&format!(
-                "policy must be one of {}, got {name:?}",
-                known.join(", ")
-            ))
-        })
+    Policy::parse(name).map_err(to_js_error)
+}
+
+/// Layouts cross as the core's names ("chapter", "two_away"); absent means the chapter's.
+fn config_from_js(noise: f64, layout: Option<String>) -> Result<DetourConfig, JsError> {
+    let layout = match layout {
+        Some(name) => LayoutName::parse(&name).map_err(to_js_error)?,
+        None => LayoutName::Chapter,
+    };
+    Ok(DetourConfig::with_layout(layout, noise))
 }
 
 /// Trial counts cross as numbers; a fraction or a negative count is refused
@@ -64,11 +64,18 @@ pub struct DetourSession {
 #[wasm_bindgen]
 impl DetourSession {
     /// A fresh episode: the true start is drawn among the hypotheses from `seed`.
+    /// `layout` is "chapter" (when omitted) or "two_away".
     #[wasm_bindgen(constructor)]
-    pub fn new(noise: f64, seed: f64, policy: &str) -> Result<DetourSession, JsError> {
+    pub fn new(
+        noise: f64,
+        seed: f64,
+        policy: &str,
+        layout: Option<String>,
+    ) -> Result<DetourSession, JsError> {
         let policy = policy_from_js(policy)?;
         let seed = seed_from_js(seed)?;
-        let detour = Detour::new(DetourConfig::with_noise(noise), seed).map_err(to_js_error)?;
+        let config = config_from_js(noise, layout)?;
+        let detour = Detour::new(config, seed).map_err(to_js_error)?;
         Ok(Self { detour, policy })
     }
 
@@ -87,6 +94,22 @@ impl DetourSession {
     #[wasm_bindgen(js_name = choiceIndex)]
     pub fn choice_index(&self) -> usize {
         self.detour.choice_index(self.policy)
+    }
+
+    /// The POMCP search the next lookahead step would run, run now with the
+    /// same seed: `{ action, command, values: [{ action, candidate, value,
+    /// visits }], simulations, depth, nodes }`.
+    pub fn lookahead(&self) -> Result<JsValue, JsError> {
+        to_js(&self.detour.lookahead())
+    }
+
+    /// The search behind the last step, or `undefined` if it made none.
+    #[wasm_bindgen(js_name = lastSearch)]
+    pub fn last_search(&self) -> Result<JsValue, JsError> {
+        match self.detour.last_search() {
+            Some(d) => to_js(d),
+            None => Ok(JsValue::UNDEFINED),
+        }
     }
 
     /// One decision with the session's policy: the step record, or `undefined`
@@ -138,6 +161,17 @@ impl DetourSession {
         self.detour.config().noise
     }
 
+    /// "chapter" or "two_away".
+    #[wasm_bindgen(getter)]
+    pub fn layout(&self) -> String {
+        let layout = &self.detour.config().layout;
+        LayoutName::ALL
+            .into_iter()
+            .find(|l| &l.layout() == layout)
+            .map_or("custom", LayoutName::name)
+            .to_string()
+    }
+
     #[wasm_bindgen(getter)]
     pub fn policy(&self) -> String {
         self.policy.name().to_string()
@@ -187,14 +221,21 @@ impl DetourSession {
 }
 
 /// `n` seeded episodes with seeds `baseSeed, baseSeed + 1, …`, summarised
-/// (policy, noise, trials, successes, success_rate, mean_steps, digest).
+/// (policy, noise, trials, successes, success_rate, mean_steps, digest), on
+/// `layout` ("chapter" when omitted, or "two_away").
 #[wasm_bindgen(js_name = detourTrials)]
-pub fn detour_trials(noise: f64, n: f64, policy: &str, base_seed: f64) -> Result<JsValue, JsError> {
+pub fn detour_trials(
+    noise: f64,
+    n: f64,
+    policy: &str,
+    base_seed: f64,
+    layout: Option<String>,
+) -> Result<JsValue, JsError> {
     let policy = policy_from_js(policy)?;
     let n = count_from_js(n)?;
     let base_seed = seed_from_js(base_seed)?;
-    let summary =
-        run_trials(&DetourConfig::with_noise(noise), n, policy, base_seed).map_err(to_js_error)?;
+    let config = config_from_js(noise, layout)?;
+    let summary = run_trials(&config, n, policy, base_seed).map_err(to_js_error)?;
     to_js(&summary)
 }
 
@@ -205,9 +246,10 @@ pub fn detour_flip_noise() -> Result<Option<f64>, JsError> {
     flip_noise(&DetourConfig::default()).map_err(to_js_error)
 }
 
-/// The candidates scored at the start belief for a given detector noise.
+/// The candidates scored at the start belief for a given detector noise and
+/// layout ("chapter" when omitted, or "two_away").
 #[wasm_bindgen(js_name = detourStartCandidates)]
-pub fn detour_start_candidates(noise: f64) -> Result<JsValue, JsError> {
-    let candidates = start_candidates(&DetourConfig::with_noise(noise)).map_err(to_js_error)?;
+pub fn detour_start_candidates(noise: f64, layout: Option<String>) -> Result<JsValue, JsError> {
+    let candidates = start_candidates(&config_from_js(noise, layout)?).map_err(to_js_error)?;
     to_js(&candidates)
 }

@@ -35,6 +35,7 @@ struct Chaser {
 #[derive(Deserialize)]
 struct Detour {
     policy: Choice,
+    layout: Choice,
     noise: Range,
     trials: Range,
 }
@@ -76,7 +77,11 @@ fn widget_limits_carry_the_core_ranges_and_vocabularies() {
         (0.0, 2.0, 0.35)
     );
     assert_eq!(l.chaser.seeds.max, 1000.0);
-    assert_eq!(l.detour.policy.values, ["entropy_greedy", "goal_greedy"]);
+    assert_eq!(
+        l.detour.policy.values,
+        ["entropy_greedy", "goal_greedy", "pomcp"]
+    );
+    assert_eq!(l.detour.layout.values, ["chapter", "two_away"]);
     assert_eq!((l.detour.noise.max, l.detour.noise.default), (0.5, 0.1));
     assert_eq!(l.detour.trials.max, 10_000.0);
     assert_eq!(l.dopt.branch.values, ["none", "push_on", "close_loop"]);
