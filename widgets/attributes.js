@@ -84,7 +84,9 @@ export const ATTRIBUTES = {
   'stopping-curve': { seed: 'chaser.seed', policy: 'chaser.policy', 'w-c': 'chaser.w_c', epsilon: 'chaser.epsilon' },
   'ablation-table': { 'w-c': 'chaser.w_c', seeds: 'chaser.seeds' },
   'reference-run': { seed: 'chaser.seed', steps: 'chaser.reference_steps' },
-  'disambiguation-detour': { noise: 'detour.noise', policy: 'detour.policy', seed: 'detour.seed', trials: 'detour.trials' },
+  'disambiguation-detour': {
+    noise: 'detour.noise', policy: 'detour.policy', layout: 'detour.layout', seed: 'detour.seed', trials: 'detour.trials',
+  },
   'd-optimality': {
     seed: 'dopt.seed',
     'odometry-sigma': 'dopt.odometry_sigma_xy',

@@ -7,6 +7,9 @@
 //  * per candidate motion: information I (bits), cost C (m) and utility U, to 3 decimals,
 //    with the argmax marked. They move with the noise slider, so the flip point of
 //    exercise 4 can be found by hand;
+//  * with the lookahead policy (POMCP, exercise 7), the search's root values beside the depth-1
+//    bars and the time a decision takes; a layout choice between the chapter's corridor and the
+//    two-away one, where every first move is worth 0 bits;
 //  * a batch of seeded trials of every policy, run in a Web Worker so that the page stays live.
 import { ChapterWidget, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
@@ -18,7 +21,7 @@ const STYLESHEET = new URL('./disambiguation-detour.css', import.meta.url).href;
 
 export class DisambiguationDetour extends ChapterWidget {
   static attributeSpecs = ATTRIBUTES['disambiguation-detour'];
-  static permalink = ['noise', 'policy', 'seed'];
+  static permalink = ['noise', 'policy', 'layout', 'seed'];
   static fallbackText =
     'A robot in a corridor with a door every 2.5 m does not know which of two doors it faces. ' +
     'Moves by whole door spacings are worth 0 bits; only the alcove behind it tells the places apart.';
@@ -38,7 +41,7 @@ export class DisambiguationDetour extends ChapterWidget {
     this.reset();
   }
 
-  buildControls({ noise, policy, seed }) {
+  buildControls({ noise, policy, layout, seed }) {
     const range = this.schema.noise;
     this.noiseInput = h('input', {
       type: 'range', min: range.min, max: range.max, step: range.step, value: noise, name: 'noise',
@@ -49,6 +52,8 @@ export class DisambiguationDetour extends ChapterWidget {
     this.noiseOut = h('output', { id: 'noise-readout', class: 'noise-value', text: noise.toFixed(3) });
     this.policySelect = h('select', { name: 'policy', onchange: () => this.policyChosen() },
       this.schema.policy.values.map((p) => h('option', { value: p, text: paint.policyLabel(p), selected: p === policy })));
+    this.layoutSelect = h('select', { name: 'layout', onchange: () => this.layoutChosen() },
+      this.schema.layout.values.map((l) => h('option', { value: l, text: paint.layoutLabel(l), selected: l === layout })));
     this.seedInput = h('input', {
       type: 'number', min: 0, step: 1, value: seed, name: 'seed', inputmode: 'numeric',
       onchange: () => this.seedChosen(),
@@ -59,6 +64,7 @@ export class DisambiguationDetour extends ChapterWidget {
     this.controls = h('div', { class: 'controls' },
       h('label', {}, 'detector noise ', this.noiseInput, this.noiseOut),
       h('label', {}, 'policy ', this.policySelect),
+      h('label', {}, 'corridor ', this.layoutSelect),
       h('label', {}, 'seed ', this.seedInput),
       h('span', { class: 'buttons' }, this.stepButton, this.runButton, this.resetButton, this.copyLinkButton()));
   }
@@ -97,6 +103,11 @@ export class DisambiguationDetour extends ChapterWidget {
     this.renderCandidates();
   }
 
+  layoutChosen() {
+    this.remember('layout', this.layoutSelect.value);
+    this.reset();
+  }
+
   seedChosen() {
     const { min, max } = this.schema.seed;
     const seed = clampNumber(this.seedInput.value, min, max, this.values.seed);
@@ -109,9 +120,10 @@ export class DisambiguationDetour extends ChapterWidget {
     this.noiseInput.value = values.noise;
     this.noiseOut.textContent = values.noise.toFixed(3);
     this.policySelect.value = values.policy;
+    this.layoutSelect.value = values.layout;
     this.seedInput.value = values.seed;
     this.setTrialsLabel(this.trialPanel, values.trials);
-    if (values.seed !== this.sessionSeed) this.reset();
+    if (values.seed !== this.sessionSeed || values.layout !== this.session.layout) this.reset();
     else {
       this.session.setNoise(values.noise);
       this.session.setPolicy(values.policy);
@@ -123,8 +135,9 @@ export class DisambiguationDetour extends ChapterWidget {
     this.guard(() => {
       this.playing = false;
       this.session?.free();
-      const { noise, policy, seed } = this.values;
-      this.session = new this.core.DetourSession(noise, seed, policy);
+      const { noise, policy, layout, seed } = this.values;
+      this.session = new this.core.DetourSession(noise, seed, policy, layout);
+      this.decisionMs = null;
       this.sessionSeed = seed;
       this.corridor = this.session.corridor();
       this.lastRecord = null;
@@ -135,8 +148,10 @@ export class DisambiguationDetour extends ChapterWidget {
   /** One decision by the core; returns the step record, or undefined when the episode is over. */
   stepOnce() {
     return this.guard(() => {
+      const t0 = performance.now();
       const record = this.session.step();
       if (record === undefined) return undefined;
+      this.decisionMs = performance.now() - t0;
       this.lastRecord = record;
       this.render();
       this.dispatchEvent(new CustomEvent('step', { detail: record }));
@@ -194,6 +209,7 @@ export class DisambiguationDetour extends ChapterWidget {
     r.entropy.textContent = this.session.entropyBits.toFixed(3);
     r.steps.textContent = String(this.session.steps);
     r.reading.textContent = this.lastRecord ? this.lastRecord.reading : '—';
+    r.decisionMs.textContent = this.decisionMs == null ? '—' : `${this.decisionMs.toFixed(1)} ms`;
     const done = this.session.done;
     r.outcome.textContent = done ? paint.outcomeText(this.outcome()) : '';
     r.outcome.className = done ? (this.outcome().success ? 'success' : 'failure') : '';
@@ -215,12 +231,27 @@ export class DisambiguationDetour extends ChapterWidget {
   renderCandidates() {
     if (!this.session) return;
     const list = this.session.candidates();
+    // The search the next lookahead step runs (same seed), timed; its choice is its command.
+    let lookahead = null;
+    let choice;
+    if (this.session.policy === 'pomcp') {
+      const t0 = performance.now();
+      lookahead = this.session.lookahead();
+      this.searchMs = performance.now() - t0;
+      choice = list.findIndex((c) => c.name === lookahead.command);
+    } else {
+      choice = this.session.choiceIndex();
+    }
     this.table.caption.textContent =
       `Candidate motions at noise ${this.session.noise.toFixed(3)}; U = w_I·I − w_C·C − w_T·T, T the metres still owed to the goal` +
       (this.flipNoise !== undefined ? `; at the start the argmax flips to the direct route above noise ${this.flipNoise.toFixed(4)}` : '');
     this.table.body.replaceChildren(
-      ...paint.candidateRows(h, list, this.session.argmaxIndex(), this.session.choiceIndex(), this.session.policy),
+      ...paint.candidateRows(h, list, this.session.argmaxIndex(), choice, this.session.policy, lookahead),
     );
+    if (lookahead) {
+      this.table.caption.textContent +=
+        `; lookahead: ${lookahead.simulations} simulations to depth ${lookahead.depth}, ${this.searchMs.toFixed(1)} ms`;
+    }
     this.lastCandidates = list;
   }
 
@@ -242,10 +273,11 @@ export class DisambiguationDetour extends ChapterWidget {
   }
 
   /**
-   * Both policies over `n` seeded trials at the current noise, from base seed = the widget's
+   * Every policy over `n` seeded trials at the current noise and layout, from base seed = the widget's
    * seed (trial 0 is the episode on screen), in the shared worker. Resolves what the native
-   * example prints with --json: { noise, base_seed, policies: [{ policy, trials, success_rate,
-   * digest, … }] }.
+   * example prints with --json --layout L --policy P for each P: { noise, base_seed, layout,
+   * policies: [{ policy, trials, success_rate, mean_steps, digest, ms_per_decision }] }
+   * (ms_per_decision: this browser's worker, wall clock).
    */
   async runTrials(n = this.values.trials) {
     // Awaited only when needed, so that the 'running…' state shows in the same task as the call.
@@ -253,6 +285,7 @@ export class DisambiguationDetour extends ChapterWidget {
     const p = this.trialPanel;
     const noise = this.values.noise;
     const baseSeed = this.values.seed;
+    const layout = this.values.layout;
     p.button.disabled = true;
     p.root.classList.add('running');
     const policies = [];
@@ -261,8 +294,9 @@ export class DisambiguationDetour extends ChapterWidget {
       const all = this.schema.policy.values;
       for (const [i, policy] of all.entries()) {
         p.status.textContent = `running… ${paint.policyLabel(policy)} (${i + 1} of ${all.length})`;
-        const job = await runInPool('detourTrials', noise, n, policy, baseSeed);
-        policies.push(job.result);
+        const job = await runInPool('detourTrials', noise, n, policy, baseSeed, layout);
+        const decisions = job.result.mean_steps * job.result.trials;
+        policies.push({ ...job.result, ms_per_decision: job.ms / decisions });
         ms += job.ms;
       }
     } catch (err) {
@@ -272,7 +306,7 @@ export class DisambiguationDetour extends ChapterWidget {
       p.button.disabled = false;
       p.root.classList.remove('running');
     }
-    const summary = { noise, base_seed: baseSeed, policies };
+    const summary = { noise, base_seed: baseSeed, layout, policies };
     this.showTrials(summary, ms);
     return summary;
   }

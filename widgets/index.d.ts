@@ -96,7 +96,9 @@ export type DetourCandidate = CandidateScore;
 export interface DetourTrials {
   noise: number;
   base_seed: number;
-  policies: TrialSummary[];
+  layout: 'chapter' | 'two_away';
+  /** Each batch, with the worker's wall-clock milliseconds per decision. */
+  policies: (TrialSummary & { ms_per_decision: number })[];
 }
 
 /** Events of `DisambiguationDetour`: name → event (listen with addEventListener). */
@@ -105,9 +107,9 @@ export interface DisambiguationDetourEvents {
   done: CustomEvent<{ success: boolean; distance_to_goal_m: number }>;
 }
 
-/** `<disambiguation-detour noise policy seed trials>` */
+/** `<disambiguation-detour noise policy layout seed trials>` */
 export declare class DisambiguationDetour extends ChapterWidget {
-  /** Both policies over `n` seeded trials in a Web Worker; the native example's figures and digests. */
+  /** Every policy over `n` seeded trials on the current layout in a Web Worker; the native example's figures and digests. */
   runTrials(n?: number): Promise<DetourTrials>;
   candidates(): DetourCandidate[];
 }

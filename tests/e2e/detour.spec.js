@@ -93,13 +93,15 @@ test('runTrials(200) reproduces the golden digests and the native example', asyn
   const { el } = await openDetour(page);
   const got = await el.evaluate((e) => e.runTrials(200));
   expect(got.noise).toBe(0.1);
-  const expected = golden('detour.txt').filter((g) => field(g.name, 'noise') === '0.1');
+  // The chapter's 200-trial batches (the lookahead's entries name a layout and run 50).
+  const expected = golden('detour.txt').filter((g) => field(g.name, 'noise') === '0.1' && !g.name.includes('layout='));
   expect(expected).toHaveLength(2);
   for (const g of expected) {
     const p = got.policies.find((x) => x.policy === field(g.name, 'policy'));
     expect(p.digest, g.name).toBe(g.digest);
     expect(p.trials).toBe(200);
   }
+  expect(got.policies.map((p) => p.policy)).toEqual(['entropy_greedy', 'goal_greedy', 'pomcp']);
   expect(got.policies.find((p) => p.policy === 'entropy_greedy').success_rate).toBe(0.975);
   expect(got.policies.find((p) => p.policy === 'goal_greedy').success_rate).toBe(0.475);
 
@@ -232,3 +234,32 @@ for (const width of [1200, 390]) {
     });
   }
 }
+
+test('on the two-away corridor runTrials(50) gives the lookahead golden digests and the native example', async ({ page }) => {
+  test.setTimeout(300_000);
+  const { el } = await openDetour(page);
+  await el.locator('select[name="layout"]').selectOption('two_away');
+  await expect(page).toHaveURL(/detour\.layout=two_away/);
+  const got = await el.evaluate((e) => e.runTrials(50));
+  expect(got.layout).toBe('two_away');
+  const expected = golden('detour.txt').filter((g) => g.name.includes('layout=two_away'));
+  expect(expected).toHaveLength(2);
+  for (const g of expected) {
+    const p = got.policies.find((x) => x.policy === field(g.name, 'policy'));
+    expect(p.digest, g.name).toBe(g.digest);
+  }
+  const json = execFileSync(
+    'cargo',
+    ['run', '-q', '--release', '-p', 'ch24_explore', '--example', 'disambiguation_detour', '--',
+      '--trials', '50', '--layout', 'two_away', '--policy', 'pomcp', '--json'],
+    { cwd: ROOT, encoding: 'utf8', timeout: 280_000 },
+  );
+  const [n] = JSON.parse(json).policies;
+  const p = got.policies.find((x) => x.policy === 'pomcp');
+  expect([p.trials, p.success_rate, p.digest, p.mean_steps]).toEqual([n.trials, n.success_rate, n.digest, n.mean_steps]);
+  // Every first move on this corridor is worth 0 bits; with the lookahead chosen the root values show.
+  await el.locator('select[name="policy"]').selectOption('pomcp');
+  const cells = el.locator('td[data-field="lookahead"]');
+  await expect(el.locator('tr[data-name="alcove_detour"] td[data-field="lookahead"]')).not.toHaveText('—');
+  expect(await cells.count()).toBeGreaterThan(2);
+});

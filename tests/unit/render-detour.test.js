@@ -63,6 +63,23 @@ test('the argmax row is marked; another choice of the policy gets its own badge'
   assert.equal(text(rows[0].children[1]), '−2.50 m');
 });
 
+test('the search root values sit beside the depth-1 bars; other rows get a dash', () => {
+  const list = [cand('alcove_detour', 0, 2.5, -9), cand('forward_1', 0, 2.5, -9.5), cand('direct_to_goal', 0, 2.5, -9.5)];
+  const lookahead = { values: [
+    { action: 'detour', candidate: 'alcove_detour', value: -6.21, visits: 993 },
+    { action: 'direct', candidate: 'direct_to_goal', value: -29.68, visits: 6 },
+  ] };
+  const rows = paint.candidateRows(el, list, 1, 0, 'pomcp', lookahead);
+  const cell = (row) => findAll(row, (n) => n.attrs?.['data-field'] === 'lookahead')[0];
+  assert.equal(text(cell(rows[0])), '-6.210 (993)');
+  assert.equal(text(cell(rows[1])), '—');
+  assert.equal(text(cell(rows[2])), '-29.680 (6)');
+  assert.equal(text(rows[0].children[0]), 'alcove detourlookahead (POMCP) picks');
+  assert.equal(paint.layoutLabel('two_away'), 'two-away');
+  const plain = paint.candidateRows(el, list, 1, 1, 'entropy_greedy');
+  assert.equal(text(cell(plain[0])), '—');
+});
+
 test("the utility bar runs from the zero mark to the value", () => {
   const [row] = paint.candidateRows(el, [cand('x', 0, 1, -20)], 0, 0, 'entropy_greedy');
   const [bar] = findAll(row, (n) => classes(n).includes('bar') && classes(n).includes('utility'));

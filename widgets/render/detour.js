@@ -7,8 +7,11 @@ export const fixed3 = (x) => (Math.abs(x) < 5e-4 ? 0 : x).toFixed(3);
 /** A core name as prose: `alcove_detour` → "alcove detour", `forward_2` → "forward ×2". */
 export const prettyName = (name) => name.replace(/_/g, ' ').replace(/ (\d)$/, ' ×$1');
 
-/** A policy's label: `entropy_greedy` → "entropy-greedy". */
-export const policyLabel = (policy) => policy.replace(/_/g, '-');
+/** A policy's label: `entropy_greedy` → "entropy-greedy", `pomcp` → "lookahead (POMCP)". */
+export const policyLabel = (policy) => (policy === 'pomcp' ? 'lookahead (POMCP)' : policy.replace(/_/g, '-'));
+
+/** A layout's label: `two_away` → "two-away". */
+export const layoutLabel = (layout) => layout.replace(/_/g, '-');
 
 const signedMetres = (x) => `${x > 0 ? '+' : x < 0 ? '−' : '±'}${Math.abs(x).toFixed(2)} m`;
 
@@ -115,7 +118,12 @@ function barCell(h, metric, value, from, to, note, zero) {
  * The candidate rows: bars for I, C and U, numbers to 3 decimals, the argmax marked and,
  * when the policy picks another, its choice too.
  */
-export function candidateRows(h, list, argmax, choice, policy) {
+/**
+ * The candidate rows. `lookahead` is the POMCP root ({ values: [{ candidate, value, visits }] })
+ * when the policy searches, else null; its values sit in the last column beside the depth-1 bars.
+ */
+export function candidateRows(h, list, argmax, choice, policy, lookahead = null) {
+  const rootValue = (name) => lookahead?.values.find((v) => v.candidate === name);
   const infoMax = Math.max(1, ...list.map((c) => c.info_bits));
   const costMax = Math.max(1, ...list.map((c) => c.cost_m));
   const uLo = Math.min(-20, ...list.map((c) => c.utility));
@@ -130,7 +138,8 @@ export function candidateRows(h, list, argmax, choice, policy) {
       h('td', { class: 'move', text: signedMetres(c.displacement_m) }),
       barCell(h, 'info', c.info_bits, 0, c.info_bits / infoMax, `net ${fixed3(c.net_bits)}`),
       barCell(h, 'cost', c.cost_m, 0, c.cost_m / costMax),
-      barCell(h, 'utility', c.utility, f(0), f(c.utility), null, f(0)));
+      barCell(h, 'utility', c.utility, f(0), f(c.utility), null, f(0)),
+      lookaheadCell(h, rootValue(c.name)));
   });
 }
 
@@ -142,12 +151,20 @@ export const trialRows = (h, summary) => summary.policies.map((t) =>
     h('th', { scope: 'row', text: policyLabel(t.policy) }),
     h('td', { 'data-field': 'success', text: pct(t.success_rate) }),
     h('td', { text: t.mean_steps.toFixed(2) }),
-    h('td', { class: 'digest', 'data-field': 'digest', text: t.digest })));
+    h('td', { class: 'digest', 'data-field': 'digest', text: t.digest }),
+    h('td', { 'data-field': 'ms-per-decision', text: t.ms_per_decision == null ? '—' : t.ms_per_decision.toFixed(2) })));
 
 /** The batch in one sentence: trials, noise, base seed and each policy's success rate. */
 export const trialsText = (summary) =>
   `${summary.policies[0].trials} trials at noise ${summary.noise.toFixed(3)} from seed ${summary.base_seed}: ` +
   summary.policies.map((t) => `${policyLabel(t.policy)} ${pct(t.success_rate)}`).join(', ');
+
+/** A root action's mean return and visits, or a dash where the search has no such action. */
+function lookaheadCell(h, v) {
+  if (!v) return h('td', { class: 'lookahead', 'data-field': 'lookahead', text: '—' });
+  return h('td', { class: 'lookahead', 'data-field': 'lookahead', title: `${v.visits} simulations` },
+    `${fixed3(v.value)} `, h('small', { text: `(${v.visits})` }));
+}
 
 /** The episode's end in words; `o` is the outcome with `distance_to_goal_m`. */
 export function outcomeText(o) {
@@ -175,13 +192,16 @@ export function detourView(h) {
     item('prior', 'belief before the first step (prior)'),
     item('posterior', 'belief after correction (posterior)'));
   const out = (name) => h('output', { 'data-readout': name });
-  const r = { entropy: out('entropy'), steps: out('steps'), reading: out('reading'), outcome: out('outcome') };
+  const r = {
+    entropy: out('entropy'), steps: out('steps'), reading: out('reading'), outcome: out('outcome'), decisionMs: out('decision-ms'),
+  };
   r.root = h('div', { class: 'readouts' },
     h('span', {}, 'H(bel) = ', r.entropy, ' bits'),
     h('span', {}, 'decisions: ', r.steps),
     h('span', {}, 'last reading: ', r.reading),
+    h('span', {}, 'time per decision: ', r.decisionMs),
     h('span', { class: 'outcome' }, r.outcome));
-  const candidates = table(h, 'candidates', ['candidate', 'move', 'information I (bits)', 'cost C (m)', 'utility U'], true);
-  const trials = table(h, 'trials', ['policy', 'success', 'decisions', 'digest'], false, { hidden: true });
+  const candidates = table(h, 'candidates', ['candidate', 'move', 'information I (bits)', 'cost C (m)', 'utility U', 'lookahead value (POMCP, visits)'], true);
+  const trials = table(h, 'trials', ['policy', 'success', 'decisions', 'digest', 'ms per decision'], false, { hidden: true });
   return { legend, readouts: r, table: candidates, trials: { table: trials.root, results: trials.body } };
 }
