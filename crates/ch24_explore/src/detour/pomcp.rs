@@ -26,7 +26,9 @@
 //! [`MacroAction::ALL`]'s order. One new node is added per simulation; below
 //! it a rollout drives straight to the goal under the MAP hypothesis (the
 //! goal-greedy rule) to the horizon, earning the same rewards. A decision
-//! takes the root action with the largest mean value (ties: the first).
+//! takes the root action with the largest mean value (ties: the first). Once
+//! the MAP hypothesis stands at the alcove the detour commands a scan
+//! ([`MacroAction::command`]).
 
 use crate::detour::candidates::{score_kind, CandidateKind};
 use crate::detour::config::Model;
