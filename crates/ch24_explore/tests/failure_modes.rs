@@ -6,7 +6,9 @@
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::{ablation_configured, BlacklistRule, Config, Explorer, Robustness};
-use ch24_explore::explore::{CellClass, StopReason, World, APARTMENT_WINDOWS};
+use ch24_explore::explore::{
+    bresenham, CellClass, StopReason, World, APARTMENT_WINDOWS, NEIGHBOURS8,
+};
 
 /// Free cells beside a window pane that are still frontier cells (the pane
 /// itself unknown) when the run ends.
@@ -262,4 +264,58 @@ fn a_decision_shown_before_the_first_step_is_that_steps_decision() {
     shown.run_to_end();
     assert_eq!(plain.blacklisted(), shown.blacklisted());
     assert_eq!(plain.digest(), shown.digest());
+}
+
+#[test]
+fn the_nearest_frontier_stall_is_a_grazing_beam_at_a_corner() {
+    // Seeds 1 and 3: the robot stands beside a block of furniture, its target
+    // its own cell, and rescans a frontier along the block's side. Every
+    // unknown cell beside that frontier is in range, but every beam from the
+    // robot towards it meets a wall cell first: only a beam that grazes the
+    // block's corner could resolve it, so no rescan from here learns anything.
+    for seed in [1, 3] {
+        let e = run(World::apartment(), Config::new(Policy::Nearest), seed);
+        assert_eq!(e.stop_reason(), Some(StopReason::Stalled), "seed {seed}");
+        let robot = e.robot_cell();
+        let d = e.last_decision().unwrap();
+        assert_eq!(
+            d.target,
+            Some(robot),
+            "seed {seed}: the target is under the wheels"
+        );
+        let region = &e.frontiers()[d.candidates[0].frontier];
+        let th = e.config().thresholds;
+        let g = e.grid();
+        let mut unknown: Vec<[usize; 2]> = Vec::new();
+        for &[x, y] in &region.cells {
+            for (dx, dy) in NEIGHBOURS8 {
+                let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                let n = [nx as usize, ny as usize];
+                let inside =
+                    (0..g.width() as i64).contains(&nx) && (0..g.height() as i64).contains(&ny);
+                if inside
+                    && th.classify(g.probabilities()[g.index(n[0], n[1])]) == CellClass::Unknown
+                    && !unknown.contains(&n)
+                {
+                    unknown.push(n);
+                }
+            }
+        }
+        assert!(!unknown.is_empty(), "seed {seed}");
+        let from = (robot[0] as i64, robot[1] as i64);
+        let max_cells = e.config().sensor.max_range / g.resolution();
+        for u in unknown {
+            let to = (u[0] as i64, u[1] as i64);
+            let (dx, dy) = ((to.0 - from.0) as f64, (to.1 - from.1) as f64);
+            assert!(
+                dx * dx + dy * dy < max_cells * max_cells,
+                "seed {seed}: {u:?} in range"
+            );
+            let shadowed = bresenham(from, to)
+                .skip(1)
+                .take_while(|&c| c != to)
+                .any(|(x, y)| e.world().is_wall(x, y));
+            assert!(shadowed, "seed {seed}: a beam reaches {u:?}");
+        }
+    }
 }
