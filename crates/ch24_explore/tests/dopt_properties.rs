@@ -5,12 +5,13 @@ mod common;
 use ch24_explore::dopt::Pose2;
 use ch24_explore::dopt::{chi2, optimize, GaussNewton};
 use ch24_explore::dopt::{
-    criteria, factor_log_det, graph_log_det, information_factor, log_det_with_factor,
-    loop_closure_increment, marginal_covariances,
+    criteria, envelope_entries, factor_log_det, graph_log_det, information_factor,
+    log_det_with_factor, loop_closure_increment, marginal_covariances,
 };
 use ch24_explore::dopt::{
     information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information, PoseGraph,
 };
+use ch24_explore::dopt::{manhattan_world, sparse_information_factor};
 use ch24_explore::dopt::{read_g2o, write_g2o};
 use ch24_explore::rng::SeededRng;
 use nalgebra::Matrix3;
@@ -138,6 +139,32 @@ proptest! {
     }
 
     #[test]
+    fn sparse_log_det_matches_dense_lu_and_the_envelope(seed in any::<u64>(), free in 1usize..12, extra in 0usize..8) {
+        let g = random_graph(seed, free, extra);
+        let det = g.information_dense().unwrap().lu().determinant();
+        prop_assert!(det > 0.0);
+        let lu = libm::log(det);
+        let sparse = sparse_information_factor(&g).unwrap().log_det();
+        let envelope = information_factor(&g).unwrap().log_det();
+        prop_assert!((sparse - lu).abs() <= 1e-8 * lu.abs().max(1.0), "{} vs {}", sparse, lu);
+        prop_assert!((sparse - envelope).abs() <= 1e-10 * envelope.abs().max(1.0), "{} vs {}", sparse, envelope);
+    }
+
+    #[test]
+    fn the_sparse_solve_inverts_omega(seed in any::<u64>(), free in 1usize..12, extra in 0usize..8) {
+        let g = random_graph(seed, free, extra);
+        let omega = g.information_dense().unwrap();
+        let b: Vec<f64> = (0..g.dim()).map(|i| libm::sin(i as f64 + 0.5)).collect();
+        let mut x = b.clone();
+        sparse_information_factor(&g).unwrap().solve(&mut x);
+        let back = &omega * nalgebra::DVector::from_vec(x);
+        let scale = omega.abs().max();
+        for (r, e) in back.iter().zip(&b) {
+            prop_assert!((r - e).abs() <= 1e-9 * scale, "{} vs {}", r, e);
+        }
+    }
+
+    #[test]
     fn g2o_write_read_round_trips(seed in any::<u64>(), steps in 1usize..20, loops in 0usize..4) {
         let mut rng = SeededRng::new(seed);
         let omega = random_information(&mut rng);
@@ -175,6 +202,36 @@ fn e_opt_by_subspace_iteration_matches_dense_eigenvalues() {
     let n = dense.len() as f64;
     let a = n / dense.iter().map(|l| 1.0 / l).sum::<f64>();
     assert!((c.a_opt - a).abs() <= 1e-8 * a);
+}
+
+/// A graph with many long closures, where the envelope is nearly dense: seeded,
+/// 400 free nodes and 300 random closures.
+#[test]
+fn sparse_log_det_matches_the_envelope_on_a_graph_with_many_long_closures() {
+    for seed in [3, 17, 2026] {
+        let g = random_graph(seed, 400, 300);
+        let sparse = sparse_information_factor(&g).unwrap();
+        let envelope = information_factor(&g).unwrap();
+        let (s, e) = (sparse.log_det(), envelope.log_det());
+        assert!((s - e).abs() <= 1e-10 * e.abs(), "seed {seed}: {s} vs {e}");
+        assert!(sparse.entries() < envelope_entries(&g.envelope_first_blocks()));
+    }
+}
+
+#[test]
+fn the_manhattan_world_has_the_size_asked_for_and_a_small_factor() {
+    let g = manhattan_world(3500, 5453, 1).unwrap();
+    assert_eq!((g.node_count(), g.factors().len()), (3500, 5453));
+    let long = g.factors().iter().filter(|f| f.to - f.from >= 500).count();
+    assert!(long >= 1000, "{long} closures span 500 poses or more");
+    let sparse = sparse_information_factor(&g).unwrap();
+    let envelope = envelope_entries(&g.envelope_first_blocks());
+    assert!(
+        10 * sparse.entries() < envelope,
+        "{} vs {envelope}",
+        sparse.entries()
+    );
+    assert!(sparse.log_det().is_finite());
 }
 
 #[test]

@@ -128,15 +128,19 @@ fn non_positive_definite_factor_is_refused() {
 }
 
 #[test]
-fn a_non_finite_estimate_makes_omega_fail_at_its_node() {
+fn a_non_finite_estimate_makes_omega_fail_at_its_node_in_either_factor() {
     let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
     let mut g = random_odometry_chain(4, &omega, &mut SeededRng::new(1)).unwrap();
     let mut x = g.estimates();
     x[3].theta = f64::NAN;
     g.set_estimates(&x).unwrap();
-    let e = graph_log_det(&g).unwrap_err();
-    assert!(matches!(e, GraphError::NotPositiveDefinite { .. }), "{e}");
-    assert!(e.to_string().contains("node"), "{e}");
+    for e in [
+        graph_log_det(&g).unwrap_err(),
+        ch24_explore::dopt::sparse_information_factor(&g).unwrap_err(),
+    ] {
+        assert!(matches!(e, GraphError::NotPositiveDefinite { .. }), "{e}");
+        assert!(e.to_string().contains("node"), "{e}");
+    }
 }
 
 #[test]

@@ -12,6 +12,7 @@
 
 use nalgebra::{DMatrix, Matrix3};
 
+use crate::dopt::sparse_cholesky::{SparseFactor, SparseFailure};
 use crate::dopt::{GraphError, Information, PoseGraph};
 
 const COMPONENT: [&str; 3] = ["x", "y", "theta"];
@@ -264,6 +265,35 @@ pub fn information_factor(graph: &PoseGraph) -> Result<EnvelopeFactor, GraphErro
     factor_envelope(graph, envelope_of(graph, &graph.information_blocks()))
 }
 
+/// The largest sparse factor a graph may have, in scalar entries (128 MB of `f64`, as the
+/// envelope's limit).
+pub const MAX_FACTOR_ENTRIES: usize = 1 << 24;
+
+/// Checks connectivity, assembles Ω's blocks and factors them by the sparse
+/// Cholesky in minimum-degree order.
+pub fn sparse_information_factor(graph: &PoseGraph) -> Result<SparseFactor, GraphError> {
+    graph.check_connected()?;
+    if graph.free_node_count() == 0 {
+        return Err(GraphError::NoFreeNodes);
+    }
+    SparseFactor::new(
+        graph.free_node_count(),
+        &graph.free_adjacency(),
+        &graph.information_blocks(),
+        MAX_FACTOR_ENTRIES,
+    )
+    .map_err(|failure| match failure {
+        SparseFailure::Pivot { block, component } => GraphError::NotPositiveDefinite {
+            node: graph.nodes()[graph.node_of_free(block)].id,
+            component: COMPONENT[component],
+        },
+        SparseFailure::TooLarge { entries } => GraphError::FactorTooLarge {
+            entries,
+            limit: MAX_FACTOR_ENTRIES,
+        },
+    })
+}
+
 /// Ω's blocks and profile, from the factors the graph lists.
 impl PoseGraph {
     /// For each free block, the smallest free block it shares a factor with
@@ -277,6 +307,19 @@ impl PoseGraph {
             }
         }
         first
+    }
+
+    /// For each free block, the free blocks it shares a factor with: the block
+    /// graph the ordering works on.
+    pub fn free_adjacency(&self) -> Vec<Vec<usize>> {
+        let mut adj = vec![Vec::new(); self.free_node_count()];
+        for f in self.factors() {
+            if let (Some(a), Some(b)) = (self.free_index(f.from), self.free_index(f.to)) {
+                adj[a].push(b);
+                adj[b].push(a);
+            }
+        }
+        adj
     }
 
     /// Lower-triangle block contributions `(row, col, block)`, row ≥ col, of

@@ -7,9 +7,11 @@ mod g2o;
 mod graph_optimizer;
 mod information;
 mod optimality;
+mod ordering;
 mod pose_graph;
 mod se2;
 mod simulate;
+mod sparse_cholesky;
 mod worked_example;
 
 pub use self::active_slam::{
@@ -23,22 +25,24 @@ pub use self::graph_optimizer::{
     OptimizationReport,
 };
 pub use self::information::{
-    envelope_entries, factor_envelope, information_factor, Envelope, EnvelopeFactor,
-    MAX_ENVELOPE_ENTRIES,
+    envelope_entries, factor_envelope, information_factor, sparse_information_factor, Envelope,
+    EnvelopeFactor, MAX_ENVELOPE_ENTRIES, MAX_FACTOR_ENTRIES,
 };
 pub use self::optimality::{
     a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
     ellipse_from_covariance, factor_log_det, graph_log_det, log_det_with_factor,
     loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
 };
+pub use self::ordering::{minimum_degree, Ordering, OrderingBudget};
 pub use self::pose_graph::{
     information_from_sigmas, is_spd, Factor, FactorKind, GraphError, Information, Node, PoseGraph,
     Sigmas,
 };
 pub use self::se2::{wrap_angle, Pose2};
 pub use self::simulate::{
-    noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
+    manhattan_world, noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
 };
+pub use self::sparse_cholesky::{sparse_entries, SparseFactor, SparseFailure};
 pub use self::worked_example::{
     worked_example, ChainRow, LoopClosureCheck, WorkedExample, CHAIN_SEED, CHAIN_STEPS,
 };

@@ -33,6 +33,8 @@ pub enum GraphError {
     Disconnected { node: u64 },
     /// The Cholesky factorisation of Ω found a non-positive pivot at this node.
     NotPositiveDefinite { node: u64, component: &'static str },
+    /// The Cholesky factor of Ω would store more entries than a browser tab can hold.
+    FactorTooLarge { entries: usize, limit: usize },
     /// A standard deviation that is non-positive, NaN, infinite or out of range.
     InvalidSigma { name: &'static str, value: f64 },
     /// Every node is the gauge: there is nothing to be uncertain about.
@@ -62,6 +64,10 @@ impl fmt::Display for GraphError {
             Self::NotPositiveDefinite { node, component } => write!(
                 f,
                 "information matrix is not positive definite at node {node} ({component} block)"
+            ),
+            Self::FactorTooLarge { entries, limit } => write!(
+                f,
+                "the graph is too large to factor here: its Cholesky factor has at least {entries} entries (at most {limit})"
             ),
             Self::InvalidSigma { name, value } => {
                 write!(f, "{name} = {value} is not a valid standard deviation")
