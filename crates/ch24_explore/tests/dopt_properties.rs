@@ -165,6 +165,32 @@ proptest! {
     }
 
     #[test]
+    fn the_sparse_selected_inverse_is_the_dense_inverse_on_the_factor_pattern(seed in any::<u64>(), free in 1usize..12, extra in 0usize..8) {
+        let g = random_graph(seed, free, extra);
+        let inv = g.information_dense().unwrap().try_inverse().unwrap();
+        let factor = sparse_information_factor(&g).unwrap();
+        let z = factor.selected_inverse();
+        let scale = inv.abs().max();
+        let n = g.free_node_count();
+        let mut on_pattern = 0;
+        for a in 0..n {
+            for b in 0..n {
+                if let Some(block) = z.block(&factor, a, b) {
+                    on_pattern += 1;
+                    let dense = inv.fixed_view::<3, 3>(3 * a, 3 * b).into_owned();
+                    prop_assert!((block - dense).abs().max() <= 1e-9 * scale, "({}, {})", a, b);
+                }
+            }
+        }
+        // Every diagonal block, and both orientations of each stored block.
+        prop_assert_eq!(on_pattern, n + 2 * factor.off_diagonal_blocks());
+        prop_assert!((z.trace() - inv.trace()).abs() <= 1e-9 * inv.trace());
+        for a in 0..n {
+            prop_assert_eq!(z.marginal(a), z.block(&factor, a, a).unwrap());
+        }
+    }
+
+    #[test]
     fn g2o_write_read_round_trips(seed in any::<u64>(), steps in 1usize..20, loops in 0usize..4) {
         let mut rng = SeededRng::new(seed);
         let omega = random_information(&mut rng);
@@ -215,6 +241,27 @@ fn sparse_log_det_matches_the_envelope_on_a_graph_with_many_long_closures() {
         let (s, e) = (sparse.log_det(), envelope.log_det());
         assert!((s - e).abs() <= 1e-10 * e.abs(), "seed {seed}: {s} vs {e}");
         assert!(sparse.entries() < envelope_entries(&g.envelope_first_blocks()));
+    }
+}
+
+#[test]
+fn sparse_and_envelope_selected_inverses_agree_on_every_marginal_of_a_large_graph() {
+    for seed in [5, 24] {
+        let g = random_graph(seed, 300, 200);
+        let sparse = sparse_information_factor(&g).unwrap();
+        let zs = sparse.selected_inverse();
+        let ze = information_factor(&g).unwrap().selected_inverse();
+        let mut trace = 0.0;
+        for b in 0..g.free_node_count() {
+            let e = Matrix3::from_fn(|p, q| ze.get(3 * b + p, 3 * b + q));
+            let diff: Matrix3<f64> = zs.marginal(b) - e;
+            assert!(
+                diff.abs().max() <= 1e-9 * e.abs().max(),
+                "seed {seed}, block {b}"
+            );
+            trace += e.trace();
+        }
+        assert!((zs.trace() - trace).abs() <= 1e-10 * trace);
     }
 }
 

@@ -10,6 +10,7 @@ mod optimality;
 mod ordering;
 mod pose_graph;
 mod se2;
+mod selected_inverse;
 mod simulate;
 mod sparse_cholesky;
 mod worked_example;
@@ -39,6 +40,7 @@ pub use self::pose_graph::{
     Sigmas,
 };
 pub use self::se2::{wrap_angle, Pose2};
+pub use self::selected_inverse::SelectedInverse;
 pub use self::simulate::{
     manhattan_world, noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
 };

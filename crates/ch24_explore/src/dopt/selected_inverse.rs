@@ -1,0 +1,107 @@
+//! The selected inverse: Z = Ω⁻¹ at every block position of the sparse factor's
+//! pattern — every marginal covariance block, hence trace(Ω⁻¹) — by Takahashi's
+//! recurrence on `Lᵀ Z = L⁻¹`, over block columns from the last up:
+//!
+//! `Z_mj = −(Σ_i Z_mi L_ij) L_jj⁻¹` for m > j, and
+//! `Z_jj = L_jj⁻ᵀ (L_jj⁻¹ − Σ_i L_ijᵀ Z_ij)`,
+//!
+//! with i and m over the rows of L's column j. Those rows form a clique of the
+//! filled graph, so every `Z_mi` the sum needs is on the pattern and already
+//! known: the work is that of the factorisation, and the memory is the factor's.
+
+use nalgebra::Matrix3;
+
+use crate::dopt::sparse_cholesky::SparseFactor;
+
+/// Z on the pattern of L (in the factor's order): `diag[j] = Z_jj`, and `lower[p]`
+/// is `Z_ij` at the position p where L stores `L_ij`.
+#[derive(Clone, Debug)]
+pub struct SelectedInverse {
+    diag: Vec<Matrix3<f64>>,
+    lower: Vec<Matrix3<f64>>,
+    position: Vec<usize>,
+}
+
+impl SelectedInverse {
+    /// The marginal covariance of (original) block b: `Ω⁻¹` restricted to it.
+    pub fn marginal(&self, b: usize) -> Matrix3<f64> {
+        self.diag[self.position[b]]
+    }
+
+    /// trace(Ω⁻¹), summed over blocks in the factor's order.
+    pub fn trace(&self) -> f64 {
+        let mut s = 0.0;
+        for z in &self.diag {
+            s += z[(0, 0)] + z[(1, 1)] + z[(2, 2)];
+        }
+        s
+    }
+
+    /// Ω⁻¹ between (original) blocks a and b if that block lies on the factor's
+    /// pattern, else `None`.
+    pub fn block(&self, factor: &SparseFactor, a: usize, b: usize) -> Option<Matrix3<f64>> {
+        let (pa, pb) = (self.position[a], self.position[b]);
+        if pa == pb {
+            return Some(self.diag[pa]);
+        }
+        let (hi, lo, transposed) = if pa > pb {
+            (pa, pb, false)
+        } else {
+            (pb, pa, true)
+        };
+        let range = factor.col_ptr[lo]..factor.col_ptr[lo + 1];
+        let found = factor.rows[range.clone()].binary_search(&hi).ok()?;
+        let z = self.lower[range.start + found];
+        Some(if transposed { z.transpose() } else { z })
+    }
+}
+
+impl SparseFactor {
+    /// Ω⁻¹ on the factor's pattern, by Takahashi's recurrence.
+    pub fn selected_inverse(&self) -> SelectedInverse {
+        let n = self.diag.len();
+        let mut diag = vec![Matrix3::zeros(); n];
+        let mut lower = vec![Matrix3::zeros(); self.blocks.len()];
+        // acc[m] = Σ_i Z_mi L_ij for the rows m of the current column.
+        let mut acc = vec![Matrix3::<f64>::zeros(); n];
+        for j in (0..n).rev() {
+            let column = self.col_ptr[j]..self.col_ptr[j + 1];
+            for p in column.clone() {
+                let i = self.rows[p];
+                acc[i] = diag[i] * self.blocks[p];
+            }
+            for p in column.clone() {
+                let i = self.rows[p];
+                let lij = self.blocks[p];
+                // Rows m > i of column j are rows of column i too; walk both in step.
+                let mut q = self.col_ptr[i];
+                for p2 in p + 1..column.end {
+                    let m = self.rows[p2];
+                    while self.rows[q] < m {
+                        q += 1;
+                    }
+                    let zmi = lower[q];
+                    acc[m] += zmi * lij;
+                    acc[i] += zmi.transpose() * self.blocks[p2];
+                }
+            }
+            let inv = self.diag_inv[j];
+            let mut s = Matrix3::zeros();
+            for p in column {
+                let z = -acc[self.rows[p]] * inv;
+                lower[p] = z;
+                s += self.blocks[p].transpose() * z;
+            }
+            diag[j] = inv.transpose() * (inv - s);
+        }
+        let mut position = vec![0; n];
+        for (k, &b) in self.perm.iter().enumerate() {
+            position[b] = k;
+        }
+        SelectedInverse {
+            diag,
+            lower,
+            position,
+        }
+    }
+}
