@@ -121,9 +121,10 @@ mod tests {
 
     #[test]
     fn a_star_eliminates_its_leaves_before_the_hub_and_has_no_fill() {
+        // With one leaf left, hub and leaf both have degree one: the smaller index goes first.
         let edges: Vec<_> = (1..6).map(|leaf| (0, leaf)).collect();
         let o = minimum_degree(&symmetric(6, &edges), UNLIMITED).unwrap();
-        assert_eq!(o.order, vec![1, 2, 3, 4, 5, 0]);
+        assert_eq!(o.order, vec![1, 2, 3, 4, 0, 5]);
         assert_eq!(o.factor_blocks, 5);
     }
 
