@@ -6,6 +6,7 @@ mod active_slam;
 mod g2o;
 mod graph_optimizer;
 mod information;
+mod lanczos;
 mod optimality;
 mod ordering;
 mod pose_graph;
@@ -28,6 +29,9 @@ pub use self::graph_optimizer::{
 pub use self::information::{
     envelope_entries, factor_envelope, information_factor, sparse_information_factor, Envelope,
     EnvelopeFactor, MAX_ENVELOPE_ENTRIES, MAX_FACTOR_ENTRIES,
+};
+pub use self::lanczos::{
+    smallest_eigenvalue, SmallestEigenvalue, LANCZOS_MAX_STEPS, LANCZOS_TOLERANCE,
 };
 pub use self::optimality::{
     a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
