@@ -51,45 +51,34 @@ pub fn minimum_degree(adjacency: &[Vec<usize>], budget: OrderingBudget) -> Resul
     let mut order = Vec::with_capacity(n);
     let mut factor_blocks = 0usize;
     let mut work = 0usize;
-    let mut merged = Vec::new();
+    // mark[w] == stamp: w is already a neighbour of the vertex being updated.
+    let mut mark = vec![0usize; n];
+    let mut stamp = 0usize;
     while let Some((_, v)) = queue.pop_first() {
         order.push(v);
         let clique = std::mem::take(&mut adj[v]);
         factor_blocks += clique.len();
         for &u in &clique {
-            // adj[u] ← (adj[u] ∪ clique) ∖ {u, v}, both sorted.
-            merged.clear();
-            let old = &adj[u];
-            work += old.len() + clique.len();
-            let (mut a, mut b) = (0, 0);
-            while a < old.len() || b < clique.len() {
-                let next = match (old.get(a), clique.get(b)) {
-                    (Some(&x), Some(&y)) if x == y => {
-                        a += 1;
-                        b += 1;
-                        x
-                    }
-                    (Some(&x), Some(&y)) if x < y => {
-                        a += 1;
-                        x
-                    }
-                    (Some(&x), None) => {
-                        a += 1;
-                        x
-                    }
-                    (_, Some(&y)) => {
-                        b += 1;
-                        y
-                    }
-                    (None, None) => unreachable!("loop condition"),
-                };
-                if next != u && next != v {
-                    merged.push(next);
+            // adj[u] ← (adj[u] ∪ clique) ∖ {u, v}. The lists are sets: their order
+            // never reaches a degree, so it cannot change the ordering.
+            stamp += 1;
+            let degree = adj[u].len();
+            let list = &mut adj[u];
+            list.retain(|&w| w != v);
+            for &w in list.iter() {
+                mark[w] = stamp;
+            }
+            mark[u] = stamp;
+            for &w in &clique {
+                if mark[w] != stamp {
+                    list.push(w);
                 }
             }
-            queue.remove(&(adj[u].len(), u));
-            std::mem::swap(&mut adj[u], &mut merged);
-            queue.insert((adj[u].len(), u));
+            work += degree + clique.len();
+            if list.len() != degree {
+                queue.remove(&(degree, u));
+                queue.insert((list.len(), u));
+            }
         }
         if factor_blocks > budget.factor_blocks || work > budget.work {
             return Err(factor_blocks);
