@@ -6,12 +6,13 @@
 //! cargo run --release -p ch24_explore --example d_optimality -- --json  # one JSON object
 //! cargo run --release -p ch24_explore --example d_optimality -- --g2o FILE --json
 //! cargo run --release -p ch24_explore --example d_optimality -- --golden > tests/golden/dopt.txt
+//! cargo run --release -p ch24_explore --example d_optimality -- --manhattan 3500 5453 > m3500.g2o
 //! ```
 
 use std::process::ExitCode;
 
 use ch24_explore::dopt::criteria;
-use ch24_explore::dopt::read_g2o;
+use ch24_explore::dopt::{manhattan_world, read_g2o, write_g2o};
 use ch24_explore::dopt::{
     worked_example, BranchKind, Scenario, ScenarioConfig, WorkedExample, CHAIN_SEED,
 };
@@ -25,6 +26,8 @@ fn main() -> ExitCode {
     let json = args.iter().any(|a| a == "--json");
     let result = if args.iter().any(|a| a == "--golden") {
         golden()
+    } else if let Some(i) = args.iter().position(|a| a == "--manhattan") {
+        manhattan(args.get(i + 1), args.get(i + 2))
     } else if let Some(i) = args.iter().position(|a| a == "--g2o") {
         match args.get(i + 1) {
             Some(path) => g2o_file(path, json),
@@ -183,6 +186,17 @@ fn g2o_file(path: &str, json: bool) -> Result<(), String> {
             c.e_opt
         );
     }
+    Ok(())
+}
+
+/// Writes the seed-1 Manhattan-world graph of that many nodes and edges as g2o.
+fn manhattan(nodes: Option<&String>, edges: Option<&String>) -> Result<(), String> {
+    let parse = |v: Option<&String>| -> Result<usize, String> {
+        v.and_then(|v| v.parse().ok())
+            .ok_or_else(|| "--manhattan needs NODES EDGES".to_string())
+    };
+    let graph = manhattan_world(parse(nodes)?, parse(edges)?, 1).map_err(|e| e.to_string())?;
+    print!("{}", write_g2o(&graph));
     Ok(())
 }
 

@@ -3,15 +3,16 @@
 mod common;
 
 use ch24_explore::dopt::Pose2;
+use ch24_explore::dopt::{a_opt_from, e_opt_from, information_factor_with, FactorMethod};
 use ch24_explore::dopt::{chi2, optimize, GaussNewton};
 use ch24_explore::dopt::{
-    criteria, envelope_entries, factor_log_det, graph_log_det, information_factor,
+    criteria, envelope_entries, envelope_information_factor, factor_log_det, graph_log_det,
     log_det_with_factor, loop_closure_increment, marginal_covariances,
 };
 use ch24_explore::dopt::{
     information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information, PoseGraph,
 };
-use ch24_explore::dopt::{manhattan_world, sparse_information_factor};
+use ch24_explore::dopt::{manhattan_world, prefers_envelope, sparse_information_factor};
 use ch24_explore::dopt::{read_g2o, write_g2o};
 use ch24_explore::rng::SeededRng;
 use nalgebra::Matrix3;
@@ -124,7 +125,7 @@ proptest! {
     fn the_selected_inverse_is_the_dense_inverse_inside_the_envelope(seed in any::<u64>(), free in 1usize..9, extra in 0usize..4) {
         let g = random_graph(seed, free, extra);
         let inv = g.information_dense().unwrap().try_inverse().unwrap();
-        let z = information_factor(&g).unwrap().selected_inverse();
+        let z = envelope_information_factor(&g).unwrap().selected_inverse();
         let scale = inv.abs().max();
         let mut inside = 0;
         for i in 0..z.dim() {
@@ -145,7 +146,7 @@ proptest! {
         prop_assert!(det > 0.0);
         let lu = libm::log(det);
         let sparse = sparse_information_factor(&g).unwrap().log_det();
-        let envelope = information_factor(&g).unwrap().log_det();
+        let envelope = envelope_information_factor(&g).unwrap().log_det();
         prop_assert!((sparse - lu).abs() <= 1e-8 * lu.abs().max(1.0), "{} vs {}", sparse, lu);
         prop_assert!((sparse - envelope).abs() <= 1e-10 * envelope.abs().max(1.0), "{} vs {}", sparse, envelope);
     }
@@ -237,7 +238,7 @@ fn sparse_log_det_matches_the_envelope_on_a_graph_with_many_long_closures() {
     for seed in [3, 17, 2026] {
         let g = random_graph(seed, 400, 300);
         let sparse = sparse_information_factor(&g).unwrap();
-        let envelope = information_factor(&g).unwrap();
+        let envelope = envelope_information_factor(&g).unwrap();
         let (s, e) = (sparse.log_det(), envelope.log_det());
         assert!((s - e).abs() <= 1e-10 * e.abs(), "seed {seed}: {s} vs {e}");
         assert!(sparse.entries() < envelope_entries(&g.envelope_first_blocks()));
@@ -250,7 +251,7 @@ fn sparse_and_envelope_selected_inverses_agree_on_every_marginal_of_a_large_grap
         let g = random_graph(seed, 300, 200);
         let sparse = sparse_information_factor(&g).unwrap();
         let zs = sparse.selected_inverse();
-        let ze = information_factor(&g).unwrap().selected_inverse();
+        let ze = envelope_information_factor(&g).unwrap().selected_inverse();
         let mut trace = 0.0;
         for b in 0..g.free_node_count() {
             let e = Matrix3::from_fn(|p, q| ze.get(3 * b + p, 3 * b + q));
@@ -279,6 +280,43 @@ fn the_manhattan_world_has_the_size_asked_for_and_a_small_factor() {
         sparse.entries()
     );
     assert!(sparse.log_det().is_finite());
+}
+
+#[test]
+fn the_entry_point_keeps_the_envelope_for_chains_and_goes_sparse_for_a_street_grid() {
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let chain = random_odometry_chain(300, &omega, &mut SeededRng::new(1)).unwrap();
+    assert!(prefers_envelope(&chain));
+    let grid = manhattan_world(600, 900, 3).unwrap();
+    assert!(!prefers_envelope(&grid));
+    let c = criteria(&grid).unwrap();
+    let envelope = information_factor_with(&grid, FactorMethod::Envelope).unwrap();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-10 * b.abs();
+    assert!(close(c.log_det, envelope.log_det()));
+    assert!(close(c.a_opt, a_opt_from(&envelope)));
+    // Subspace iteration stops at 1e-13 relative change, Lanczos at a 1e-12 residual.
+    let e = e_opt_from(&grid, &envelope);
+    assert!((c.e_opt - e).abs() <= 1e-9 * e, "{} vs {e}", c.e_opt);
+}
+
+#[test]
+fn sparse_criteria_match_dense_eigenvalues_past_the_dense_cut_off() {
+    for seed in [11, 12, 13] {
+        let g = random_graph(seed, 40, 30);
+        let factor = information_factor_with(&g, FactorMethod::Sparse).unwrap();
+        let dense = nalgebra::SymmetricEigen::new(g.information_dense().unwrap()).eigenvalues;
+        let n = dense.len() as f64;
+        let a = n / dense.iter().map(|l| 1.0 / l).sum::<f64>();
+        let log_det: f64 = dense.iter().map(|l| libm::log(*l)).sum();
+        assert!((factor.log_det() - log_det).abs() <= 1e-9 * log_det.abs());
+        assert!((a_opt_from(&factor) - a).abs() <= 1e-9 * a);
+        let e = e_opt_from(&g, &factor);
+        assert!(
+            (e - dense.min()).abs() <= 1e-9 * dense.min(),
+            "{e} vs {}",
+            dense.min()
+        );
+    }
 }
 
 #[test]

@@ -88,8 +88,38 @@ proptest! {
 
 #[test]
 fn a_g2o_graph_too_large_to_factor_is_refused_with_a_message() {
-    // 2000 poses, every one tied back to the second (the first is the gauge, whose rows
-    // are deleted): a dense envelope of ~18 M entries.
+    // 2500 poses in a chain, each also tied to four poses drawn at random: an expander,
+    // whose factor is nearly dense in any ordering (~28 M entries).
+    let n = 2500u64;
+    let mut text = String::new();
+    for i in 0..n {
+        text.push_str(&format!("VERTEX_SE2 {i} {} 0 0\n", i as f64 * 0.1));
+    }
+    let mut state = 24u64;
+    for i in 1..n {
+        text.push_str(&format!(
+            "EDGE_SE2 {} {i} 0.1 0 0 400 0 0 400 0 1111\n",
+            i - 1
+        ));
+        for _ in 0..4 {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let j = (state >> 33) % i;
+            text.push_str(&format!(
+                "EDGE_SE2 {j} {i} {} 0 0 400 0 0 400 0 1111\n",
+                (i - j) as f64 * 0.1
+            ));
+        }
+    }
+    let err = read_g2o(&text).unwrap_err();
+    assert!(err.to_string().contains("too large"), "{err}");
+}
+
+#[test]
+fn a_star_g2o_graph_with_a_dense_envelope_loads_and_factors_sparsely() {
+    // 2000 poses, every one tied back to the second (the first is the gauge): its
+    // envelope has ~18 M entries, but eliminating the leaves first leaves no fill.
     let mut text = String::new();
     for i in 0..2000 {
         text.push_str(&format!("VERTEX_SE2 {i} {} 0 0\n", i as f64 * 0.1));
@@ -101,6 +131,7 @@ fn a_g2o_graph_too_large_to_factor_is_refused_with_a_message() {
             (i - 1) as f64 * 0.1
         ));
     }
-    let err = read_g2o(&text).unwrap_err();
-    assert!(err.to_string().contains("too large"), "{err}");
+    let graph = read_g2o(&text).unwrap();
+    let c = criteria(&graph).unwrap();
+    assert!(c.log_det.is_finite() && c.e_opt > 0.0 && c.e_opt <= c.a_opt);
 }

@@ -125,18 +125,9 @@ pub fn read_g2o(text: &str) -> Result<PoseGraph, G2oError> {
     if graph.node_count() == 0 {
         return Err(err(0, "the file has no VERTEX_SE2 records"));
     }
-    // The factorisation stores the envelope of Ω; refuse a graph whose envelope would not
-    // fit in a browser tab rather than run out of memory halfway through it.
-    let entries = crate::dopt::envelope_entries(&graph.envelope_first_blocks());
-    if entries > crate::dopt::MAX_ENVELOPE_ENTRIES {
-        return Err(err(
-            0,
-            format!(
-                "the graph is too large to factor here: its information matrix envelope has {entries} entries (at most {})",
-                crate::dopt::MAX_ENVELOPE_ENTRIES
-            ),
-        ));
-    }
+    // Refuse a graph whose factor would not fit in a browser tab rather than run out of
+    // memory halfway through it (the profile or the ordering tells, without numeric work).
+    crate::dopt::factor_entries(&graph).map_err(|e| err(0, e.to_string()))?;
     Ok(graph)
 }
 

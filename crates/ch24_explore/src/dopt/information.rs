@@ -3,6 +3,12 @@
 //! gauge's rows and columns deleted), lays it out in its envelope and factors it;
 //! `optimality` computes the criteria from the factor.
 //!
+//! Two factorisations, one entry point ([`information_factor`]) choosing: the
+//! envelope below, for the graphs whose envelope is narrow (chains with a few
+//! closures, every graph of the chapter's figures), and the sparse Cholesky in
+//! minimum-degree order (`sparse_cholesky`) for the rest, where long loop
+//! closures make the envelope nearly dense.
+//!
 //! Ω is factored by an *envelope* (skyline) Cholesky over the node ordering:
 //! row i of L is stored from its first non-zero column to the diagonal. An
 //! odometry chain has a band of width 6, and each loop closure adds only one
@@ -12,7 +18,8 @@
 
 use nalgebra::{DMatrix, Matrix3};
 
-use crate::dopt::sparse_cholesky::{SparseFactor, SparseFailure};
+use crate::dopt::ordering::minimum_degree;
+use crate::dopt::sparse_cholesky::{ordering_budget, sparse_entries, SparseFactor, SparseFailure};
 use crate::dopt::{GraphError, Information, PoseGraph};
 
 const COMPONENT: [&str; 3] = ["x", "y", "theta"];
@@ -257,12 +264,121 @@ pub fn factor_envelope(graph: &PoseGraph, env: Envelope) -> Result<EnvelopeFacto
 }
 
 /// Checks connectivity, assembles Ω in its envelope and factors it.
-pub fn information_factor(graph: &PoseGraph) -> Result<EnvelopeFactor, GraphError> {
+pub fn envelope_information_factor(graph: &PoseGraph) -> Result<EnvelopeFactor, GraphError> {
     graph.check_connected()?;
     if graph.free_node_count() == 0 {
         return Err(GraphError::NoFreeNodes);
     }
+    let entries = envelope_entries(&graph.envelope_first_blocks());
+    if entries > MAX_ENVELOPE_ENTRIES {
+        return Err(GraphError::FactorTooLarge {
+            entries,
+            limit: MAX_ENVELOPE_ENTRIES,
+        });
+    }
     factor_envelope(graph, envelope_of(graph, &graph.information_blocks()))
+}
+
+/// Which factorisation of Ω to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FactorMethod {
+    /// The envelope when its rows average at most [`ENVELOPE_ROW_AVERAGE`] entries,
+    /// else the sparse factor.
+    Auto,
+    Envelope,
+    Sparse,
+}
+
+/// `Auto` keeps the envelope while its rows average at most this many entries (16
+/// blocks): there its tight row loop beats ordering and symbolic analysis, and the
+/// chapter's graphs, whose digests are fixed, all stay on it.
+pub const ENVELOPE_ROW_AVERAGE: usize = 48;
+
+/// Whether `Auto` factors this graph by its envelope.
+pub fn prefers_envelope(graph: &PoseGraph) -> bool {
+    let entries = envelope_entries(&graph.envelope_first_blocks());
+    entries <= ENVELOPE_ROW_AVERAGE * graph.dim() && entries <= MAX_ENVELOPE_ENTRIES
+}
+
+/// The factor of Ω, by whichever method produced it.
+#[derive(Clone, Debug)]
+pub enum InformationFactor {
+    Envelope(EnvelopeFactor),
+    Sparse(SparseFactor),
+}
+
+impl InformationFactor {
+    pub fn dim(&self) -> usize {
+        match self {
+            Self::Envelope(f) => f.dim(),
+            Self::Sparse(f) => f.dim(),
+        }
+    }
+
+    /// log det Ω, in nats.
+    pub fn log_det(&self) -> f64 {
+        match self {
+            Self::Envelope(f) => f.log_det(),
+            Self::Sparse(f) => f.log_det(),
+        }
+    }
+
+    /// Solves Ω x = b in place.
+    pub fn solve(&self, b: &mut [f64]) {
+        match self {
+            Self::Envelope(f) => f.solve(b),
+            Self::Sparse(f) => f.solve(b),
+        }
+    }
+
+    /// Scalar entries the factor stores.
+    pub fn entries(&self) -> usize {
+        match self {
+            Self::Envelope(f) => f.l.stored(),
+            Self::Sparse(f) => f.entries(),
+        }
+    }
+}
+
+/// Ω's factor by the method [`FactorMethod::Auto`] picks: the one entry point of
+/// the criteria.
+pub fn information_factor(graph: &PoseGraph) -> Result<InformationFactor, GraphError> {
+    information_factor_with(graph, FactorMethod::Auto)
+}
+
+/// Ω's factor by the given method.
+pub fn information_factor_with(
+    graph: &PoseGraph,
+    method: FactorMethod,
+) -> Result<InformationFactor, GraphError> {
+    let envelope = match method {
+        FactorMethod::Auto => prefers_envelope(graph),
+        FactorMethod::Envelope => true,
+        FactorMethod::Sparse => false,
+    };
+    if envelope {
+        envelope_information_factor(graph).map(InformationFactor::Envelope)
+    } else {
+        sparse_information_factor(graph).map(InformationFactor::Sparse)
+    }
+}
+
+/// The scalar entries of the factor [`information_factor`] would build, from the
+/// profile or the ordering alone (no numeric work); `FactorTooLarge` past the limit.
+pub fn factor_entries(graph: &PoseGraph) -> Result<usize, GraphError> {
+    if prefers_envelope(graph) {
+        return Ok(envelope_entries(&graph.envelope_first_blocks()));
+    }
+    let n = graph.free_node_count();
+    minimum_degree(
+        &graph.free_adjacency(),
+        ordering_budget(n, MAX_FACTOR_ENTRIES),
+    )
+    .map(|o| sparse_entries(n, o.factor_blocks))
+    .map_err(|blocks| GraphError::FactorTooLarge {
+        entries: sparse_entries(n, blocks),
+        limit: MAX_FACTOR_ENTRIES,
+    })
 }
 
 /// The largest sparse factor a graph may have, in scalar entries (128 MB of `f64`, as the

@@ -1,6 +1,6 @@
 //! D-optimality: the pose graph's information matrix Ω as a decision variable in
 //! active SLAM. The pose graph lists factors; `information` owns Ω (assembly,
-//! envelope, factor); `optimality` computes the criteria from it.
+//! envelope or sparse factor); `optimality` computes the criteria from it.
 
 mod active_slam;
 mod g2o;
@@ -27,16 +27,18 @@ pub use self::graph_optimizer::{
     OptimizationReport,
 };
 pub use self::information::{
-    envelope_entries, factor_envelope, information_factor, sparse_information_factor, Envelope,
-    EnvelopeFactor, MAX_ENVELOPE_ENTRIES, MAX_FACTOR_ENTRIES,
+    envelope_entries, envelope_information_factor, factor_entries, factor_envelope,
+    information_factor, information_factor_with, prefers_envelope, sparse_information_factor,
+    Envelope, EnvelopeFactor, FactorMethod, InformationFactor, ENVELOPE_ROW_AVERAGE,
+    MAX_ENVELOPE_ENTRIES, MAX_FACTOR_ENTRIES,
 };
 pub use self::lanczos::{
     smallest_eigenvalue, SmallestEigenvalue, LANCZOS_MAX_STEPS, LANCZOS_TOLERANCE,
 };
 pub use self::optimality::{
-    a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
-    ellipse_from_covariance, factor_log_det, graph_log_det, log_det_with_factor,
-    loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
+    a_opt_from, a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality,
+    e_opt_from, e_optimality, ellipse_from_covariance, factor_log_det, graph_log_det,
+    log_det_with_factor, loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
 };
 pub use self::ordering::{minimum_degree, Ordering, OrderingBudget};
 pub use self::pose_graph::{

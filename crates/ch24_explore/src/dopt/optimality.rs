@@ -12,13 +12,16 @@
 //!
 //! By the AM–GM–HM chain, `Eopt ≤ Aopt ≤ Dopt` always.
 //!
-//! Ω itself, its envelope and its factor come from `information`; this module only
-//! reads them.
+//! Ω itself and its factor (envelope or sparse) come from `information`; this
+//! module only reads them.
 use nalgebra::{DMatrix, Matrix2, Matrix3, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
 use crate::dopt::information::dot;
-use crate::dopt::{information_factor, EnvelopeFactor, GraphError, Information, PoseGraph};
+use crate::dopt::lanczos;
+use crate::dopt::{
+    information_factor, EnvelopeFactor, GraphError, Information, InformationFactor, PoseGraph,
+};
 
 /// `graph_log_det`: log det Ω in nats, the gauge deleted. Unlike the chapter's
 /// listing it returns an error (disconnected graph, no free node, a failed
@@ -44,11 +47,20 @@ pub fn marginal_covariances(graph: &PoseGraph) -> Result<Vec<Matrix3<f64>>, Grap
     Ok(marginals_from(graph, &factor))
 }
 
-fn marginals_from(graph: &PoseGraph, factor: &EnvelopeFactor) -> Vec<Matrix3<f64>> {
-    let z = factor.selected_inverse();
+fn marginals_from(graph: &PoseGraph, factor: &InformationFactor) -> Vec<Matrix3<f64>> {
+    let block: Box<dyn Fn(usize) -> Matrix3<f64>> = match factor {
+        InformationFactor::Envelope(f) => {
+            let z = f.selected_inverse();
+            Box::new(move |b| Matrix3::from_fn(|p, q| z.get(3 * b + p, 3 * b + q)))
+        }
+        InformationFactor::Sparse(f) => {
+            let z = f.selected_inverse();
+            Box::new(move |b| z.marginal(b))
+        }
+    };
     (0..graph.node_count())
         .map(|node| match graph.free_index(node) {
-            Some(b) => Matrix3::from_fn(|p, q| z.get(3 * b + p, 3 * b + q)),
+            Some(b) => block(b),
             None => Matrix3::zeros(),
         })
         .collect()
@@ -61,9 +73,15 @@ pub fn a_optimality(graph: &PoseGraph) -> Result<f64, GraphError> {
     Ok(a_opt_from(&factor))
 }
 
-fn a_opt_from(factor: &EnvelopeFactor) -> f64 {
-    let z = factor.selected_inverse();
-    let trace: f64 = (0..factor.dim()).map(|i| z.get(i, i)).sum();
+/// A-optimality from a factor already at hand.
+pub fn a_opt_from(factor: &InformationFactor) -> f64 {
+    let trace: f64 = match factor {
+        InformationFactor::Envelope(f) => {
+            let z = f.selected_inverse();
+            (0..f.dim()).map(|i| z.get(i, i)).sum()
+        }
+        InformationFactor::Sparse(f) => f.selected_inverse().trace(),
+    };
     factor.dim() as f64 / trace
 }
 
@@ -74,15 +92,24 @@ pub fn e_optimality(graph: &PoseGraph) -> Result<f64, GraphError> {
 }
 
 /// Below this dimension the dense symmetric eigen-solver is cheap and exact.
-const DENSE_EIGEN_MAX_DIM: usize = 60;
+pub const DENSE_EIGEN_MAX_DIM: usize = 60;
 
-fn e_opt_from(graph: &PoseGraph, factor: &EnvelopeFactor) -> f64 {
+/// E-optimality from a factor already at hand: dense below
+/// [`DENSE_EIGEN_MAX_DIM`], else subspace iteration with the envelope factor or
+/// Lanczos with the sparse one (the envelope path is the one the chapter's
+/// digests were taken with).
+pub fn e_opt_from(graph: &PoseGraph, factor: &InformationFactor) -> f64 {
     if factor.dim() <= DENSE_EIGEN_MAX_DIM {
         if let Ok(omega) = graph.information_dense() {
             return SymmetricEigen::new(omega).eigenvalues.min();
         }
     }
-    smallest_eigenvalue(factor)
+    match factor {
+        InformationFactor::Envelope(f) => smallest_eigenvalue(f),
+        InformationFactor::Sparse(f) => {
+            lanczos::smallest_eigenvalue(f.dim(), |b| f.solve(b)).lambda
+        }
+    }
 }
 
 /// λ_min(Ω) by subspace iteration on Ω⁻¹ with the envelope factor: a block of
@@ -193,7 +220,7 @@ pub fn loop_closure_increment(
 /// S = A_c Ω⁻¹ A_cᵀ for a would-be factor from → to.
 fn relative_covariance(
     graph: &PoseGraph,
-    factor: &EnvelopeFactor,
+    factor: &InformationFactor,
     from: usize,
     to: usize,
 ) -> Result<Matrix3<f64>, GraphError> {

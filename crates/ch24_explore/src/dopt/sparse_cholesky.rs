@@ -31,6 +31,15 @@ pub fn sparse_entries(n: usize, off_diagonal: usize) -> usize {
     9 * off_diagonal + 6 * n
 }
 
+/// The ordering's limits for a factor of at most `max_entries` scalar entries over `n` blocks.
+pub fn ordering_budget(n: usize, max_entries: usize) -> OrderingBudget {
+    OrderingBudget {
+        factor_blocks: max_entries.saturating_sub(6 * n) / 9,
+        // Clique updates beyond this many adjacency entries mean a nearly dense factor.
+        work: 512 * (max_entries / 9),
+    }
+}
+
 /// The lower triangle of a block-symmetric matrix in the factor's order: for each
 /// block row k, the columns j < k with their summed blocks, and the diagonal block.
 struct LowerRows {
@@ -201,14 +210,11 @@ impl SparseFactor {
         blocks: &[(usize, usize, Matrix3<f64>)],
         max_entries: usize,
     ) -> Result<Self, SparseFailure> {
-        let budget = OrderingBudget {
-            factor_blocks: max_entries.saturating_sub(6 * n) / 9,
-            // Clique updates beyond this many adjacency entries mean a nearly dense factor.
-            work: 64 * (max_entries / 9),
-        };
         let ordering =
-            minimum_degree(adjacency, budget).map_err(|blocks| SparseFailure::TooLarge {
-                entries: sparse_entries(n, blocks),
+            minimum_degree(adjacency, ordering_budget(n, max_entries)).map_err(|blocks| {
+                SparseFailure::TooLarge {
+                    entries: sparse_entries(n, blocks),
+                }
             })?;
         let perm = ordering.order;
         let mut position = vec![0; n];
