@@ -319,6 +319,23 @@ fn sparse_criteria_match_dense_eigenvalues_past_the_dense_cut_off() {
     }
 }
 
+/// crates/ch24_wasm/tests/dopt_browser.rs checks the same bits in wasm32.
+#[test]
+fn a_street_grid_s_sparse_criteria_are_pinned_to_their_bits() {
+    let g = manhattan_world(400, 600, 2).unwrap();
+    assert!(!prefers_envelope(&g));
+    let c = criteria(&g).unwrap();
+    assert_eq!(
+        [c.log_det, c.d_opt, c.a_opt, c.e_opt],
+        [
+            8633.800103655276,
+            1356.7746533597347,
+            103.45939695547474,
+            0.1239650643016628
+        ]
+    );
+}
+
 #[test]
 fn gauss_newton_lowers_chi2_and_leaves_a_consistent_tree_alone() {
     // A chain with a consistent closure, started from nudged estimates.

@@ -239,3 +239,27 @@ fn a_g2o_graph_is_drawn_from_its_estimates_with_edges_by_kind() {
         error_text(g2o_graph("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0\n").expect_err("short vertex"));
     assert!(bad.contains("line 2"), "{bad}");
 }
+
+/// The native criteria of `manhattan_world(400, 600, 2)`, which the entry point factors
+/// sparsely (tests/dopt_properties.rs pins the same values natively).
+const STREET_GRID: [f64; 4] = [
+    8633.800103655276,
+    1356.7746533597347,
+    103.45939695547474,
+    0.1239650643016628,
+];
+
+#[wasm_bindgen_test]
+fn a_street_grid_factored_sparsely_gives_the_native_bits() {
+    let g = ch24_explore::dopt::manhattan_world(400, 600, 2).unwrap();
+    assert!(!ch24_explore::dopt::prefers_envelope(&g));
+    #[derive(Deserialize)]
+    struct Out {
+        log_det: f64,
+        d_opt: f64,
+        a_opt: f64,
+        e_opt: f64,
+    }
+    let out: Out = from_js(g2o_criteria(&ch24_explore::dopt::write_g2o(&g)).unwrap());
+    assert_eq!([out.log_det, out.d_opt, out.a_opt, out.e_opt], STREET_GRID);
+}
