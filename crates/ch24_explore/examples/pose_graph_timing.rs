@@ -51,18 +51,17 @@ fn time(graph: &PoseGraph, method: FactorMethod, label: &str) -> Result<(), Stri
     };
     let log_det = factor.log_det();
     let t_factor = ms(start);
+    // One line per criterion as it finishes: the envelope's λ_min can take minutes.
+    println!(
+        "{label:<9} factor entries {:>10}  log det+D {t_factor:>9.1} ms  (log det {log_det:.6})",
+        factor.entries()
+    );
     let start = Instant::now();
     let a = a_opt_from(&factor);
-    let t_a = ms(start);
+    println!("{label:<9} A +{:>9.1} ms  (Aopt {a:.6})", ms(start));
     let start = Instant::now();
     let e = e_opt_from(graph, &factor);
-    let t_e = ms(start);
-    println!(
-        "{label:<9} factor entries {:>10}  log det+D {t_factor:>9.1} ms  A +{t_a:>9.1} ms  E +{t_e:>9.1} ms  \
-         all {:>9.1} ms  (log det {log_det:.6}, Aopt {a:.6}, Eopt {e:.6})",
-        factor.entries(),
-        t_factor + t_a + t_e
-    );
+    println!("{label:<9} E +{:>9.1} ms  (Eopt {e:.6})", ms(start));
     Ok(())
 }
 
