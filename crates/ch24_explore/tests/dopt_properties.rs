@@ -3,14 +3,16 @@
 mod common;
 
 use ch24_explore::dopt::Pose2;
+use ch24_explore::dopt::{a_opt_from, e_opt_from, information_factor_with, FactorMethod};
 use ch24_explore::dopt::{chi2, optimize, GaussNewton};
 use ch24_explore::dopt::{
-    criteria, factor_log_det, graph_log_det, information_factor, log_det_with_factor,
-    loop_closure_increment, marginal_covariances,
+    criteria, envelope_entries, envelope_information_factor, factor_log_det, graph_log_det,
+    log_det_with_factor, loop_closure_increment, marginal_covariances,
 };
 use ch24_explore::dopt::{
     information_from_sigmas, random_odometry_chain, random_tree, FactorKind, Information, PoseGraph,
 };
+use ch24_explore::dopt::{manhattan_world, prefers_envelope, sparse_information_factor};
 use ch24_explore::dopt::{read_g2o, write_g2o};
 use ch24_explore::rng::SeededRng;
 use nalgebra::Matrix3;
@@ -123,7 +125,7 @@ proptest! {
     fn the_selected_inverse_is_the_dense_inverse_inside_the_envelope(seed in any::<u64>(), free in 1usize..9, extra in 0usize..4) {
         let g = random_graph(seed, free, extra);
         let inv = g.information_dense().unwrap().try_inverse().unwrap();
-        let z = information_factor(&g).unwrap().selected_inverse();
+        let z = envelope_information_factor(&g).unwrap().selected_inverse();
         let scale = inv.abs().max();
         let mut inside = 0;
         for i in 0..z.dim() {
@@ -135,6 +137,58 @@ proptest! {
             }
         }
         prop_assert!(inside >= 6 * z.dim() / 3, "every diagonal block is inside");
+    }
+
+    #[test]
+    fn sparse_log_det_matches_dense_lu_and_the_envelope(seed in any::<u64>(), free in 1usize..12, extra in 0usize..8) {
+        let g = random_graph(seed, free, extra);
+        let det = g.information_dense().unwrap().lu().determinant();
+        prop_assert!(det > 0.0);
+        let lu = libm::log(det);
+        let sparse = sparse_information_factor(&g).unwrap().log_det();
+        let envelope = envelope_information_factor(&g).unwrap().log_det();
+        prop_assert!((sparse - lu).abs() <= 1e-8 * lu.abs().max(1.0), "{} vs {}", sparse, lu);
+        prop_assert!((sparse - envelope).abs() <= 1e-10 * envelope.abs().max(1.0), "{} vs {}", sparse, envelope);
+    }
+
+    #[test]
+    fn the_sparse_solve_inverts_omega(seed in any::<u64>(), free in 1usize..12, extra in 0usize..8) {
+        let g = random_graph(seed, free, extra);
+        let omega = g.information_dense().unwrap();
+        let b: Vec<f64> = (0..g.dim()).map(|i| libm::sin(i as f64 + 0.5)).collect();
+        let mut x = b.clone();
+        sparse_information_factor(&g).unwrap().solve(&mut x);
+        let back = &omega * nalgebra::DVector::from_vec(x);
+        let scale = omega.abs().max();
+        for (r, e) in back.iter().zip(&b) {
+            prop_assert!((r - e).abs() <= 1e-9 * scale, "{} vs {}", r, e);
+        }
+    }
+
+    #[test]
+    fn the_sparse_selected_inverse_is_the_dense_inverse_on_the_factor_pattern(seed in any::<u64>(), free in 1usize..12, extra in 0usize..8) {
+        let g = random_graph(seed, free, extra);
+        let inv = g.information_dense().unwrap().try_inverse().unwrap();
+        let factor = sparse_information_factor(&g).unwrap();
+        let z = factor.selected_inverse();
+        let scale = inv.abs().max();
+        let n = g.free_node_count();
+        let mut on_pattern = 0;
+        for a in 0..n {
+            for b in 0..n {
+                if let Some(block) = z.block(&factor, a, b) {
+                    on_pattern += 1;
+                    let dense = inv.fixed_view::<3, 3>(3 * a, 3 * b).into_owned();
+                    prop_assert!((block - dense).abs().max() <= 1e-9 * scale, "({}, {})", a, b);
+                }
+            }
+        }
+        // Every diagonal block, and both orientations of each stored block.
+        prop_assert_eq!(on_pattern, n + 2 * factor.off_diagonal_blocks());
+        prop_assert!((z.trace() - inv.trace()).abs() <= 1e-9 * inv.trace());
+        for a in 0..n {
+            prop_assert_eq!(z.marginal(a), z.block(&factor, a, a).unwrap());
+        }
     }
 
     #[test]
@@ -175,6 +229,111 @@ fn e_opt_by_subspace_iteration_matches_dense_eigenvalues() {
     let n = dense.len() as f64;
     let a = n / dense.iter().map(|l| 1.0 / l).sum::<f64>();
     assert!((c.a_opt - a).abs() <= 1e-8 * a);
+}
+
+/// A graph with many long closures, where the envelope is nearly dense: seeded,
+/// 400 free nodes and 300 random closures.
+#[test]
+fn sparse_log_det_matches_the_envelope_on_a_graph_with_many_long_closures() {
+    for seed in [3, 17, 2026] {
+        let g = random_graph(seed, 400, 300);
+        let sparse = sparse_information_factor(&g).unwrap();
+        let envelope = envelope_information_factor(&g).unwrap();
+        let (s, e) = (sparse.log_det(), envelope.log_det());
+        assert!((s - e).abs() <= 1e-10 * e.abs(), "seed {seed}: {s} vs {e}");
+        assert!(sparse.entries() < envelope_entries(&g.envelope_first_blocks()));
+    }
+}
+
+#[test]
+fn sparse_and_envelope_selected_inverses_agree_on_every_marginal_of_a_large_graph() {
+    for seed in [5, 24] {
+        let g = random_graph(seed, 300, 200);
+        let sparse = sparse_information_factor(&g).unwrap();
+        let zs = sparse.selected_inverse();
+        let ze = envelope_information_factor(&g).unwrap().selected_inverse();
+        let mut trace = 0.0;
+        for b in 0..g.free_node_count() {
+            let e = Matrix3::from_fn(|p, q| ze.get(3 * b + p, 3 * b + q));
+            let diff: Matrix3<f64> = zs.marginal(b) - e;
+            assert!(
+                diff.abs().max() <= 1e-9 * e.abs().max(),
+                "seed {seed}, block {b}"
+            );
+            trace += e.trace();
+        }
+        assert!((zs.trace() - trace).abs() <= 1e-10 * trace);
+    }
+}
+
+#[test]
+fn the_manhattan_world_has_the_size_asked_for_and_a_small_factor() {
+    let g = manhattan_world(3500, 5453, 1).unwrap();
+    assert_eq!((g.node_count(), g.factors().len()), (3500, 5453));
+    let long = g.factors().iter().filter(|f| f.to - f.from >= 500).count();
+    assert!(long >= 1000, "{long} closures span 500 poses or more");
+    let sparse = sparse_information_factor(&g).unwrap();
+    let envelope = envelope_entries(&g.envelope_first_blocks());
+    assert!(
+        10 * sparse.entries() < envelope,
+        "{} vs {envelope}",
+        sparse.entries()
+    );
+    assert!(sparse.log_det().is_finite());
+}
+
+#[test]
+fn the_entry_point_keeps_the_envelope_for_chains_and_goes_sparse_for_a_street_grid() {
+    let omega = information_from_sigmas(0.05, 0.05, 0.03).unwrap();
+    let chain = random_odometry_chain(300, &omega, &mut SeededRng::new(1)).unwrap();
+    assert!(prefers_envelope(&chain));
+    let grid = manhattan_world(600, 900, 3).unwrap();
+    assert!(!prefers_envelope(&grid));
+    let c = criteria(&grid).unwrap();
+    let envelope = information_factor_with(&grid, FactorMethod::Envelope).unwrap();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-10 * b.abs();
+    assert!(close(c.log_det, envelope.log_det()));
+    assert!(close(c.a_opt, a_opt_from(&envelope)));
+    // Subspace iteration stops at 1e-13 relative change, Lanczos at a 1e-12 residual.
+    let e = e_opt_from(&grid, &envelope);
+    assert!((c.e_opt - e).abs() <= 1e-9 * e, "{} vs {e}", c.e_opt);
+}
+
+#[test]
+fn sparse_criteria_match_dense_eigenvalues_past_the_dense_cut_off() {
+    for seed in [11, 12, 13] {
+        let g = random_graph(seed, 40, 30);
+        let factor = information_factor_with(&g, FactorMethod::Sparse).unwrap();
+        let dense = nalgebra::SymmetricEigen::new(g.information_dense().unwrap()).eigenvalues;
+        let n = dense.len() as f64;
+        let a = n / dense.iter().map(|l| 1.0 / l).sum::<f64>();
+        let log_det: f64 = dense.iter().map(|l| libm::log(*l)).sum();
+        assert!((factor.log_det() - log_det).abs() <= 1e-9 * log_det.abs());
+        assert!((a_opt_from(&factor) - a).abs() <= 1e-9 * a);
+        let e = e_opt_from(&g, &factor);
+        assert!(
+            (e - dense.min()).abs() <= 1e-9 * dense.min(),
+            "{e} vs {}",
+            dense.min()
+        );
+    }
+}
+
+/// crates/ch24_wasm/tests/dopt_browser.rs checks the same bits in wasm32.
+#[test]
+fn a_street_grid_s_sparse_criteria_are_pinned_to_their_bits() {
+    let g = manhattan_world(400, 600, 2).unwrap();
+    assert!(!prefers_envelope(&g));
+    let c = criteria(&g).unwrap();
+    assert_eq!(
+        [c.log_det, c.d_opt, c.a_opt, c.e_opt],
+        [
+            8633.800103655276,
+            1356.7746533597347,
+            103.45939695547474,
+            0.1239650643016628
+        ]
+    );
 }
 
 #[test]

@@ -1,15 +1,19 @@
 //! D-optimality: the pose graph's information matrix Ω as a decision variable in
 //! active SLAM. The pose graph lists factors; `information` owns Ω (assembly,
-//! envelope, factor); `optimality` computes the criteria from it.
+//! envelope or sparse factor); `optimality` computes the criteria from it.
 
 mod active_slam;
 mod g2o;
 mod graph_optimizer;
 mod information;
+mod lanczos;
 mod optimality;
+mod ordering;
 mod pose_graph;
 mod se2;
+mod selected_inverse;
 mod simulate;
+mod sparse_cholesky;
 mod worked_example;
 
 pub use self::active_slam::{
@@ -23,22 +27,30 @@ pub use self::graph_optimizer::{
     OptimizationReport,
 };
 pub use self::information::{
-    envelope_entries, factor_envelope, information_factor, Envelope, EnvelopeFactor,
-    MAX_ENVELOPE_ENTRIES,
+    envelope_entries, envelope_information_factor, factor_entries, factor_envelope,
+    information_factor, information_factor_with, prefers_envelope, sparse_information_factor,
+    Envelope, EnvelopeFactor, FactorMethod, InformationFactor, ENVELOPE_ROW_AVERAGE,
+    MAX_ENVELOPE_ENTRIES, MAX_FACTOR_ENTRIES,
+};
+pub use self::lanczos::{
+    smallest_eigenvalue, SmallestEigenvalue, LANCZOS_MAX_STEPS, LANCZOS_TOLERANCE,
 };
 pub use self::optimality::{
-    a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality, e_optimality,
-    ellipse_from_covariance, factor_log_det, graph_log_det, log_det_with_factor,
-    loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
+    a_opt_from, a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality,
+    e_opt_from, e_optimality, ellipse_from_covariance, factor_log_det, graph_log_det,
+    log_det_with_factor, loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
 };
+pub use self::ordering::{minimum_degree, Ordering, OrderingBudget};
 pub use self::pose_graph::{
     information_from_sigmas, is_spd, Factor, FactorKind, GraphError, Information, Node, PoseGraph,
     Sigmas,
 };
 pub use self::se2::{wrap_angle, Pose2};
+pub use self::selected_inverse::SelectedInverse;
 pub use self::simulate::{
-    noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
+    manhattan_world, noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
 };
+pub use self::sparse_cholesky::{sparse_entries, SparseFactor, SparseFailure};
 pub use self::worked_example::{
     worked_example, ChainRow, LoopClosureCheck, WorkedExample, CHAIN_SEED, CHAIN_STEPS,
 };
