@@ -3,37 +3,66 @@
 //! with the same decision in wasm measured in the same run.
 //!
 //! ```text
-//! cargo run --release -p ch24_explore --example decision_timing -- [REPEATS]
+//! cargo run --release -p ch24_explore --example decision_timing -- [REPEATS] [--every-option]
 //! ```
 //! Prints the median time of one decision in milliseconds. The state is the
 //! one the page measures: seed 1, utility policy, w_C = 0.35, after 150 steps.
+//! With `--every-option` it first times the chapter's run and then the same
+//! run with every failure mode and remedy on (windows, blacklist, `d_min`
+//! 0.5 m, hysteresis 2 bits, regions split over 12 cells), in the same run of
+//! the program, and prints both and their ratio; the last line is still one
+//! decision's median, the one with every option on.
 
 use ch24_explore::explore::Policy;
-use ch24_explore::explore::World;
-use ch24_explore::explore::{Config, Explorer};
+use ch24_explore::explore::{Explorer, Robustness};
 use std::time::Instant;
 
-fn main() {
-    let repeats: usize = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(200);
-    let config = Config::new(Policy::Utility).with_w_c(0.35);
-    let mut explorer =
-        Explorer::new(World::apartment(), config, 1).expect("the default run is valid");
+/// The median of one decision at step 150 of seed 1 under `r`, in ms.
+fn median_decision_ms(r: &Robustness, repeats: usize) -> f64 {
+    let config = r.config(Policy::Utility, 0.35).expect("valid settings");
+    let mut explorer = Explorer::new(r.world(), config, 1).expect("the run is valid");
     for _ in 0..150 {
         explorer.step();
     }
     // Rounds of 10 decisions, as the page measures them (its clock is coarse).
+    // Each decision is made on its own copy of the state: with the blacklist
+    // on, deciding again and again on one state would list its target.
     let mut times: Vec<f64> = (0..(repeats / 10).max(1))
         .map(|_| {
+            let mut copies = vec![explorer.clone(); 10];
             let started = Instant::now();
-            for _ in 0..10 {
-                std::hint::black_box(explorer.decide());
+            for e in &mut copies {
+                std::hint::black_box(e.decide());
             }
             started.elapsed().as_secs_f64() * 1e3 / 10.0
         })
         .collect();
     times.sort_by(f64::total_cmp);
-    println!("{}", times[times.len() / 2]);
+    times[times.len() / 2]
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let every_option = args.iter().any(|a| a == "--every-option");
+    let repeats: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(200);
+    let chapter = median_decision_ms(&Robustness::default(), repeats);
+    if !every_option {
+        println!("{chapter}");
+        return;
+    }
+    let all = Robustness {
+        windows: true,
+        blacklist: true,
+        d_min_m: 0.5,
+        hysteresis_bits: 2.0,
+        split_cells: 12,
+        ..Robustness::default()
+    };
+    let on = median_decision_ms(&all, repeats);
+    println!("chapter's run: {chapter:.3} ms a decision");
+    println!(
+        "every option on: {on:.3} ms a decision ({:.2} × the chapter's run)",
+        on / chapter
+    );
+    println!("{on}");
 }
