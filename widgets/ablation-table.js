@@ -100,7 +100,7 @@ export class AblationTable extends ChapterWidget {
     this.observer?.disconnect();
     this.source = id ? document.getElementById(id) : null;
     if (!this.source) {
-      this.sourceNote.textContent = id ? `No element with id "${id}" on the page; using w-c of this table.` : '';
+      this.sourceNote.textContent = id ? `No element with id "${id}" on the page; using the settings of this table.` : '';
       return;
     }
     this.sourceNote.textContent = '';
@@ -185,19 +185,22 @@ export class AblationTable extends ChapterWidget {
     const workers = Math.min(poolSize(), table.rows.length);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
-    this.announce(`Table updated for w_C = ${table.w_c}.`, true);
+    this.announce(`Table updated for w_C = ${table.w_c}${settings ? `, ${settings}` : ''}.`, true);
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, options: table.options, ms, wallMs, table } }));
   }
 
   /**
    * Resolves the next table computed (JS API; also what the tests wait on), or with
-   * `w_c`, the next one computed for that w_C: a table already on its way for an
-   * earlier value may land first.
+   * `w_c`, the next one computed for that w_C, and with `options` (any subset of the
+   * core's Robustness fields), for those settings: a table already on its way for
+   * earlier settings may land first.
    */
-  nextTable(w_c) {
+  nextTable(w_c, options) {
+    const same = (a, b) => Object.entries(b).every(([k, v]) => a[k] === v);
     return new Promise((resolve) => {
       const take = (e) => {
         if (w_c !== undefined && e.detail.w_c !== w_c) return;
+        if (options !== undefined && !same(e.detail.options, options)) return;
         this.removeEventListener('computed', take);
         resolve(e.detail);
       };

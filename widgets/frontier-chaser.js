@@ -71,7 +71,10 @@ export class FrontierChaser extends ChapterWidget {
     Object.assign(this, parts);
     this.body.append(root);
     this.canvas.addEventListener('pointermove', (e) => this.hoverAt(e));
-    this.canvas.addEventListener('pointerleave', () => this.setHighlight(null));
+    this.canvas.addEventListener('pointerleave', () => {
+      this.setHighlight(null);
+      this.setListedHighlight(null);
+    });
     this.cellCanvas = document.createElement('canvas');
   }
 
@@ -88,7 +91,9 @@ export class FrontierChaser extends ChapterWidget {
     if (this.run) this.run.reset(seed, policy, w_c, options);
     else this.run = new this.core.ExplorationRun(seed, policy, w_c, options);
     this.listed = [];
+    this.highlight = null;
     this.listedHighlight = null;
+    this.tooltip.hidden = true;
     this.view = null;
     this.trace = [];
     this.seenDecision = 0;
@@ -186,9 +191,11 @@ export class FrontierChaser extends ChapterWidget {
 
   /** The blacklisted targets, listed with their reasons (they only change at a decision). */
   showListed() {
-    if (!this.settings.options.blacklist && this.listed.length === 0) return;
-    this.listed = this.run.blacklisted();
-    this.listedHighlight = null;
+    if (!this.settings.options.blacklist) return;
+    const listed = this.run.blacklisted();
+    if (listed.length === this.listed.length) return; // the list only grows: keep focus where it is
+    this.setListedHighlight(null);
+    this.listed = listed;
     this.robustness.listedBody.replaceChildren(
       ...paint.listedRows(h, this.listed, this.blacklistRule, (k) => this.setListedHighlight(k)));
   }

@@ -102,8 +102,8 @@ export interface AblationTableEvents {
  */
 export declare class AblationTable extends ChapterWidget {
   /** Resolves with the next table to be computed. */
-  /** The next table computed; with `w_c`, the next one computed for that w_C. */
-  nextTable(w_c?: number): Promise<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
+  /** The next table computed; with `w_c` (and `options`), the next one computed for those settings. */
+  nextTable(w_c?: number, options?: Partial<Robustness>): Promise<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
   /** The last table: rows per policy and runs (each an ExplorationSummary with more fields). */
   readonly table: { rows: unknown[]; runs: unknown[] } | null;
   /** Time the last table took in the workers, in milliseconds. */

@@ -37,9 +37,10 @@ test('a window without the blacklist: the run stalls with the pane still a front
   const summary = await page.evaluate(() => document.querySelector('#chaser').runToEnd());
   expect(summary.digest).toBe(digestOf('robustness/policy=utility/seed=2/w_c=0.35/window=on'));
   expect(summary.stop_reason).toBe('stalled');
+  expect(summary.frontiers_left).toBeGreaterThan(1);
+  expect(summary.blacklisted).toBe(0);
   await expect(shadow(page, 'p.stop-reason')).toHaveText(
     `Stopped: stalled: it kept rescanning the frontier under its wheels (${summary.frontiers_left} frontier regions left).`);
-  await expect(shadow(page, 'ul.listed li')).toHaveCount(0);
 });
 
 test('the reader ticks windows and the blacklist: the pane is crossed out, its reason on focus, the link keeps it', async ({ page }) => {
@@ -95,11 +96,20 @@ test('the sliders set d_min, inflation, hysteresis and splitting, each starting 
   await expect.poll(() => page.evaluate(() => document.querySelector('#chaser').getAttribute('d-min'))).toBe('0.5');
   const summary = await page.evaluate(() => document.querySelector('#chaser').runToEnd());
   expect(summary.digest).toBe(digestOf('robustness/policy=nearest/seed=1/w_c=0.35/d_min=0.5'));
-  const inflation = shadow(page, 'input[name=inflation]');
-  await inflation.focus();
-  await inflation.press('ArrowRight');
-  await expect(shadow(page, 'input[name=inflation] + output')).toHaveText('2 cells (0.30 m)');
-  expect(await page.evaluate(() => document.querySelector('#chaser').run.steps())).toBe(0);
+  // Each of the other three: the readout, the attribute, and a run started over.
+  for (const [name, presses, text, attribute] of [
+    ['inflation', 1, '2 cells (0.30 m)', '2'],
+    ['hysteresis', 4, '2.0 bits', '2'],
+    ['split-cells', 12, '12 cells', '12'],
+  ]) {
+    await page.evaluate(() => document.querySelector('#chaser').step(20));
+    const input = shadow(page, `input[name=${name}]`);
+    await input.focus();
+    for (let k = 0; k < presses; k++) await input.press('ArrowRight');
+    await expect(shadow(page, `input[name=${name}] + output`)).toHaveText(text);
+    await expect.poll(() => page.evaluate((n) => document.querySelector('#chaser').getAttribute(n), name)).toBe(attribute);
+    expect(await page.evaluate(() => document.querySelector('#chaser').run.steps()), name).toBe(0);
+  }
 });
 
 test("the ablation table follows the chaser's robustness settings and equals the native example", async ({ page }) => {

@@ -11,8 +11,9 @@ export type Summary = { policy: Policy, seed: number, w_c: number,
  */
 reached_target: boolean, distance_to_target_m: number | null, total_distance_m: number, final_entropy_bits: number, cells_resolved: number, bits_per_metre: number, stop_reason: StopReason, digest: string, distance_to_90_m: number | null, distance_to_99_m: number | null, 
 /**
- * Frontier regions (of at least `min_frontier_size` cells) on the final
- * map: what a run that "finished" still leaves unexplored.
+ * Frontier regions on the final map (of at least `min_frontier_size`
+ * cells, or of any size when none is that large): what a run that
+ * "finished" still leaves unexplored.
  */
 frontiers_left: number, 
 /**

@@ -366,7 +366,7 @@ export function robustnessValueText(name, v, resolution) {
 /** The list of blacklisted targets, one focusable row each with its reason. */
 export function listedRows(h, listed, rule, highlight) {
   return listed.map((l, k) => h('li', {
-    tabindex: 0, 'data-k': k,
+    tabindex: 0, 'data-k': k, 'aria-label': `blacklisted target ${l.target.join(', ')}: ${listedText(l, rule)}`,
     onfocus: () => highlight(k), onblur: () => highlight(null),
     onpointerenter: () => highlight(k), onpointerleave: () => highlight(null),
   }, `✗ ${l.target.join(', ')}: ${listedText(l, rule)}`));

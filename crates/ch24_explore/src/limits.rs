@@ -349,11 +349,26 @@ mod tests {
 
     #[test]
     fn every_stop_reason_has_words() {
+        use explore::StopReason;
+        // A new variant fails to build here until it is given a place in ALL.
+        let index = |r: StopReason| match r {
+            StopReason::NoFrontiers => 0,
+            StopReason::GainRate => 1,
+            StopReason::Budget => 2,
+            StopReason::StepCap => 3,
+            StopReason::Stalled => 4,
+            StopReason::SweepDone => 5,
+            StopReason::Unreachable => 6,
+            StopReason::AllBlacklisted => 7,
+        };
         let reasons = chaser_limits().stop_reasons;
-        assert_eq!(reasons.len(), explore::StopReason::ALL.len());
-        let mut values: Vec<_> = reasons.iter().map(|r| r.value).collect();
-        values.dedup();
-        assert_eq!(values.len(), reasons.len());
+        assert_eq!(reasons.len(), 8);
+        for (k, r) in StopReason::ALL.iter().enumerate() {
+            assert_eq!(index(*r), k);
+            assert_eq!(reasons[k].value, r.as_str());
+        }
+        let distinct: std::collections::BTreeSet<_> = reasons.iter().map(|r| r.words).collect();
+        assert_eq!(distinct.len(), reasons.len());
         assert!(reasons.iter().all(|r| !r.words.is_empty()));
     }
 

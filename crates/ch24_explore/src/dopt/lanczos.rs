@@ -17,6 +17,9 @@ pub const LANCZOS_TOLERANCE: f64 = 1e-12;
 
 /// Most Lanczos steps (the basis holds this many vectors of dim Ω).
 pub const LANCZOS_MAX_STEPS: usize = 300;
+/// The most `f64`s the Lanczos basis may hold (128 MB): a graph with more
+/// unknowns runs fewer steps, so memory stays bounded in the page.
+pub const LANCZOS_MAX_BASIS_ENTRIES: usize = 1 << 24;
 
 /// The result of a Lanczos run: the estimate of λ_min, the steps taken and
 /// whether the residual met the tolerance.
@@ -62,7 +65,9 @@ pub fn smallest_eigenvalue(n: usize, mut solve: impl FnMut(&mut [f64])) -> Small
     let mut basis: Vec<Vec<f64>> = Vec::new();
     let (mut alpha, mut beta) = (Vec::new(), Vec::new());
     let mut theta = 0.0;
-    let steps = LANCZOS_MAX_STEPS.min(n);
+    let steps = LANCZOS_MAX_STEPS
+        .min(n)
+        .min((LANCZOS_MAX_BASIS_ENTRIES / n.max(1)).max(2));
     for m in 0..steps {
         let mut w = v.clone();
         solve(&mut w);

@@ -79,7 +79,8 @@ impl Robustness {
         Ok(config)
     }
 
-    /// Refuses what [`Config::validate`] does not cover: inflation and split sizes.
+    /// Refuses what [`Config::validate`] does not cover: inflation and split
+    /// sizes (`d_min` and the hysteresis are checked by [`Self::config`]).
     pub fn validate(&self) -> Result<(), String> {
         if self.inflation > INFLATION_MAX {
             return Err(format!(
@@ -124,7 +125,8 @@ impl Robustness {
     }
 
     /// Reads the parts [`Self::describe`] writes (other `key=value` parts are
-    /// ignored, so a whole golden name can be given).
+    /// ignored, so a whole golden name can be given); [`Self::config`] checks
+    /// the rest of the values.
     pub fn from_description(name: &str) -> Result<Self, String> {
         let mut r = Self::default();
         for part in name.split('/') {

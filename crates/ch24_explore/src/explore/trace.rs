@@ -123,8 +123,9 @@ pub struct Summary {
     pub digest: String,
     pub distance_to_90_m: Option<f64>,
     pub distance_to_99_m: Option<f64>,
-    /// Frontier regions (of at least `min_frontier_size` cells) on the final
-    /// map: what a run that "finished" still leaves unexplored.
+    /// Frontier regions on the final map (of at least `min_frontier_size`
+    /// cells, or of any size when none is that large): what a run that
+    /// "finished" still leaves unexplored.
     pub frontiers_left: usize,
     /// Targets the blacklist listed (0 when it is off).
     pub blacklisted: usize,
@@ -151,6 +152,17 @@ impl Explorer {
         d.f64s(self.grid().log_odds());
         d.str(self.stop_reason().map_or("running", |r| r.as_str()));
         d.hex().unwrap_or_else(|e| format!("nan:{}", e.position))
+    }
+
+    /// Frontier regions on the map now, counted as a decision finds them:
+    /// regions of at least `min_frontier_size` cells, or, when there are none,
+    /// of any size (so a run that stops with small regions drawn says so).
+    fn frontiers_left(&self) -> usize {
+        let th = &self.config().thresholds;
+        match detect_frontiers(self.grid(), th, self.config().min_frontier_size).len() {
+            0 => detect_frontiers(self.grid(), th, 1).len(),
+            n => n,
+        }
     }
 
     /// The summary of the run so far (stop reason `step_cap` if still running).
@@ -180,12 +192,7 @@ impl Explorer {
             digest: self.digest(),
             distance_to_90_m: first(&|t| t.cells_resolved >= 0.90),
             distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
-            frontiers_left: detect_frontiers(
-                self.grid(),
-                &self.config().thresholds,
-                self.config().min_frontier_size,
-            )
-            .len(),
+            frontiers_left: self.frontiers_left(),
             blacklisted: self.blacklisted().len(),
         }
     }
