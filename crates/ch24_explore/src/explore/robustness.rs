@@ -52,6 +52,18 @@ impl Default for Robustness {
 }
 
 impl Robustness {
+    /// The field names, as an options object from JavaScript spells them.
+    pub const FIELDS: [&'static str; 6] = [
+        "windows",
+        "inflation",
+        "blacklist",
+        "d_min_m",
+        "hysteresis_bits",
+        "split_cells",
+    ];
+    /// The fields that are whole numbers.
+    pub const WHOLE_FIELDS: [&'static str; 2] = ["inflation", "split_cells"];
+
     /// The world these settings explore.
     pub fn world(&self) -> World {
         if self.windows {
