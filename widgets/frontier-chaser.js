@@ -82,6 +82,7 @@ export class FrontierChaser extends ChapterWidget {
     const style = getComputedStyle(this);
     const scratch = h('canvas', { width: 1, height: 1 }).getContext('2d', { willReadFrequently: true });
     this.theme = paint.chaserTheme((name) => style.getPropertyValue(name).trim(), scratch);
+    this.shown?.fill(NaN); // new colours: every cell is shaded again
   }
 
   /** A fresh run with the current settings, showing its first decision at once. */
@@ -117,6 +118,7 @@ export class FrontierChaser extends ChapterWidget {
     this.cellCanvas.height = height;
     this.cellContext = this.cellCanvas.getContext('2d');
     this.image = this.cellContext.createImageData(width, height);
+    this.shown = new Float64Array(width * height).fill(NaN); // the log odds in `image`
   }
 
   /** The log odds, viewed in place; a new view after wasm memory grew. */
@@ -369,7 +371,7 @@ export class FrontierChaser extends ChapterWidget {
 
   draw() {
     if (!this.run) return;
-    paint.shadeBelief(this.logOdds(), this.image.data, this.theme);
+    paint.shadeBelief(this.logOdds(), this.image.data, this.theme, this.shown);
     this.cellContext.putImageData(this.image, 0, 0);
     const candidates = this.decisionNow?.candidates ?? [];
     paint.drawMap(this.canvas.getContext('2d'), {

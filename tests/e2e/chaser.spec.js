@@ -246,14 +246,19 @@ test('hovering a candidate target on the map shows its I, C, U', async ({ page }
 });
 
 // A frame is the steps the speed asks for plus the draw; 60 steps/s is a brisk default,
-// 200 the top of the speed slider.
+// 200 the top of the speed slider. The ablation table below the chaser fills its first
+// table in two Web Workers when it comes into view; on a two-core machine they take both
+// cores, so the frames are timed once it has (the page's responsiveness while it computes
+// is measured in stopping.spec.js).
 for (const speed of [60, 200]) {
   test(`a frame (steps + draw) at ${speed} steps/s takes at most 4 ms`, async ({ page }) => {
     await page.goto('/');
     await chaser(page).scrollIntoViewIfNeeded();
     const stats = await page.evaluate(async (stepsPerSecond) => {
       const el = document.querySelector('#chaser');
-      await el.whenReady();
+      const table = document.querySelector('ablation-table');
+      await Promise.all([el.whenReady(), table.whenReady()]);
+      if (!table.table) await table.nextTable();
       el.setAttribute('speed', String(stepsPerSecond));
       el.startRun();
       const times = [];

@@ -27,29 +27,63 @@ test('unknown cells keep the unknown colour; firm ones take the free or occupied
   assert.deepEqual([...px], [100, 100, 100, 255, 250, 250, 250, 255, 0, 0, 0, 255]);
 });
 
+/** Each stroke or fill with its style and the shapes of its path: `[{ op, style, width, shapes }]`. */
+function paths(calls) {
+  const out = [];
+  let shapes = [];
+  const style = { strokeStyle: null, fillStyle: null, lineWidth: null };
+  for (const [k, ...args] of calls) {
+    if (k.endsWith('=')) style[k.slice(0, -1)] = args[0];
+    else if (k === 'beginPath') shapes = [];
+    else if (k === 'arc' || k === 'rect') shapes.push([k, ...args.slice(0, k === 'arc' ? 3 : 4)]);
+    else if (k === 'stroke' || k === 'fill') {
+      out.push({ op: k, style: k === 'stroke' ? style.strokeStyle : style.fillStyle, width: style.lineWidth, shapes });
+    }
+  }
+  return out;
+}
+
+test('shading with the last shaded log odds redraws only the cells that changed, to the same bytes', () => {
+  const shown = new Float64Array(3).fill(NaN);
+  const px = new Uint8ClampedArray(12);
+  paint.shadeBelief(new Float64Array([0, -20, 20]), px, theme, shown);
+  assert.deepEqual([...shown], [0, -20, 20]);
+  px.fill(7); // anything left in place shows that the cell was skipped
+  paint.shadeBelief(new Float64Array([0, 20, 20]), px, theme, shown);
+  assert.deepEqual([...px], [7, 7, 7, 7, 0, 0, 0, 255, 7, 7, 7, 7]);
+  const full = new Uint8ClampedArray(12);
+  paint.shadeBelief(new Float64Array([0, 20, 20]), full, theme);
+  assert.deepEqual([...px.slice(4, 8)], [...full.slice(4, 8)]);
+});
+
 test('the chosen candidate has a larger ring and a cross-hair; the others a plain ring', () => {
   const { ctx, calls } = fakeContext();
-  paint.drawMap(ctx, scene({ candidates: [candidate(9, 30, true), candidate(43, 9, false)] }), theme);
-  const arcs = calls.filter(([k]) => k === 'arc').map((c) => [c[1], c[2], c[3]]);
+  paint.drawMap(ctx, scene({ candidates: [candidate(9, 30, true), candidate(43, 9, false), candidate(20, 2, false)] }), theme);
   const c = paint.CELL_PX;
-  assert.deepEqual(arcs.slice(0, 2), [[9.5 * c, 30.5 * c, 11], [43.5 * c, 9.5 * c, 7]]);
+  const rings = paths(calls).filter((p) => p.op === 'stroke' && p.shapes.some(([k, , , r]) => k === 'arc' && r !== 0.9 * c));
+  assert.deepEqual(rings.map((p) => [p.style, p.shapes]), [
+    ['purple', [['arc', 43.5 * c, 9.5 * c, 7], ['arc', 20.5 * c, 2.5 * c, 7]]],
+    ['green', [['arc', 9.5 * c, 30.5 * c, 11]]],
+  ]);
   // Four arms of the cross-hair: four moveTo/lineTo pairs centred on the winner.
   const arms = calls.filter(([k, x, y]) => k === 'lineTo' && (x === 9.5 * c || y === 30.5 * c) && Math.hypot(x - 9.5 * c, y - 30.5 * c) === 15);
   assert.equal(arms.length, 4);
-  const strokes = calls.filter(([k]) => k === 'strokeStyle=').map((s) => s[1]);
-  assert.deepEqual(strokes.slice(0, 2), ['green', 'purple']);
+  // Each ring starts at its own rim: no stray line joins one ring to the next.
+  const rim = calls.filter(([k]) => k === 'moveTo').map((m) => m.slice(1, 3));
+  assert.ok(rim.some(([x, y]) => x === 43.5 * c + 7 && y === 9.5 * c));
+  assert.ok(rim.some(([x, y]) => x === 20.5 * c + 7 && y === 2.5 * c));
 });
 
 test('the highlighted candidate is drawn in the focus colour and its frontier region lit', () => {
   const { ctx, calls } = fakeContext();
   const candidates = [candidate(1, 1, true, 7), candidate(4, 4, false, 8)];
   paint.drawMap(ctx, scene({ candidates, highlight: 1, regionCells: [11, 12, 13], regionIds: [7, 8, 8] }), theme);
-  const fills = calls.filter(([k]) => k === 'fillStyle=').map((s) => s[1]);
-  assert.deepEqual(fills.slice(0, 3), ['orange', 'blue', 'blue']);
-  const rects = calls.filter(([k]) => k === 'fillRect').map((r) => r.slice(1, 3));
   const c = paint.CELL_PX;
-  assert.deepEqual(rects, [[1 * c + 1, 1 * c + 1], [2 * c + 1, 1 * c + 1], [3 * c + 1, 1 * c + 1]]);
-  assert.ok(calls.some(([k, v]) => k === 'strokeStyle=' && v === 'red'));
+  const cell = (x, y) => ['rect', x * c + 1, y * c + 1, c - 2, c - 2];
+  const fills = paths(calls).filter((p) => p.op === 'fill' && p.shapes.every(([k]) => k === 'rect'));
+  assert.deepEqual(fills.map((p) => [p.style, p.shapes]), [['orange', [cell(1, 1)]], ['blue', [cell(2, 1), cell(3, 1)]]]);
+  const focused = paths(calls).filter((p) => p.style === 'red');
+  assert.deepEqual(focused.map((p) => [p.width, p.shapes]), [[4, [['arc', 4.5 * c, 4.5 * c, 7]]]]);
 });
 
 test('the path starts at the robot and runs through every waypoint', () => {

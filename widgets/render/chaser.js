@@ -9,11 +9,18 @@ const centre = (c) => (c + 0.5) * CELL_PX;
 
 /**
  * Unknown at p = ½, shading to free or occupied as the belief firms up: writes RGBA
- * bytes for each cell's log odds into `px` (an ImageData's data).
+ * bytes for each cell's log odds into `px` (an ImageData's data). `shown`, if given,
+ * holds the log odds last shaded into `px` (NaN for none) and is brought up to date:
+ * only the cells that changed are shaded again (a step changes a few hundred of 4800).
  */
-export function shadeBelief(logOdds, px, { unknown, free, occupied }) {
+export function shadeBelief(logOdds, px, { unknown, free, occupied }, shown = null) {
   for (let i = 0; i < logOdds.length; i++) {
-    const p = 1 / (1 + Math.exp(-logOdds[i]));
+    const l = logOdds[i];
+    if (shown) {
+      if (shown[i] === l) continue;
+      shown[i] = l;
+    }
+    const p = 1 / (1 + Math.exp(-l));
     const end = p < 0.5 ? free : occupied;
     const t = Math.min(1, Math.abs(p - 0.5) * 2);
     const o = 4 * i;
@@ -35,13 +42,20 @@ export function drawMap(ctx, scene, theme) {
   ctx.drawImage(scene.cells, 0, 0, ctx.canvas.width, ctx.canvas.height);
 
   // The region behind the highlighted candidate stands out, so the reader sees
-  // which stretch of frontier its I was computed for.
+  // which stretch of frontier its I was computed for. One path per colour: the cells
+  // do not overlap, so this draws what a fill per cell would, at a fraction of the cost.
   const lit = highlight === null ? -1 : candidates[highlight]?.frontier ?? -1;
   ctx.globalAlpha = 0.85;
-  scene.regionCells.forEach((i, k) => {
-    ctx.fillStyle = scene.regionIds[k] === lit ? theme.region : theme.frontier;
-    ctx.fillRect((i % w) * CELL_PX + 1, Math.floor(i / w) * CELL_PX + 1, CELL_PX - 2, CELL_PX - 2);
-  });
+  for (const [colour, inLit] of [[theme.frontier, false], [theme.region, true]]) {
+    ctx.beginPath();
+    scene.regionCells.forEach((i, k) => {
+      if ((scene.regionIds[k] === lit) === inLit) {
+        ctx.rect((i % w) * CELL_PX + 1, Math.floor(i / w) * CELL_PX + 1, CELL_PX - 2, CELL_PX - 2);
+      }
+    });
+    ctx.fillStyle = colour;
+    ctx.fill();
+  }
   ctx.globalAlpha = 1;
 
   const [rx, ry] = scene.robot.map(centre);
@@ -57,23 +71,34 @@ export function drawMap(ctx, scene, theme) {
     ctx.setLineDash([]);
   }
 
-  candidates.forEach((c, k) => {
+  // The plain rings share one stroke; the chosen and the highlighted are drawn on top.
+  const ring = (c, r) => {
     const [x, y] = c.target.map(centre);
-    const on = k === highlight;
-    ctx.lineWidth = on ? 4 : 2;
-    ctx.strokeStyle = on ? theme.focus : c.chosen ? theme.chosen : theme.candidate;
+    ctx.moveTo(x + r, y);
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+  };
+  ctx.lineWidth = 2;
+  ctx.strokeStyle = theme.candidate;
+  ctx.beginPath();
+  candidates.forEach((c, k) => {
+    if (!c.chosen && k !== highlight) ring(c, 7);
+  });
+  ctx.stroke();
+  candidates.forEach((c, k) => {
+    if (!c.chosen && k !== highlight) return;
+    const [x, y] = c.target.map(centre);
+    ctx.lineWidth = k === highlight ? 4 : 2;
+    ctx.strokeStyle = k === highlight ? theme.focus : theme.chosen;
     ctx.beginPath();
-    ctx.arc(x, y, c.chosen ? 11 : 7, 0, 2 * Math.PI);
-    ctx.stroke();
+    ring(c, c.chosen ? 11 : 7);
     if (c.chosen) {
       // A cross-hair on the winner, so it reads without colour too.
-      ctx.beginPath();
       for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
         ctx.moveTo(x + 6 * dx, y + 6 * dy);
         ctx.lineTo(x + 15 * dx, y + 15 * dy);
       }
-      ctx.stroke();
     }
+    ctx.stroke();
   });
 
   // Grid rows grow downwards, as on the canvas, so the heading is drawn as is.
