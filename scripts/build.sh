@@ -17,3 +17,4 @@ cp -r widgets/. dist/widgets/
 # The sources keep their comments; the page ships the code (the budget counts what ships).
 node scripts/strip-comments.mjs dist/widgets
 echo "[build] dist/ ready ($(du -sh dist | cut -f1))"
+node scripts/package.mjs

@@ -1,7 +1,8 @@
 // The served page in another engine than Chromium (CH24_ENGINE = firefox | webkit), over W3C
 // WebDriver: each widget's seeded JS API gives the native example's figures and the golden
 // digests, a permalink restores, nothing is logged as an error, and a screenshot is kept for a
-// person to look at (test-results/engines/ENGINE.png).
+// person to look at (test-results/engines/ENGINE.png). With CH24_SITE the same checks run on
+// another build of the page: the npm package bundled into an author's app.
 //
 // `scripts/test.sh` builds dist/ and the native examples first.
 import { after, before, test } from 'node:test';
@@ -14,7 +15,11 @@ import { freePort, launch } from './webdriver.mjs';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const ENGINE = process.env.CH24_ENGINE ?? 'firefox';
-const SITE = `${ROOT}target/engines-site-${ENGINE}`;
+// The page to test: dist/ by default, or another build of it (CH24_SITE, a directory under
+// the repository, such as the Vite-bundled app of tests/package/bundle-app.mjs).
+const SOURCE = process.env.CH24_SITE ? `${ROOT}${process.env.CH24_SITE}` : `${ROOT}dist`;
+const LABEL = process.env.CH24_SITE ? `${ENGINE}-${process.env.CH24_SITE.split('/').filter(Boolean)[1] ?? 'site'}` : ENGINE;
+const SITE = `${ROOT}target/engines-site-${LABEL}`;
 const SHOTS = `${ROOT}test-results/engines`;
 
 /** The native example's output (already built by the test command). */
@@ -32,7 +37,7 @@ before(async () => {
   // dist/ as built, plus one classic script run before the modules that records every error
   // and console.error on the page (WebDriver has no portable console log).
   rmSync(SITE, { recursive: true, force: true });
-  cpSync(`${ROOT}dist`, SITE, { recursive: true });
+  cpSync(SOURCE, SITE, { recursive: true });
   cpSync(`${ROOT}tests/engines/record-errors.js`, `${SITE}/record-errors.js`);
   const html = readFileSync(`${SITE}/index.html`, 'utf8');
   writeFileSync(`${SITE}/index.html`, html.replace('<head>', '<head>\n  <script src="record-errors.js"></script>'));
@@ -129,6 +134,18 @@ test('<frontier-chaser> under every failure mode and remedy gives its golden dig
   }
 });
 
+test('<ablation-table> fills from its Web Workers with the native runs', async () => {
+  const want = native('autonomous_explore', '--seeds', '10', '--w-c', '0.35', '--json').trim().split('\n').map((l) => JSON.parse(l));
+  await open();
+  const runs = await browser.run(async () => {
+    const table = document.querySelector('ablation-table');
+    await table.whenReady();
+    return (table.table ?? (await table.nextTable(0.35)).table).runs;
+  });
+  assert.equal(runs.length, 30);
+  assert.deepEqual(runs.map((r) => [r.policy, r.seed, r.digest]), want.map((r) => [r.policy, r.seed, r.digest]));
+});
+
 test('<disambiguation-detour> runTrials(200) is the native example', async () => {
   const want = JSON.parse(native('disambiguation_detour', '--trials', '200', '--noise', '0.1', '--json'));
   await open();
@@ -194,6 +211,6 @@ test('no error is logged, and a screenshot is kept', async () => {
   await open();
   await browser.run(() => new Promise((r) => setTimeout(r, 1500)));
   mkdirSync(SHOTS, { recursive: true });
-  writeFileSync(`${SHOTS}/${ENGINE}.png`, await browser.screenshot());
+  writeFileSync(`${SHOTS}/${LABEL}.png`, await browser.screenshot());
   assert.deepEqual(await pageErrors(), []);
 });

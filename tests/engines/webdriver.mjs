@@ -1,5 +1,5 @@
-// A small W3C WebDriver client for the page tests in Firefox (geckodriver) and WebKit
-// (WebKitWebDriver). Playwright drives Chromium; the stock Firefox ESR and WebKitGTK on this
+// A small W3C WebDriver client for the page tests in Firefox (geckodriver), WebKit
+// (WebKitWebDriver) and, for the bundled app, Chromium (ChromeDriver). Playwright drives Chromium; the stock Firefox ESR and WebKitGTK on this
 // machine are driven through the plain protocol: new session, navigate, execute, screenshot.
 import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
@@ -34,6 +34,20 @@ export const ENGINES = {
         'moz:firefoxOptions': { ...(binary && { binary }), args: ['-headless'] },
       };
     },
+  },
+  // Chromium through ChromeDriver: for pages Playwright does not serve (the bundled app).
+  chromium: {
+    driver: 'chromedriver',
+    args: (port) => [`--port=${port}`, '--allowed-ips=127.0.0.1'],
+    capabilities: () => ({
+      browserName: 'chrome',
+      'goog:chromeOptions': {
+        binary: '/usr/bin/chromium',
+        args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
+          '--disable-background-networking', '--disable-component-update', '--disable-sync',
+          '--no-first-run', '--disable-quic'],
+      },
+    }),
   },
   webkit: {
     driver: 'WebKitWebDriver',

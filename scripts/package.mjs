@@ -1,0 +1,59 @@
+// Assembles the npm package from dist/ (which scripts/build.sh has just built) into
+// target/npm/package/:
+//   widgets/   the custom elements as the page ships them, with their declarations
+//   pkg/       the wasm core and its glue, which loads it by `new URL(…, import.meta.url)`
+//   package.json, README.md
+// The version is the core crate's (crates/ch24_wasm/Cargo.toml), so the package and the
+// wasm inside it cannot disagree. `npm pack target/npm/package` makes the tarball.
+import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const ROOT = fileURLToPath(new URL('..', import.meta.url));
+const OUT = `${ROOT}target/npm/package`;
+
+const cargo = readFileSync(`${ROOT}crates/ch24_wasm/Cargo.toml`, 'utf8');
+const version = cargo.match(/^version\s*=\s*"([^"]+)"/m)?.[1];
+if (!version) throw new Error('no version in crates/ch24_wasm/Cargo.toml');
+const root = JSON.parse(readFileSync(`${ROOT}package.json`, 'utf8'));
+
+rmSync(OUT, { recursive: true, force: true });
+mkdirSync(OUT, { recursive: true });
+cpSync(`${ROOT}dist/widgets`, `${OUT}/widgets`, { recursive: true });
+for (const f of ['ch24_wasm.js', 'ch24_wasm_bg.wasm', 'ch24_wasm.d.ts', 'ch24_wasm_bg.wasm.d.ts']) {
+  cpSync(`${ROOT}dist/pkg/${f}`, `${OUT}/pkg/${f}`);
+}
+
+const manifest = {
+  name: root.name,
+  version,
+  description: root.description,
+  license: root.license,
+  type: 'module',
+  exports: {
+    '.': { types: './widgets/index.d.ts', default: './widgets/index.js' },
+    './package.json': './package.json',
+  },
+  types: './widgets/index.d.ts',
+  files: ['widgets/', 'pkg/'],
+  keywords: ['robotics', 'exploration', 'active-slam', 'webassembly', 'custom-elements', 'textbook'],
+};
+writeFileSync(`${OUT}/package.json`, `${JSON.stringify(manifest, null, 2)}\n`);
+writeFileSync(`${OUT}/README.md`, `# ${root.name}
+
+${root.description}.
+
+\`\`\`js
+import '${root.name}'; // defines <frontier-chaser>, <ablation-table>, <stopping-curve>,
+                       // <disambiguation-detour>, <d-optimality> and <reference-run>
+\`\`\`
+
+\`\`\`html
+<frontier-chaser seed="1" policy="utility" w-c="0.35"></frontier-chaser>
+\`\`\`
+
+The widgets load their stylesheets, their Web Worker and the wasm core by
+\`new URL(…, import.meta.url)\`, which bundlers such as Vite follow and emit as assets. Under a
+Content-Security-Policy without \`data:\` in \`style-src\`, tell the bundler not to inline small
+assets (Vite: \`build.assetsInlineLimit: 0\`).
+`);
+console.log(`[package] ${root.name}@${version} in target/npm/package`);
