@@ -17,7 +17,27 @@ import { restoreFromLink, saveToLink, linkTo } from './permalink.js';
 
 const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
 const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
+const SYSTEM_DARK = matchMedia('(prefers-color-scheme: dark)');
 const connected = new Set();
+
+/**
+ * The scheme a widget draws in: the CSS `color-scheme` it inherits, where that names one
+ * scheme (a host page's `html.coal { color-scheme: dark }`, for a book whose themes switch by
+ * a class, or the property on any ancestor or on the element), else the reader's system preference.
+ */
+function schemeOf(el) {
+  const named = getComputedStyle(el).colorScheme.split(/\s+/).filter((s) => s === 'light' || s === 'dark');
+  if (named.length === 1) return named[0];
+  return SYSTEM_DARK.matches ? 'dark' : 'light';
+}
+
+function updateSchemes() {
+  for (const widget of connected) widget.updateScheme();
+}
+SYSTEM_DARK.addEventListener('change', updateSchemes);
+// Themes switch by a class or an attribute on <html> or <body>.
+const themeObserver = new MutationObserver(updateSchemes);
+for (const el of [document.documentElement, document.body]) if (el) themeObserver.observe(el, { attributes: true });
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -97,6 +117,7 @@ export class ChapterWidget extends HTMLElement {
 
   connectedCallback() {
     connected.add(this);
+    this.updateScheme();
     this.reflecting = true;
     restoreFromLink(this, this.constructor.permalink);
     this.reflecting = false;
@@ -115,6 +136,17 @@ export class ChapterWidget extends HTMLElement {
     });
     this.nearObserver.observe(this);
     this.screenObserver.observe(this);
+  }
+
+  /**
+   * Reflects the scheme (see schemeOf) as `data-ch24-scheme`, which widgets.css keys its
+   * palettes on; a widget that draws with the palette redraws in `schemeChanged()`.
+   */
+  updateScheme() {
+    const scheme = schemeOf(this);
+    if (this.dataset.ch24Scheme === scheme) return;
+    this.dataset.ch24Scheme = scheme;
+    if (this.state === 'ready') this.guard(() => this.schemeChanged?.());
   }
 
   disconnectedCallback() {

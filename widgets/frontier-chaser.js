@@ -29,10 +29,6 @@ export class FrontierChaser extends ChapterWidget {
     this.buildView();
     this.buildRobustness();
     this.readTheme();
-    matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
-      this.readTheme();
-      this.draw();
-    });
     this.startRun();
     // A reader who only scrolls should still see the point, but not a moving
     // picture if they asked the system for less motion.
@@ -76,6 +72,12 @@ export class FrontierChaser extends ChapterWidget {
       this.setListedHighlight(null);
     });
     this.cellCanvas = document.createElement('canvas');
+  }
+
+  /** The page or the system switched between light and dark: redraw in the new palette. */
+  schemeChanged() {
+    this.readTheme();
+    this.draw();
   }
 
   readTheme() {
