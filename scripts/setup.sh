@@ -34,6 +34,9 @@ if ! command -v firefox-esr >/dev/null || ! command -v WebKitWebDriver >/dev/nul
   apt_install firefox-esr webkit2gtk-driver xvfb xauth
 fi
 
+# pdftotext and pdftoppm: the print test reads the PDF Chromium renders of the page.
+command -v pdftotext >/dev/null && command -v pdftoppm >/dev/null || { say "installing poppler-utils (apt)"; apt_install poppler-utils; }
+
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   say "adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown

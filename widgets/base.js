@@ -18,7 +18,9 @@ import { restoreFromLink, saveToLink, linkTo } from './permalink.js';
 const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
 const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
 const SYSTEM_DARK = matchMedia('(prefers-color-scheme: dark)');
+const PRINT = matchMedia('print');
 const connected = new Set();
+let printing = false; // between beforeprint and afterprint
 
 /**
  * The scheme a widget draws in: the CSS `color-scheme` it inherits, where that names one
@@ -26,6 +28,7 @@ const connected = new Set();
  * a class, or the property on any ancestor or on the element), else the reader's system preference.
  */
 function schemeOf(el) {
+  if (printing || PRINT.matches) return 'light'; // a figure on paper: dark ink on white
   const named = getComputedStyle(el).colorScheme.split(/\s+/).filter((s) => s === 'light' || s === 'dark');
   if (named.length === 1) return named[0];
   return SYSTEM_DARK.matches ? 'dark' : 'light';
@@ -35,6 +38,19 @@ function updateSchemes() {
   for (const widget of connected) widget.updateScheme();
 }
 SYSTEM_DARK.addEventListener('change', updateSchemes);
+PRINT.addEventListener('change', updateSchemes);
+// Printing starts every widget (the wasm core is usually loaded by then, so those further
+// down the page draw in time) and redraws canvases in the light palette; widgets.css hides
+// the controls, so each prints as a static figure of its current state.
+addEventListener('beforeprint', () => {
+  printing = true;
+  for (const widget of connected) widget.boot();
+  updateSchemes();
+});
+addEventListener('afterprint', () => {
+  printing = false;
+  updateSchemes();
+});
 // Themes switch by a class or an attribute on <html> or <body>.
 const themeObserver = new MutationObserver(updateSchemes);
 for (const el of [document.documentElement, document.body]) if (el) themeObserver.observe(el, { attributes: true });
