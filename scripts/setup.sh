@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 WASM_BINDGEN_VERSION=0.2.130   # must equal the wasm-bindgen crate pinned in crates/ch24_wasm
 WASM_PACK_VERSION=0.15.1
 GECKODRIVER_VERSION=0.37.0
+MDBOOK_VERSION=0.5.4           # builds book/, the chapter as an author's mdBook
 
 say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
 apt_install() {
@@ -60,6 +61,12 @@ if [ "$(geckodriver --version 2>/dev/null | head -n1 | cut -d' ' -f2)" != "$GECK
   say "installing geckodriver $GECKODRIVER_VERSION"
   # From crates.io: npm's geckodriver downloads a prebuilt binary, which this machine cannot.
   cargo install -q geckodriver --version "$GECKODRIVER_VERSION" --locked
+fi
+
+if [ "$(mdbook --version 2>/dev/null)" != "mdbook v$MDBOOK_VERSION" ]; then
+  say "installing mdbook $MDBOOK_VERSION"
+  # Only `mdbook build` is used: no serve or watch (their web server and file watcher).
+  cargo install -q mdbook --version "$MDBOOK_VERSION" --locked --no-default-features --features search
 fi
 
 if [ -f package.json ] && { [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; }; then

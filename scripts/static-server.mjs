@@ -2,13 +2,16 @@
 // It sends the strict Content-Security-Policy the widgets are built to live under,
 // so that what works here works on a locked-down textbook site too.
 //
-// Usage: node scripts/static-server.mjs DIR PORT
+// Usage: node scripts/static-server.mjs DIR PORT [--no-csp]
+// --no-csp serves a site whose own scripts are inline (the mdBook build of book/) as its
+// host would, without our policy.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 
 const root = resolve(process.argv[2] ?? 'dist');
 const port = Number(process.argv[3] ?? 8024);
+const withCsp = !process.argv.includes('--no-csp');
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -39,7 +42,7 @@ const server = createServer(async (req, res) => {
     const body = await readFile(path);
     res.writeHead(200, {
       'Content-Type': TYPES[extname(path)] ?? 'application/octet-stream',
-      'Content-Security-Policy': CSP,
+      ...(withCsp && { 'Content-Security-Policy': CSP }),
       'Cache-Control': 'no-cache',
     });
     res.end(body);

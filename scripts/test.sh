@@ -6,8 +6,8 @@
 #   4. the widgets' pure-JS unit tests (node --test);
 #   5. end-to-end tests of the served page in Chromium (Playwright);
 #   6. the page's seeded results in Firefox and WebKit (W3C WebDriver);
-#   7. the npm package, installed into an author's app and bundled by Vite, with the same
-#      checks in Chromium (ChromeDriver).
+#   7. the npm package, installed into an author's app and bundled by Vite, and the chapter
+#      as an mdBook (book/), each with the same checks in Chromium (ChromeDriver).
 # Prints each stage's time.
 # Ends with one line "tests: N passed, M failed".
 set -euo pipefail
@@ -68,6 +68,7 @@ node --test tests/unit/ 2>&1 | tee "$log/unit.txt"
 
 stage "build the page and the native examples the page is compared with"
 bash scripts/build.sh
+node tests/book/build-book.mjs
 cargo build -q --release -p ch24_explore --examples
 
 stage "end-to-end tests in Chromium"
@@ -80,16 +81,18 @@ CH24_ENGINE=webkit xvfb-run -a node --test tests/engines/ 2>&1 | tee "$log/engin
 stage "the npm package in an app bundled by Vite, in Chromium (WebDriver)"
 node tests/package/bundle-app.mjs
 CH24_ENGINE=chromium CH24_SITE=target/bundle-app/dist node --test tests/engines/ 2>&1 | tee "$log/engine-bundled.txt"
+stage "the chapter as an mdBook, in Chromium (WebDriver)"
+CH24_ENGINE=chromium CH24_SITE=target/book CH24_CSP=off node --test tests/engines/ 2>&1 | tee "$log/engine-book.txt"
 stage "done"
 
 cargo_passed() { grep -ho 'test result: ok\. [0-9]* passed' "$@" | awk '{s+=$4} END {print s+0}'; }
 node_passed() { awk '/^# pass/ {s+=$3} END {print s+0}' "$@"; }
 printf '\nstage times:\n'
 printf '%s\n' "${times[@]}"
-printf 'by engine: wasm tests Chromium %d, Firefox %d, WebKit %d; page tests Chromium %d, Firefox %d, WebKit %d; bundled app Chromium %d\n' \
+printf 'by engine: wasm tests Chromium %d, Firefox %d, WebKit %d; page tests Chromium %d, Firefox %d, WebKit %d; bundled app Chromium %d; book Chromium %d\n' \
   "$(cargo_passed "$log/wasm-chromium.txt")" "$(cargo_passed "$log/wasm-firefox.txt")" "$(cargo_passed "$log/wasm-webkit.txt")" \
   "$(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}')" \
-  "$(node_passed "$log/engine-firefox.txt")" "$(node_passed "$log/engine-webkit.txt")" "$(node_passed "$log/engine-bundled.txt")"
+  "$(node_passed "$log/engine-firefox.txt")" "$(node_passed "$log/engine-webkit.txt")" "$(node_passed "$log/engine-bundled.txt")" "$(node_passed "$log/engine-book.txt")"
 passed=$(( $(cargo_passed "$log/native.txt" "$log"/wasm-*.txt) \
   + $(node_passed "$log/unit.txt" "$log"/engine-*.txt) \
   + $(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}') ))

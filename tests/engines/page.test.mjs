@@ -42,7 +42,9 @@ before(async () => {
   const html = readFileSync(`${SITE}/index.html`, 'utf8');
   writeFileSync(`${SITE}/index.html`, html.replace('<head>', '<head>\n  <script src="record-errors.js"></script>'));
   const port = await freePort();
-  server = spawn('node', [`${ROOT}scripts/static-server.mjs`, SITE, String(port)], { stdio: 'ignore' });
+  // CH24_CSP=off for a site with inline scripts of its own (the mdBook build).
+  const csp = process.env.CH24_CSP === 'off' ? ['--no-csp'] : [];
+  server = spawn('node', [`${ROOT}scripts/static-server.mjs`, SITE, String(port), ...csp], { stdio: 'ignore' });
   origin = `http://127.0.0.1:${port}`;
   browser = await launch(ENGINE);
   await browser.timeouts(300_000);

@@ -1,0 +1,66 @@
+// The chapter in an mdBook (book/, built into target/book by tests/book/build-book.mjs in the
+// test command): every widget starts inside the book's page, and switching the book's theme
+// from its own menu re-colours the widgets to match, with WCAG AA contrast in each theme.
+// (The native digests on the book are checked by tests/engines with CH24_SITE=target/book.)
+// Screenshots of the light and coal themes are kept in /tmp/shots.
+import { test, expect } from '@playwright/test';
+import { spawn } from 'node:child_process';
+import { existsSync, mkdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { contrastFailures } from './contrast.js';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const BOOK = `${ROOT}target/book`;
+const PORT = (Number(process.env.CH24_E2E_PORT) || 8124) + 1;
+const TAGS = 'frontier-chaser, stopping-curve, ablation-table, disambiguation-detour, d-optimality, reference-run';
+const DARK = new Set(['coal', 'navy', 'ayu']);
+
+let server;
+test.beforeAll(async () => {
+  if (!existsSync(`${BOOK}/chapter-24.html`)) throw new Error('target/book is not built: node tests/book/build-book.mjs');
+  // As the book's host would serve it: mdBook's pages have inline scripts of their own.
+  server = spawn('node', [`${ROOT}scripts/static-server.mjs`, BOOK, String(PORT), '--no-csp'], { stdio: 'ignore' });
+  for (let i = 0; ; i++) {
+    try {
+      await fetch(`http://127.0.0.1:${PORT}/`);
+      break;
+    } catch (e) {
+      if (i > 100) throw e;
+      await new Promise((r) => setTimeout(r, 50));
+    }
+  }
+});
+test.afterAll(() => server?.kill());
+
+test('in the mdBook, every widget runs and follows the theme picked from the book\'s menu', async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.emulateMedia({ colorScheme: 'light' });
+  await page.setViewportSize({ width: 1200, height: 1000 });
+  await page.goto(`http://127.0.0.1:${PORT}/chapter-24.html`);
+  const states = await page.evaluate(async (tags) => {
+    await Promise.all(tags.split(', ').map((t) => customElements.whenDefined(t)));
+    const els = [...document.querySelectorAll(tags)];
+    await Promise.all(els.map((el) => el.whenReady()));
+    return els.map((el) => `${el.localName}: ${el.state}`);
+  }, TAGS);
+  expect(states).toHaveLength(6);
+  for (const s of states) expect(s).toMatch(/: ready$/);
+
+  mkdirSync('/tmp/shots', { recursive: true });
+  for (const theme of ['coal', 'navy', 'ayu', 'rust', 'light']) {
+    await page.locator('#mdbook-theme-toggle').click();
+    await page.locator(`#mdbook-theme-${theme}`).click();
+    await expect(page.locator('html')).toHaveClass(new RegExp(`\\b${theme}\\b`));
+    const want = DARK.has(theme) ? 'dark' : 'light';
+    await expect.poll(() => page.evaluate((tags) =>
+      [...new Set([...document.querySelectorAll(tags)].map((el) => el.dataset.ch24Scheme))].join(), TAGS)).toBe(want);
+    expect(await contrastFailures(page), theme).toEqual([]);
+    if (theme === 'coal' || theme === 'light') {
+      await page.locator('#chaser').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `/tmp/shots/book-${theme}.png` });
+    }
+  }
+  expect(errors).toEqual([]);
+});
