@@ -50,7 +50,8 @@ test('in the mdBook, every widget runs and follows the theme picked from the boo
 
   mkdirSync('/tmp/shots', { recursive: true });
   for (const theme of ['coal', 'navy', 'ayu', 'rust', 'light']) {
-    await page.locator('#mdbook-theme-toggle').click();
+    // The book's theme menu (it may still be open from the last pick).
+    if (!(await page.locator('#mdbook-theme-list').isVisible())) await page.locator('#mdbook-theme-toggle').click();
     await page.locator(`#mdbook-theme-${theme}`).click();
     await expect(page.locator('html')).toHaveClass(new RegExp(`\\b${theme}\\b`));
     const want = DARK.has(theme) ? 'dark' : 'light';
@@ -59,6 +60,7 @@ test('in the mdBook, every widget runs and follows the theme picked from the boo
     expect(await contrastFailures(page), theme).toEqual([]);
     if (theme === 'coal' || theme === 'light') {
       await page.locator('#chaser').scrollIntoViewIfNeeded();
+      await page.keyboard.press('Escape'); // close the theme menu for the picture
       await page.screenshot({ path: `/tmp/shots/book-${theme}.png` });
     }
   }
