@@ -189,6 +189,12 @@ export class AblationTable extends ChapterWidget {
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, options: table.options, ms, wallMs, table } }));
   }
 
+  /** Resolves once the first table is shown (its Web Workers fill it after the start). */
+  async whenSettled() {
+    await this.whenReady();
+    if (!this.table) await this.nextTable();
+  }
+
   /**
    * Resolves the next table computed (JS API; also what the tests wait on), or with
    * `w_c`, the next one computed for that w_C, and with `options` (any subset of the

@@ -51,6 +51,13 @@ addEventListener('afterprint', () => {
   printing = false;
   updateSchemes();
 });
+// A page that prints itself once loaded (mdBook's print page calls window.print() 100 ms
+// after the load event) would print before the wasm core has arrived: window.print() waits
+// until the page's widgets have started, then prints.
+const browserPrint = window.print;
+window.print = function print() {
+  Promise.all([...connected].map((w) => w.whenSettled().catch(() => {}))).then(() => browserPrint.call(window));
+};
 // Themes switch by a class or an attribute on <html> or <body>.
 const themeObserver = new MutationObserver(updateSchemes);
 for (const el of [document.documentElement, document.body]) if (el) themeObserver.observe(el, { attributes: true });
@@ -212,6 +219,11 @@ export class ChapterWidget extends HTMLElement {
     } catch (err) {
       this.fail(err);
     }
+  }
+
+  /** Resolves once the widget shows its figure: started, and whatever it computes at start done. */
+  whenSettled() {
+    return this.whenReady();
   }
 
   /** Resolves once the widget has started (it starts early when asked for its API). */

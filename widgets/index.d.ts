@@ -30,6 +30,8 @@ export declare class ChapterWidget extends HTMLElement {
   readonly state: 'idle' | 'loading' | 'ready' | 'failed';
   /** Starts the widget now (it otherwise starts when scrolled near) and resolves when ready. */
   whenReady(): Promise<this>;
+  /** Resolves once the figure is complete: started, and (the ablation table) its first table shown. What window.print() waits for. */
+  whenSettled(): Promise<void | this>;
   /** Whether the animation wants to run (it still pauses offscreen and in hidden tabs). */
   playing: boolean;
 }

@@ -4,8 +4,8 @@
 // (The native digests on the book are checked by tests/engines with CH24_SITE=target/book.)
 // Screenshots of the light and coal themes are kept in /tmp/shots.
 import { test, expect } from '@playwright/test';
-import { spawn } from 'node:child_process';
-import { existsSync, mkdirSync } from 'node:fs';
+import { execFileSync, spawn } from 'node:child_process';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { contrastFailures } from './contrast.js';
 
@@ -65,4 +65,33 @@ test('in the mdBook, every widget runs and follows the theme picked from the boo
     }
   }
   expect(errors).toEqual([]);
+});
+
+test('the book\'s print page prints every widget as a figure, though it prints itself on load', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.emulateMedia({ colorScheme: 'dark' });
+  // The page calls window.print() 100 ms after loading. A stand-in for the browser's print
+  // (the dialog) notes what state the widgets are in when it is called: started, and the
+  // ablation table filled.
+  await page.addInitScript((tags) => {
+    window.print = () => {
+      window.ch24AtPrint = [...document.querySelectorAll(tags)].map((el) => el.state);
+      window.ch24TableAtPrint = Boolean(document.querySelector('ablation-table').table);
+    };
+  }, TAGS);
+  await page.goto(`http://127.0.0.1:${PORT}/print.html`);
+  await page.waitForFunction(() => window.ch24AtPrint !== undefined);
+  expect(await page.evaluate(() => window.ch24AtPrint)).toEqual(Array(6).fill('ready'));
+  expect(await page.evaluate(() => window.ch24TableAtPrint)).toBe(true);
+  await page.emulateMedia({ media: 'print', colorScheme: 'dark' });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const pdf = '/tmp/shots/book-print.pdf';
+  writeFileSync(pdf, await page.pdf({ format: 'A4' }));
+  const text = execFileSync('pdftotext', ['-layout', pdf, '-'], { encoding: 'utf8' }).replace(/\s+/g, ' ');
+  for (const words of ['Candidates of the current decision', 'cells resolved', '30 runs computed',
+    'At ε = 4 b/m the robot stops at', 'H(bel) = 1.000 bits', 'before: at the decision',
+    'reference_walk seed=24 steps=1000']) {
+    expect(text, words).toContain(words);
+  }
+  expect(text).not.toContain('Copy link');
 });
