@@ -25,9 +25,11 @@ info_bits: number,
  */
 cost_m: number, 
 /**
- * `Δ_a` (0 for the grid explorer).
+ * `Δ_a`, the predicted change in ln Dopt of the pose graph the candidate's
+ * path would produce; absent (`None`, JSON `null`) for a run that keeps no
+ * pose graph, as the grid explorer with ideal localization does.
  */
-graph_gain: number, 
+graph_gain: number | null, 
 /**
  * `U(a)`.
  */

@@ -237,7 +237,7 @@ mod tests {
             heading: 0.0,
             info_bits: 1.0,
             cost_m,
-            graph_gain: 0.0,
+            graph_gain: None,
             utility: 0.0,
         };
         let mut cs = vec![c(0.0), c(0.4), c(2.0)];

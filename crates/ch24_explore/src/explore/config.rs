@@ -124,8 +124,11 @@ impl Config {
         if !(w.w_i.is_finite() && w.w_i >= 0.0) {
             return Err(format!("w_I must be a non-negative number (got {})", w.w_i));
         }
-        if !(w.w_g.is_finite() && w.w_g >= 0.0) {
-            return Err(format!("w_G must be a non-negative number (got {})", w.w_g));
+        if w.w_g != 0.0 {
+            return Err(format!(
+                "w_G must be 0: this explorer localizes ideally and keeps no pose graph to weigh (got {})",
+                w.w_g
+            ));
         }
         if !(self.epsilon.is_finite() && self.epsilon >= 0.0) {
             return Err(format!(

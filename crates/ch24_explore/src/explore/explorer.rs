@@ -540,6 +540,20 @@ mod tests {
     }
 
     #[test]
+    fn a_graph_weight_is_refused_without_a_pose_graph_and_no_candidate_has_a_graph_gain() {
+        for w_g in [0.5, -1.0, f64::NAN] {
+            let mut cfg = Config::new(Policy::Utility);
+            cfg.weights.w_g = w_g;
+            let e = Explorer::new(World::apartment(), cfg, 1).unwrap_err();
+            assert!(e.contains("w_G must be 0"), "{e}");
+        }
+        let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
+        let d = e.decide();
+        assert!(!d.candidates.is_empty());
+        assert!(d.candidates.iter().all(|c| c.graph_gain.is_none()));
+    }
+
+    #[test]
     fn first_scan_is_traced_at_zero_distance() {
         let e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
         assert_eq!(e.trace().len(), 1);

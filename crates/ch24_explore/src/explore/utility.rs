@@ -32,7 +32,10 @@ use crate::explore::{Pose, SensingParams};
 pub struct UtilityWeights {
     /// Price of one expected bit (1 for the utility policy, 0 for nearest).
     pub w_i: f64,
-    /// Price of one nat of graph information (unused by the grid explorer).
+    /// Price of one nat of graph information. The grid explorer localizes
+    /// ideally and keeps no pose graph, so [`Config::validate`] holds it at 0.
+    ///
+    /// [`Config::validate`]: crate::explore::Config::validate
     pub w_g: f64,
     /// Price of one metre of path (0.35 by default, 0–2 accepted).
     pub w_c: f64,
@@ -62,8 +65,10 @@ pub struct Candidate {
     pub info_bits: f64,
     /// `C(a)`, metres of path.
     pub cost_m: f64,
-    /// `Δ_a` (0 for the grid explorer).
-    pub graph_gain: f64,
+    /// `Δ_a`, the predicted change in ln Dopt of the pose graph the candidate's
+    /// path would produce; absent (`None`, JSON `null`) for a run that keeps no
+    /// pose graph, as the grid explorer with ideal localization does.
+    pub graph_gain: Option<f64>,
     /// `U(a)`.
     pub utility: f64,
 }
@@ -95,8 +100,10 @@ pub fn score_candidates(
         };
         let pose = Pose::at_cell(grid, (tx, ty), heading);
         let info = gain.expected_gain(grid, &pose, sensor);
-        let graph_gain = 0.0;
-        let utility = weights.w_i * info + weights.w_g * graph_gain - weights.w_c * cost;
+        // Ideal localization: no pose graph, so no graph term (not a zero one).
+        let graph_gain: Option<f64> = None;
+        let graph_term = graph_gain.map_or(0.0, |g| weights.w_g * g);
+        let utility = weights.w_i * info + graph_term - weights.w_c * cost;
         out.push(Candidate {
             frontier: k,
             target: [tx, ty],
@@ -202,7 +209,7 @@ mod tests {
             heading: 0.0,
             info_bits: 0.0,
             cost_m,
-            graph_gain: 0.0,
+            graph_gain: None,
             utility,
         };
         let mut c = vec![
@@ -224,7 +231,7 @@ mod tests {
             heading: 0.5,
             info_bits: 12.0,
             cost_m: 1.5,
-            graph_gain: 0.0,
+            graph_gain: None,
             utility: 11.475,
         };
         let v = serde_json::to_value(&c).unwrap();
