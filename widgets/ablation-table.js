@@ -189,10 +189,21 @@ export class AblationTable extends ChapterWidget {
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, options: table.options, ms, wallMs, table } }));
   }
 
-  /** Resolves once the first table is shown (its Web Workers fill it after the start). */
+  /**
+   * Resolves once the first table is shown (its Web Workers fill it after the start);
+   * rejects if the table fails instead.
+   */
   async whenSettled() {
     await this.whenReady();
-    if (!this.table) await this.nextTable();
+    if (this.table || this.state === 'failed') return;
+    await new Promise((resolve, reject) => {
+      this.nextTable().then(resolve);
+      this.addEventListener('failed', (e) => reject(new Error(e.detail)), { once: true });
+    });
+  }
+
+  isSettled() {
+    return this.state === 'failed' || (this.state === 'ready' && Boolean(this.table));
   }
 
   /**

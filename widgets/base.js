@@ -29,7 +29,7 @@ let printing = false; // between beforeprint and afterprint
  */
 function schemeOf(el) {
   if (printing || PRINT.matches) return 'light'; // a figure on paper: dark ink on white
-  const named = getComputedStyle(el).colorScheme.split(/\s+/).filter((s) => s === 'light' || s === 'dark');
+  const named = (getComputedStyle(el).colorScheme ?? '').split(/\s+/).filter((s) => s === 'light' || s === 'dark');
   if (named.length === 1) return named[0];
   return SYSTEM_DARK.matches ? 'dark' : 'light';
 }
@@ -53,14 +53,26 @@ addEventListener('afterprint', () => {
 });
 // A page that prints itself once loaded (mdBook's print page calls window.print() 100 ms
 // after the load event) would print before the wasm core has arrived: window.print() waits
-// until the page's widgets have started, then prints.
+// until the page's widgets have settled, then prints; never longer than PRINT_WAIT_MS, so a
+// core that cannot load, or a table whose workers cannot start, delays the dialog but never
+// swallows it.
+const PRINT_WAIT_MS = 15000;
 const browserPrint = window.print;
 window.print = function print() {
-  Promise.all([...connected].map((w) => w.whenSettled().catch(() => {}))).then(() => browserPrint.call(window));
+  // Settled already (the usual case): print at once, as the browser's own print would.
+  if ([...connected].every((w) => w.isSettled())) return browserPrint.call(window);
+  const settled = Promise.all([...connected].map((w) => w.whenSettled().catch(() => {})));
+  const late = new Promise((resolve) => setTimeout(resolve, PRINT_WAIT_MS));
+  Promise.race([settled, late]).then(() => browserPrint.call(window));
 };
-// Themes switch by a class or an attribute on <html> or <body>.
-const themeObserver = new MutationObserver(updateSchemes);
-for (const el of [document.documentElement, document.body]) if (el) themeObserver.observe(el, { attributes: true });
+// Themes switch by a class or an attribute on <html> or <body>. A theme may also change the
+// --ch24-* colours without changing the scheme (coal to navy), so canvases redraw either way.
+const themeObserver = new MutationObserver(() => {
+  for (const widget of connected) widget.updateScheme(true);
+});
+themeObserver.observe(document.documentElement, { attributes: true });
+if (document.body) themeObserver.observe(document.body, { attributes: true });
+else addEventListener('DOMContentLoaded', () => themeObserver.observe(document.body, { attributes: true }), { once: true });
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -163,11 +175,12 @@ export class ChapterWidget extends HTMLElement {
 
   /**
    * Reflects the scheme (see schemeOf) as `data-ch24-scheme`, which widgets.css keys its
-   * palettes on; a widget that draws with the palette redraws in `schemeChanged()`.
+   * palettes on; a widget that draws with the palette redraws in `schemeChanged()`, when
+   * the scheme changes or (`redraw`) the page's theme may have changed its colours.
    */
-  updateScheme() {
+  updateScheme(redraw = false) {
     const scheme = schemeOf(this);
-    if (this.dataset.ch24Scheme === scheme) return;
+    if (this.dataset.ch24Scheme === scheme && !redraw) return;
     this.dataset.ch24Scheme = scheme;
     if (this.state === 'ready') this.guard(() => this.schemeChanged?.());
   }
@@ -224,6 +237,11 @@ export class ChapterWidget extends HTMLElement {
   /** Resolves once the widget shows its figure: started, and whatever it computes at start done. */
   whenSettled() {
     return this.whenReady();
+  }
+
+  /** Whether `whenSettled()` has resolved or rejected: the widget shows its figure or its failure. */
+  isSettled() {
+    return this.state === 'ready' || this.state === 'failed';
   }
 
   /** Resolves once the widget has started (it starts early when asked for its API). */

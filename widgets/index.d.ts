@@ -32,6 +32,8 @@ export declare class ChapterWidget extends HTMLElement {
   whenReady(): Promise<this>;
   /** Resolves once the figure is complete: started, and (the ablation table) its first table shown. What window.print() waits for. */
   whenSettled(): Promise<void | this>;
+  /** Whether whenSettled() has resolved or rejected. */
+  isSettled(): boolean;
   /** Whether the animation wants to run (it still pauses offscreen and in hidden tabs). */
   playing: boolean;
 }

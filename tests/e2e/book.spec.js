@@ -8,16 +8,18 @@ import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { contrastFailures } from './contrast.js';
+import { freePort } from '../engines/webdriver.mjs';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const BOOK = `${ROOT}target/book`;
-const PORT = (Number(process.env.CH24_E2E_PORT) || 8124) + 1;
+let PORT;
 const TAGS = 'frontier-chaser, stopping-curve, ablation-table, disambiguation-detour, d-optimality, reference-run';
 const DARK = new Set(['coal', 'navy', 'ayu']);
 
 let server;
 test.beforeAll(async () => {
   if (!existsSync(`${BOOK}/chapter-24.html`)) throw new Error('target/book is not built: node tests/book/build-book.mjs');
+  PORT = await freePort();
   // As the book's host would serve it: mdBook's pages have inline scripts of their own.
   server = spawn('node', [`${ROOT}scripts/static-server.mjs`, BOOK, String(PORT), '--no-csp'], { stdio: 'ignore' });
   for (let i = 0; ; i++) {

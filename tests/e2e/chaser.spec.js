@@ -166,6 +166,8 @@ test('the done and decision events carry the summary and the candidates', async 
   expect(got.fromEvent).toEqual(got.summary);
   expect(got.decisions).toBeGreaterThan(10);
   expect(got.first.candidates[0]).toHaveProperty('utility');
+  // The robot localizes ideally: no pose graph, so no graph term, and it says so.
+  expect(got.first.candidates.map((c) => c.graph_gain)).toEqual(got.first.candidates.map(() => null));
   expect(got.first.chosen).toBe(0);
 });
 

@@ -39,18 +39,23 @@ test('the page prints every widget as a figure: drawings and readouts, no contro
     // The map, as printed: more than a handful of distinct colours means cells and marks.
     const canvas = root.querySelector('canvas.map');
     let colours = null;
+    let corner = null;
     if (canvas) {
       const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
       const set = new Set();
       for (let i = 0; i < data.length; i += 4 * 97) set.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
       colours = set.size;
+      const at = 4 * (2 * canvas.width + 2); // inside the top-left cell, still unknown
+      corner = `rgb(${data[at]}, ${data[at + 1]}, ${data[at + 2]})`;
     }
-    return { tag: el.localName, scheme: el.dataset.ch24Scheme, controls, colours, bg: getComputedStyle(root.querySelector('.frame')).backgroundColor };
+    return { tag: el.localName, scheme: el.dataset.ch24Scheme, controls, colours, corner, bg: getComputedStyle(root.querySelector('.frame')).backgroundColor };
   }), TAGS);
   for (const w of seen) {
     expect(w, w.tag).toMatchObject({ scheme: 'light', controls: 0, bg: 'rgb(255, 255, 255)' });
   }
-  expect(seen.find((w) => w.tag === 'frontier-chaser').colours).toBeGreaterThan(4);
+  const map = seen.find((w) => w.tag === 'frontier-chaser');
+  expect(map.colours).toBeGreaterThan(4);
+  expect(map.corner, 'the map redrawn in the light palette').toBe('rgb(154, 163, 173)');
 
   mkdirSync(SHOTS, { recursive: true });
   const pdf = `${SHOTS}/chapter-print.pdf`;
@@ -70,4 +75,20 @@ test('the page prints every widget as a figure: drawings and readouts, no contro
   expect(text).not.toContain('needs JavaScript');
   expect(text).not.toContain('Copy link');
   execFileSync('pdftoppm', ['-png', '-r', '60', '-f', '1', '-l', '2', pdf, `${SHOTS}/chapter-print`]);
+});
+
+test('printing starts the widgets the reader has not scrolled to, and ends in the reader\'s scheme', async ({ page }) => {
+  await page.emulateMedia({ colorScheme: 'dark' });
+  // A short window: the widgets start two screens ahead of the reader, so the last ones wait.
+  await page.setViewportSize({ width: 1200, height: 300 });
+  await page.goto('/');
+  await page.waitForTimeout(500);
+  const before = await page.evaluate((tags) => [...document.querySelectorAll(tags)].map((el) => el.state), TAGS);
+  expect(before).toContain('idle'); // the figures further down have not started
+  await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
+  await expect.poll(() => page.evaluate((tags) => [...document.querySelectorAll(tags)].map((el) => `${el.state} ${el.dataset.ch24Scheme}`), TAGS))
+    .toEqual(Array(6).fill('ready light'));
+  await page.evaluate(() => dispatchEvent(new Event('afterprint')));
+  const after = await page.evaluate((tags) => [...document.querySelectorAll(tags)].map((el) => el.dataset.ch24Scheme), TAGS);
+  expect(after).toEqual(Array(6).fill('dark'));
 });

@@ -237,5 +237,7 @@ mod tests {
         let v = serde_json::to_value(&c).unwrap();
         assert_eq!(v["target"], serde_json::json!([3, 4]));
         assert_eq!(v["cost_m"], 1.5);
+        // No pose graph, no graph term: absent, not zero.
+        assert!(v["graph_gain"].is_null());
     }
 }
