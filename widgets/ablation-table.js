@@ -89,6 +89,13 @@ export class AblationTable extends ChapterWidget {
     this.schedule(0);
   }
 
+  // Moved in the page (disconnected, then connected again): follow the `for` element again
+  // and catch up with its settings.
+  connectedCallback() {
+    super.connectedCallback();
+    if (this.state === 'ready') this.attributesChanged();
+  }
+
   disconnectedCallback() {
     super.disconnectedCallback();
     this.observer?.disconnect();

@@ -221,6 +221,22 @@ test.describe('live ablation table', () => {
     expect(got.seen).toEqual([1.4]);
   });
 
+  test('a table moved in the page before its first batch still fills, and follows the chaser', async ({ page }) => {
+    await page.goto('/');
+    const got = await page.evaluate(async () => {
+      const table = document.querySelector('ablation-table');
+      await table.whenReady();
+      const parent = table.parentElement;
+      table.remove(); // before the first batch has started
+      parent.append(table);
+      const first = table.table ?? (await table.nextTable()).table;
+      const next = table.nextTable(1.2);
+      document.getElementById('chaser').setAttribute('w-c', '1.2');
+      return { first: first.runs.length, followed: (await next).w_c };
+    });
+    expect(got).toEqual({ first: 30, followed: 1.2 });
+  });
+
   test('a malformed w-c on the chaser is named in the table, which uses the default', async ({ page }) => {
     await page.goto('/');
     const got = await page.evaluate(async () => {
