@@ -55,7 +55,8 @@ pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
     mark
 }
 
-/// All frontier regions of at least `min_size` cells, in deterministic order.
+/// The frontier regions of `grid` with `min_size` cells or more, in an order
+/// fixed by the grid alone (no hash-map order).
 pub fn detect_frontiers(grid: &OccGrid, th: &ClassThresholds, min_size: usize) -> Vec<Frontier> {
     let mark = frontier_mask(grid, th);
     let (w, h) = (grid.width() as i64, grid.height() as i64);

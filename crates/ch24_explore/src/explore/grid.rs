@@ -44,6 +44,7 @@ pub struct ClassThresholds {
     pub occupied_above: f64,
 }
 
+/// The chapter's band: below 0.3 free, above 0.7 occupied.
 impl Default for ClassThresholds {
     fn default() -> Self {
         Self {

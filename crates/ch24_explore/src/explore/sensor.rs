@@ -90,8 +90,11 @@ impl RangeSensor {
 /// [`cell_mutual_information`](crate::explore::cell_mutual_information)`(p, q)`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SensingParams {
+    /// Beams the planner casts from a candidate pose.
     pub n_beams: usize,
+    /// Field of view they spread over, radians.
     pub fov: f64,
+    /// Reach of each beam, metres.
     pub max_range: f64,
     /// Probability the inverse model calls one cell correctly.
     pub q: f64,
