@@ -5,9 +5,15 @@
  */
 export type Candidate = { 
 /**
- * Index into the frontier list the candidate was built from.
+ * Index into the frontier list the candidate was built from; `None` for a
+ * loop-closing candidate.
  */
-frontier: number, 
+frontier: number | null, 
+/**
+ * The old pose-graph node a loop-closing candidate drives back to
+ * re-observe (the chapter's `CloseLoop { node }`); `None` for a frontier.
+ */
+close_loop: number | null, 
 /**
  * Target cell `[x, y]`.
  */

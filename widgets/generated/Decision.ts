@@ -29,4 +29,9 @@ path: Array<[number, number]>,
 /**
  * Best gain-per-cost rate among the candidates, bits per metre.
  */
-best_rate: number | null, stop: StopReason | null, };
+best_rate: number | null, stop: StopReason | null, 
+/**
+ * The chapter's `CloseLoop { node }`: the chosen candidate drives back to
+ * re-observe this pose-graph node rather than to a frontier.
+ */
+close_loop: number | null, };

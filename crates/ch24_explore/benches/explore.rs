@@ -3,7 +3,8 @@
 //! ```text
 //! cargo bench -p ch24_explore --bench explore -- --warm-up-time 1 --measurement-time 3
 //! ```
-//! Targets: one mid-run decision on the apartment ≤ 0.2 ms; the 3 × 10
+//! Targets: one mid-run decision on the apartment ≤ 0.2 ms; a `slam`
+//! decision with `Δ` for every candidate ≤ 1 ms; the 3 × 10
 //! ablation ≤ 0.5 s; a frontier pass over a 1000 × 1000 grid ≤ 10 ms.
 
 use std::hint::black_box;
@@ -25,6 +26,23 @@ fn mid_run_decision(c: &mut Criterion) {
     let n = e.decide().candidates.len();
     c.bench_function(
         &format!("decision mid-run (apartment, {n} candidates)"),
+        |b| b.iter(|| black_box(e.decide().candidates.len())),
+    );
+}
+
+/// A `slam` decision: the graph factored once, `Δ` for every candidate and
+/// the loop-closing candidates scored (budget ≤ 1 ms).
+fn slam_decision(c: &mut Criterion) {
+    let cfg = Config::new(Policy::Utility).with_slam(ch24_explore::explore::W_G_DEFAULT);
+    let mut e = Explorer::new(World::apartment(), cfg, 1).unwrap();
+    for _ in 0..150 {
+        e.step();
+    }
+    assert!(!e.is_done());
+    let nodes = e.slam().map_or(0, |s| s.graph().node_count());
+    let n = e.decide().candidates.len();
+    c.bench_function(
+        &format!("slam decision mid-run ({n} candidates, {nodes} nodes)"),
         |b| b.iter(|| black_box(e.decide().candidates.len())),
     );
 }
@@ -77,5 +95,11 @@ fn big_frontier_pass(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, mid_run_decision, ablation, big_frontier_pass);
+criterion_group!(
+    benches,
+    mid_run_decision,
+    slam_decision,
+    ablation,
+    big_frontier_pass
+);
 criterion_main!(benches);

@@ -18,11 +18,19 @@
 //! beat the current target by), `--split-centroids N` (regions of more than N
 //! cells split along their principal axis); `--exercise-6` prints the table
 //! for `d_min` ∈ {0, 0.5, 1.5} m, then with centroid splitting (12 cells).
+//!
+//! Active SLAM: `--localization slam [--w-g X]` runs the utility policy with
+//! odometry drift and a pose graph, at `w_G = 0` and at `X` (default
+//! `W_G_DEFAULT`), and prints the two rows side by side; with `--json`, every
+//! run's summary with `w_g`, `trajectory_error_m`, `map_error_cells`,
+//! `ln_d_opt` and `loop_closures`. `--golden-slam` prints the digests of
+//! `tests/golden/slam.txt`.
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
 use ch24_explore::explore::{ablation, ablation_under, median, run_configured, run_one, Ablation};
+use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
 
 struct Args {
@@ -31,9 +39,12 @@ struct Args {
     json: bool,
     golden: bool,
     golden_robustness: bool,
+    golden_slam: bool,
     /// The failure modes and remedies the flags ask for.
     robustness: Robustness,
     exercise_6: bool,
+    localization: Localization,
+    w_g: Option<f64>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -45,6 +56,9 @@ fn parse_args() -> Result<Args, String> {
         exercise_6: false,
         golden: false,
         golden_robustness: false,
+        golden_slam: false,
+        localization: Localization::Ideal,
+        w_g: None,
     };
     let r = &mut a.robustness;
     let mut it = std::env::args().skip(1);
@@ -66,8 +80,20 @@ fn parse_args() -> Result<Args, String> {
                     .map_err(|_| format!("--w-c {v:?} is not a number"))?;
             }
             "--json" => a.json = true,
+            "--localization" => {
+                let v = it.next().ok_or("--localization needs ideal or slam")?;
+                a.localization = Localization::parse(&v)?;
+            }
+            "--w-g" => {
+                let v = it.next().ok_or("--w-g needs a number")?;
+                a.w_g = Some(
+                    v.parse()
+                        .map_err(|_| format!("--w-g {v:?} is not a number"))?,
+                );
+            }
             "--golden" => a.golden = true,
             "--golden-robustness" => a.golden_robustness = true,
+            "--golden-slam" => a.golden_slam = true,
             "--window" => r.windows = true,
             "--blacklist" => r.blacklist = true,
             "--exercise-6" => a.exercise_6 = true,
@@ -97,12 +123,17 @@ fn parse_args() -> Result<Args, String> {
             }
             other => {
                 return Err(format!(
-                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --golden, --golden-robustness, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --exercise-6)"
+                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --localization ideal|slam, --w-g X, --golden, --golden-robustness, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --exercise-6)"
                 ))
             }
         }
     }
     a.robustness.validate()?;
+    if a.w_g.is_some() && a.localization != Localization::Slam {
+        return Err(
+            "--w-g needs --localization slam: ideal localization keeps no pose graph".into(),
+        );
+    }
     Ok(a)
 }
 
@@ -143,27 +174,24 @@ fn main() {
         golden_robustness();
         return;
     }
+    if args.golden_slam {
+        golden_slam();
+        return;
+    }
+    if args.localization == Localization::Slam {
+        slam_table(&args);
+        return;
+    }
     if args.exercise_6 || args.robustness != Robustness::default() {
         failure_modes(&args);
         return;
     }
     let started = std::time::Instant::now();
     // The table's numbers come from the core, as the page's live table does.
-    let table = match ablation(&World::apartment(), args.w_c, args.seeds) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("autonomous_explore: {e}");
-            std::process::exit(2);
-        }
-    };
+    let table = or_exit(ablation(&World::apartment(), args.w_c, args.seeds));
     let elapsed = started.elapsed();
     if args.json {
-        for r in &table.runs {
-            println!(
-                "{}",
-                serde_json::to_string(&r.summary).expect("a summary serialises")
-            );
-        }
+        print_json(&table.runs);
         return;
     }
     let n = args.seeds;
@@ -430,4 +458,101 @@ fn nearest_agreement(seed: u64, w_c: f64) -> (usize, usize, Summary) {
         }
     }
     (agree, total, e.summary())
+}
+
+/// `--localization slam`: the utility policy at w_G = 0 and w_G > 0, side by side.
+fn slam_table(args: &Args) {
+    let w_g = args.w_g.unwrap_or(W_G_DEFAULT);
+    let started = std::time::Instant::now();
+    let table = or_exit(slam_comparison(
+        &World::apartment(),
+        args.w_c,
+        w_g,
+        args.seeds,
+    ));
+    let elapsed = started.elapsed();
+    if args.json {
+        print_json(&table.runs);
+        return;
+    }
+    println!(
+        "Active SLAM: utility (w_C = {}) with odometry drift, seeds 1–{}",
+        args.w_c, args.seeds
+    );
+    println!(
+        "{:<12} {:>14} {:>18} {:>16} {:>14} {:>10} {:>8}",
+        "w_G",
+        "loop closures",
+        "median traj err",
+        "median map err",
+        "mean distance",
+        "mean H(m)",
+        "reached"
+    );
+    for r in &table.rows {
+        println!(
+            "{:<12} {:>14} {:>16.3} m {:>11.0} cells {:>12.1} m {:>8.0} b {:>5}/{}",
+            r.w_g,
+            r.loop_closures,
+            r.median_trajectory_error_m,
+            r.median_map_error_cells,
+            r.mean_total_distance_m,
+            r.mean_final_entropy_bits,
+            r.reached,
+            r.runs
+        );
+    }
+    let [a, b] = &table.rows;
+    println!(
+        "w_G = {}: {:+} loop closures, trajectory error {:+.3} m, map error {:+.0} cells, distance {:+.1} m against w_G = 0",
+        b.w_g,
+        b.loop_closures as i64 - a.loop_closures as i64,
+        b.median_trajectory_error_m - a.median_trajectory_error_m,
+        b.median_map_error_cells - a.median_map_error_cells,
+        b.mean_total_distance_m - a.mean_total_distance_m
+    );
+    println!(
+        "{} runs in {:.3} s",
+        table.runs.len(),
+        elapsed.as_secs_f64()
+    );
+}
+
+/// Digests of `slam` runs: seeds 1–2 at w_G = 0 and at the default.
+fn golden_slam() {
+    println!("# Frontier Chaser runs with SLAM localization (utility, w_C = 0.35).");
+    println!("# Regenerate: cargo run --release -p ch24_explore --example autonomous_explore -- --golden-slam > tests/golden/slam.txt");
+    for w_g in [0.0, W_G_DEFAULT] {
+        for seed in 1..=2 {
+            let config = Config::new(Policy::Utility).with_slam(w_g);
+            match run_configured(&World::apartment(), config, seed) {
+                Ok(r) => println!(
+                    "slam/policy=utility/seed={seed}/w_c=0.35/localization=slam/w_g={w_g} {}",
+                    r.summary.digest
+                ),
+                Err(e) => {
+                    eprintln!("slam seed {seed}: {e}");
+                    std::process::exit(1);
+                }
+            }
+        }
+    }
+}
+
+/// The value, or the error on stderr and exit status 2.
+fn or_exit<T>(r: Result<T, String>) -> T {
+    r.unwrap_or_else(|e| {
+        eprintln!("autonomous_explore: {e}");
+        std::process::exit(2);
+    })
+}
+
+/// One summary per line, as `--json` prints them.
+fn print_json(runs: &[ch24_explore::explore::AblationRun]) {
+    for r in runs {
+        println!(
+            "{}",
+            serde_json::to_string(&r.summary).expect("a summary serialises")
+        );
+    }
 }

@@ -283,7 +283,7 @@ fn the_nearest_frontier_stall_is_a_grazing_beam_at_a_corner() {
             Some(robot),
             "seed {seed}: the target is under the wheels"
         );
-        let region = &e.frontiers()[d.candidates[0].frontier];
+        let region = &e.frontiers()[d.candidates[0].frontier.expect("a frontier candidate")];
         let th = e.config().thresholds;
         let g = e.grid();
         let mut unknown: Vec<[usize; 2]> = Vec::new();

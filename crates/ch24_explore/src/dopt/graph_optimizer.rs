@@ -4,15 +4,17 @@
 //! poses are updated on the right, `X ← X ∘ (δx, δy, δθ)`. Its exact Jacobians
 //! reduce to the chapter's `(−Ad(Z⁻¹), I)` when the residual is zero, so the
 //! Hessian at the solution is the Ω the criteria score. Each step solves with
-//! the same envelope Cholesky as `optimality`, in a fixed order: the result is
-//! deterministic to the bit.
+//! the factor `optimality` would choose for the graph (the envelope while it is
+//! narrow, else the sparse Cholesky in minimum-degree order), in a fixed
+//! order: the result is deterministic to the bit.
 
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::dopt::information::push_factor_blocks;
+use crate::dopt::information::sparse_factor_of;
 use crate::dopt::Pose2;
-use crate::dopt::{factor_envelope, Envelope};
+use crate::dopt::{factor_envelope, prefers_envelope, Envelope};
 use crate::dopt::{GraphError, PoseGraph};
 
 /// Stopping rules for [`optimize`].
@@ -120,11 +122,15 @@ fn gauss_newton_step(graph: &PoseGraph, x: &[Pose2]) -> Result<Vec<f64>, GraphEr
             }
         }
     }
-    let mut env = Envelope::for_blocks(&graph.envelope_first_blocks());
-    for (r, c, b) in &blocks {
-        env.add_block(*r, *c, b);
+    if prefers_envelope(graph) {
+        let mut env = Envelope::for_blocks(&graph.envelope_first_blocks());
+        for (r, c, b) in &blocks {
+            env.add_block(*r, *c, b);
+        }
+        factor_envelope(graph, env)?.solve(&mut rhs);
+    } else {
+        sparse_factor_of(graph, &blocks)?.solve(&mut rhs);
     }
-    factor_envelope(graph, env)?.solve(&mut rhs);
     Ok(rhs)
 }
 

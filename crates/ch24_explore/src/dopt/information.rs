@@ -389,13 +389,22 @@ pub const MAX_FACTOR_ENTRIES: usize = 1 << 24;
 /// Cholesky in minimum-degree order.
 pub fn sparse_information_factor(graph: &PoseGraph) -> Result<SparseFactor, GraphError> {
     graph.check_connected()?;
+    sparse_factor_of(graph, &graph.information_blocks())
+}
+
+/// The sparse factor of the matrix with these lower blocks over `graph`'s
+/// free nodes (Ω itself, or Gauss–Newton's Hessian at other estimates).
+pub(crate) fn sparse_factor_of(
+    graph: &PoseGraph,
+    blocks: &[(usize, usize, Matrix3<f64>)],
+) -> Result<SparseFactor, GraphError> {
     if graph.free_node_count() == 0 {
         return Err(GraphError::NoFreeNodes);
     }
     SparseFactor::new(
         graph.free_node_count(),
         &graph.free_adjacency(),
-        &graph.information_blocks(),
+        blocks,
         MAX_FACTOR_ENTRIES,
     )
     .map_err(|failure| match failure {

@@ -35,6 +35,7 @@ pub use self::information::{
 pub use self::lanczos::{
     smallest_eigenvalue, SmallestEigenvalue, LANCZOS_MAX_STEPS, LANCZOS_TOLERANCE,
 };
+pub(crate) use self::optimality::marginals_from;
 pub use self::optimality::{
     a_opt_from, a_optimality, covariance_ellipses, criteria, d_opt_from_log_det, d_optimality,
     e_opt_from, e_optimality, ellipse_from_covariance, factor_log_det, graph_log_det,

@@ -47,7 +47,7 @@ pub fn marginal_covariances(graph: &PoseGraph) -> Result<Vec<Matrix3<f64>>, Grap
     Ok(marginals_from(graph, &factor))
 }
 
-fn marginals_from(graph: &PoseGraph, factor: &InformationFactor) -> Vec<Matrix3<f64>> {
+pub(crate) fn marginals_from(graph: &PoseGraph, factor: &InformationFactor) -> Vec<Matrix3<f64>> {
     let block: Box<dyn Fn(usize) -> Matrix3<f64>> = match factor {
         InformationFactor::Envelope(f) => {
             let z = f.selected_inverse();

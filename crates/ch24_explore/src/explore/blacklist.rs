@@ -118,7 +118,7 @@ impl Blacklist {
         frontiers: &[Frontier],
         rule: &BlacklistRule,
     ) {
-        candidates.retain(|c| !self.covers(&frontiers[c.frontier], rule));
+        candidates.retain(|c| c.frontier.is_none_or(|k| !self.covers(&frontiers[k], rule)));
     }
 
     /// Records that `target` was chosen at `decision` with `known` cells
@@ -232,7 +232,8 @@ mod tests {
     #[test]
     fn d_min_drops_near_candidates_only_while_a_far_one_remains() {
         let c = |cost_m| Candidate {
-            frontier: 0,
+            frontier: Some(0),
+            close_loop: None,
             target: [0, 0],
             heading: 0.0,
             info_bits: 1.0,

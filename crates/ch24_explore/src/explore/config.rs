@@ -4,8 +4,8 @@
 use serde::Serialize;
 
 use crate::explore::{
-    BlacklistRule, ClassThresholds, InverseModel, Policy, RangeSensor, SensingParams,
-    UtilityWeights,
+    validate_w_g, BlacklistRule, ClassThresholds, InverseModel, Localization, Policy, RangeSensor,
+    SensingParams, SlamParams, UtilityWeights,
 };
 
 /// `w_C`, the price of one metre of path in bits: the least `validate` accepts.
@@ -69,6 +69,11 @@ pub struct Config {
     /// their principal axis, one candidate per part (0 = off; see
     /// [`crate::explore::split_frontier`]). Cost: more candidates to score.
     pub split_cells: usize,
+    /// Ideal localization (the default) or SLAM with odometry drift; `w_G`
+    /// must be 0 unless this is `Slam`.
+    pub localization: Localization,
+    /// The SLAM back-end's noise and loop-closure rules (used in `Slam` only).
+    pub slam: SlamParams,
 }
 
 impl Config {
@@ -99,7 +104,16 @@ impl Config {
             d_min_m: 0.0,
             hysteresis_bits: 0.0,
             split_cells: 0,
+            localization: Localization::Ideal,
+            slam: SlamParams::default(),
         }
+    }
+
+    /// SLAM localization with graph weight `w_g`.
+    pub fn with_slam(mut self, w_g: f64) -> Self {
+        self.localization = Localization::Slam;
+        self.weights.w_g = w_g;
+        self
     }
 
     pub fn with_w_c(mut self, w_c: f64) -> Self {
@@ -124,11 +138,9 @@ impl Config {
         if !(w.w_i.is_finite() && w.w_i >= 0.0) {
             return Err(format!("w_I must be a non-negative number (got {})", w.w_i));
         }
-        if w.w_g != 0.0 {
-            return Err(format!(
-                "w_G must be 0: this explorer localizes ideally and keeps no pose graph to weigh (got {})",
-                w.w_g
-            ));
+        validate_w_g(self.localization, w.w_g)?;
+        if self.localization == Localization::Slam {
+            self.slam.validate()?;
         }
         if !(self.epsilon.is_finite() && self.epsilon >= 0.0) {
             return Err(format!(

@@ -48,6 +48,7 @@
 //!   and rescanning does not clear it);
 //! * `SweepDone` — the lawnmower ran out of waypoints.
 
+use crate::dopt::Pose2;
 use crate::explore::blacklist::near;
 use crate::explore::frontier::frontier_near;
 use crate::explore::lawnmower::Lawnmower;
@@ -58,6 +59,7 @@ use crate::explore::{apply_min_distance, Blacklist, Listed};
 use crate::explore::{detect_frontiers, split_frontier, Frontier};
 use crate::explore::{gain_rate, score_candidates, Candidate};
 use crate::explore::{integrate_scan, simulate_scan, Pose, ScanScratch};
+use crate::explore::{loop_candidates, GraphGainModel, Localization, Slam};
 use crate::explore::{Config, Decision, OccGrid, Policy, StopReason, Summary, TracePoint};
 use crate::rng::SeededRng;
 
@@ -92,6 +94,8 @@ pub struct Explorer {
     scan_scratch: ScanScratch,
     gain: InfoGainEstimator,
     blacklist: Blacklist,
+    /// The pose graph under the map (`Slam` localization only).
+    slam: Option<Slam>,
 }
 
 impl Explorer {
@@ -104,6 +108,10 @@ impl Explorer {
         let cell = grid.index(sx, sy);
         let lawnmower = Lawnmower::new(&world, &config);
         let initial_entropy = grid.entropy_bits();
+        let slam = (config.localization == Localization::Slam).then(|| {
+            let [x, y] = grid.cell_center(sx, sy);
+            Slam::new(Pose2::new(x, y, 0.0), config.slam, seed)
+        });
         let mut e = Self {
             world,
             config,
@@ -130,6 +138,7 @@ impl Explorer {
             scan_scratch: ScanScratch::default(),
             gain: InfoGainEstimator::new(),
             blacklist: Blacklist::default(),
+            slam,
         };
         e.scan();
         e.record(false);
@@ -150,9 +159,24 @@ impl Explorer {
     pub fn grid(&self) -> &OccGrid {
         &self.grid
     }
-    /// The robot's pose (cell centre, heading).
+    /// The robot's pose as it believes it (cell centre and heading; the SLAM
+    /// estimate, which an optimization can move off the centre).
     pub fn pose(&self) -> Pose {
-        Pose::at_cell(&self.grid, self.grid.xy(self.cell), self.heading)
+        match &self.slam {
+            Some(s) => {
+                let e = s.estimate();
+                Pose {
+                    x: e.x,
+                    y: e.y,
+                    heading: e.theta,
+                }
+            }
+            None => Pose::at_cell(&self.grid, self.grid.xy(self.cell), self.heading),
+        }
+    }
+    /// The SLAM back-end (`None` with ideal localization).
+    pub fn slam(&self) -> Option<&Slam> {
+        self.slam.as_ref()
     }
     /// The robot's cell `[x, y]`.
     pub fn robot_cell(&self) -> [usize; 2] {
@@ -244,6 +268,7 @@ impl Explorer {
             path: Vec::new(),
             best_rate: None,
             stop: None,
+            close_loop: None,
         };
         if let Some(r) = self.stop.or_else(|| self.limits_reached()) {
             d.stop = Some(r);
@@ -269,6 +294,17 @@ impl Explorer {
                 .collect();
         }
         let nav = NavField::new(&self.grid, self.cell, &th, self.config.inflation);
+        let model = self
+            .slam
+            .as_ref()
+            .and_then(|s| GraphGainModel::new(s, self.grid.resolution()));
+        // Before the first keyframe there is no Ω to compare with: Δ = 0.
+        let predict = |pose: &Pose, cost: f64| {
+            model.as_ref().map_or(0.0, |m| {
+                m.predict(Pose2::new(pose.x, pose.y, pose.heading), cost)
+                    .graph_gain
+            })
+        };
         let mut candidates = score_candidates(
             &self.grid,
             &self.frontiers,
@@ -277,6 +313,9 @@ impl Explorer {
             &self.config.weights,
             self.config.target_radius,
             &mut self.gain,
+            self.slam
+                .is_some()
+                .then_some(&predict as &dyn Fn(&Pose, f64) -> f64),
         );
         if candidates.is_empty() {
             d.stop = Some(if self.frontiers.is_empty() {
@@ -285,6 +324,19 @@ impl Explorer {
                 StopReason::Unreachable
             });
             return d;
+        }
+        if let Some(m) = &model {
+            candidates.extend(loop_candidates(
+                m,
+                &self.grid,
+                &nav,
+                self.cell,
+                self.config.target_radius,
+                &self.config.planner,
+                &self.config.weights,
+                &mut self.gain,
+            ));
+            crate::explore::sort_candidates(&mut candidates);
         }
         apply_min_distance(&mut candidates, self.config.d_min_m);
         if let Some(rule) = self.config.blacklist {
@@ -296,6 +348,10 @@ impl Explorer {
             let (list, frontiers) = (&mut self.blacklist, &self.frontiers);
             let known = self.grid.resolved_count(&th);
             while let Some(best) = candidates.first() {
+                // A loop closure is judged by the graph, not by the map's growth.
+                if best.close_loop.is_some() {
+                    break;
+                }
                 if !list.judge(best.target, known, self.decisions + 1, &rule) {
                     break;
                 }
@@ -322,6 +378,7 @@ impl Explorer {
         let path = nav.path_to(target);
         self.adopt_path(&path, Some(best.heading));
         d.chosen = Some(0);
+        d.close_loop = best.close_loop;
         d.target = Some(best.target);
         d.path = self.path();
         d.candidates = candidates;
@@ -426,6 +483,11 @@ impl Explorer {
             }
         }
         let stalled = match self.path.pop() {
+            Some(next) if self.slam.is_some() => {
+                self.drive_estimated(next);
+                self.consecutive_stall = 0;
+                false
+            }
             Some(next) => {
                 let (x0, y0) = self.grid.xy(self.cell);
                 let (x1, y1) = self.grid.xy(next);
@@ -449,7 +511,7 @@ impl Explorer {
             None => {
                 // The target is the cell under the wheels: turn and rescan.
                 if let Some(h) = self.arrival_heading {
-                    self.heading = h;
+                    self.turn_to(h);
                 }
                 self.stall_steps += 1;
                 self.consecutive_stall += 1;
@@ -458,7 +520,14 @@ impl Explorer {
         };
         self.steps += 1;
         self.since_decide += 1;
+        let node = self
+            .slam
+            .as_mut()
+            .and_then(|s| s.keyframe(self.path.is_empty()));
         self.scan();
+        if let Some(node) = node {
+            self.close_loop(node);
+        }
         self.record(stalled);
         if stalled
             && self.config.policy != Policy::Lawnmower
@@ -476,10 +545,87 @@ impl Explorer {
         self.summary()
     }
 
+    /// SLAM: one commanded move to the centre of cell `next`, facing along the
+    /// move; then, at the path's end, the turn to the arrival heading.
+    fn drive_estimated(&mut self, next: usize) {
+        let (x1, y1) = self.grid.xy(next);
+        let [cx, cy] = self.grid.cell_center(x1, y1);
+        let slam = self.slam.as_mut().expect("slam mode");
+        let e = slam.estimate();
+        let heading = libm::atan2(cy - e.y, cx - e.x);
+        self.distance += slam.drive(Pose2::new(cx, cy, heading));
+        self.heading = heading;
+        self.cell = next;
+        if self.path.is_empty() {
+            if let Some(h) = self.arrival_heading {
+                self.turn_to(h);
+            }
+        }
+    }
+
+    /// Turns in place to `heading` (in SLAM, a commanded rotation with noise).
+    fn turn_to(&mut self, heading: f64) {
+        if let Some(slam) = self.slam.as_mut() {
+            let e = slam.estimate();
+            slam.drive(Pose2::new(e.x, e.y, heading));
+            self.heading = slam.estimate().theta;
+        } else {
+            self.heading = heading;
+        }
+    }
+
+    /// SLAM: looks for a loop closure at the new node; on one, the graph has
+    /// been optimized, so the map is rebuilt from the optimized poses (unless
+    /// no node moved by a quarter of a cell) and the robot, now somewhere else
+    /// on it, plans afresh.
+    fn close_loop(&mut self, node: usize) {
+        let Some(slam) = self.slam.as_mut() else {
+            return;
+        };
+        let Some(closure) = slam.close_loop(&self.grid, node) else {
+            return;
+        };
+        // A correction under a quarter of a cell would repaint the same map.
+        if closure.correction_m < 0.25 * self.grid.resolution() {
+            return;
+        }
+        slam.rebuild(&mut self.grid, &self.config.inverse, &mut self.scan_scratch);
+        let e = slam.estimate();
+        let (x, y) = self.grid.world_to_cell([e.x, e.y]);
+        let (w, h) = (self.grid.width() as i64 - 1, self.grid.height() as i64 - 1);
+        self.cell = self
+            .grid
+            .index(x.clamp(0, w) as usize, y.clamp(0, h) as usize);
+        self.heading = e.theta;
+        self.path.clear();
+    }
+
     fn scan(&mut self) {
         // The footprint: the robot is standing on this cell, so it is free.
         let clamp = self.grid.clamp();
         self.grid.set_log_odds(self.cell, -clamp);
+        if let Some(slam) = self.slam.as_mut() {
+            let t = slam.truth();
+            let truth = Pose {
+                x: t.x,
+                y: t.y,
+                heading: t.theta,
+            };
+            let scan = simulate_scan(
+                &self.world,
+                &self.grid,
+                &truth,
+                &self.config.sensor,
+                &mut self.rng,
+            );
+            slam.integrate(
+                &mut self.grid,
+                &scan,
+                &self.config.inverse,
+                &mut self.scan_scratch,
+            );
+            return;
+        }
         let pose = self.pose();
         let scan = simulate_scan(
             &self.world,
@@ -546,6 +692,11 @@ mod tests {
             cfg.weights.w_g = w_g;
             let e = Explorer::new(World::apartment(), cfg, 1).unwrap_err();
             assert!(e.contains("w_G must be 0"), "{e}");
+        }
+        for w_g in [-1.0, f64::NAN, crate::explore::W_G_MAX * 2.0] {
+            let cfg = Config::new(Policy::Utility).with_slam(w_g);
+            let e = Explorer::new(World::apartment(), cfg, 1).unwrap_err();
+            assert!(e.contains("w_G must be a number"), "{e}");
         }
         let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
         let d = e.decide();

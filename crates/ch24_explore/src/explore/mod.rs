@@ -7,14 +7,18 @@ mod blacklist;
 mod config;
 mod explorer;
 mod frontier;
+mod graph_gain;
 mod grid;
 mod info_gain;
 mod lawnmower;
+mod localization;
 mod nav_field;
 mod pgm;
 mod policy;
 mod robustness;
 mod sensor;
+mod slam;
+mod slam_ablation;
 mod stopping;
 mod trace;
 mod utility;
@@ -30,6 +34,7 @@ pub use self::config::{
 };
 pub use self::explorer::Explorer;
 pub use self::frontier::{detect_frontiers, frontier_mask, split_frontier, Frontier};
+pub use self::graph_gain::{loop_candidates, GraphGainModel, Prediction, LOOP_CANDIDATES};
 pub use self::grid::{
     binary_entropy, bresenham, log_odds_of, probability, Bresenham, CellClass, ClassThresholds,
     OccGrid, LOG_ODDS_CLAMP, NEIGHBOURS8, RESOLUTION,
@@ -39,6 +44,9 @@ pub use self::info_gain::{
     Observation, RayGain, MIN_REACH,
 };
 pub use self::lawnmower::boustrophedon;
+pub use self::localization::{
+    validate_w_g, Localization, OdometryNoise, SlamParams, W_G_DEFAULT, W_G_MAX, W_G_MIN, W_G_STEP,
+};
 pub use self::nav_field::{inflated, NavField};
 pub use self::pgm::{belief_from_pgm, parse_pgm, trinary, Pgm, Trinary};
 pub use self::policy::Policy;
@@ -47,11 +55,13 @@ pub use self::sensor::{
     beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, Pose, RangeSensor,
     Scan, ScanScratch, SensingParams,
 };
+pub use self::slam::{map_error_cells, Closure, Slam};
+pub use self::slam_ablation::{slam_comparison, SlamComparison, SlamRow};
 pub use self::stopping::{
     stopping_chart, validate_epsilon, CurvePoint, DecisionRate, StopBand, StopPoint, StoppingChart,
     StoppingCurve,
 };
-pub use self::trace::{Decision, StopReason, Summary, TracePoint};
+pub use self::trace::{Decision, SlamSummary, StopReason, Summary, TracePoint};
 pub use self::utility::{
     gain_rate, region_target, score_candidates, sort_candidates, Candidate, UtilityWeights,
 };

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::digest::Digest;
-use crate::explore::{detect_frontiers, Candidate, Explorer, Policy};
+use crate::explore::{detect_frontiers, map_error_cells, Candidate, Explorer, Policy};
 
 /// Why a run ended: the chapter's three (`NoFrontiers`, `GainRate`, `Budget`),
 /// three more that a bounded, steppable run needs (`StepCap`, `Stalled`,
@@ -102,6 +102,9 @@ pub struct Decision {
     /// Best gain-per-cost rate among the candidates, bits per metre.
     pub best_rate: Option<f64>,
     pub stop: Option<StopReason>,
+    /// The chapter's `CloseLoop { node }`: the chosen candidate drives back to
+    /// re-observe this pose-graph node rather than to a frontier.
+    pub close_loop: Option<usize>,
 }
 
 /// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
@@ -129,6 +132,27 @@ pub struct Summary {
     pub frontiers_left: usize,
     /// Targets the blacklist listed (0 when it is off).
     pub blacklisted: usize,
+    /// The SLAM readouts, absent with ideal localization; flattened into the
+    /// summary's JSON (its TypeScript type is [`SlamSummary`], exported apart).
+    #[serde(flatten)]
+    #[cfg_attr(test, ts(skip))]
+    pub slam: Option<SlamSummary>,
+}
+
+/// What a `slam` run adds to its summary.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+pub struct SlamSummary {
+    pub w_g: f64,
+    /// RMS of the pose-graph nodes' estimated positions against the true ones, metres.
+    pub trajectory_error_m: f64,
+    /// Cells the map classifies as free or occupied where the world disagrees.
+    pub map_error_cells: usize,
+    /// ln Dopt of the final graph, nats per degree of freedom (`None` with no free node).
+    pub ln_d_opt: Option<f64>,
+    pub loop_closures: usize,
+    /// Pose-graph nodes (keyframes), the start included.
+    pub nodes: usize,
 }
 
 /// What a run reports about itself, read through its accessors.
@@ -151,6 +175,20 @@ impl Explorer {
         }
         d.f64s(self.grid().log_odds());
         d.str(self.stop_reason().map_or("running", |r| r.as_str()));
+        if let Some(s) = self.slam() {
+            d.str("slam").f64(self.config().weights.w_g);
+            for (n, t) in s.graph().nodes().iter().zip(s.node_truth()) {
+                d.f64(n.estimate.x)
+                    .f64(n.estimate.y)
+                    .f64(n.estimate.theta)
+                    .f64(t.x)
+                    .f64(t.y)
+                    .f64(t.theta);
+            }
+            for c in s.closures() {
+                d.usize(c.from).usize(c.to);
+            }
+        }
         d.hex().unwrap_or_else(|e| format!("nan:{}", e.position))
     }
 
@@ -194,6 +232,18 @@ impl Explorer {
             distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
             frontiers_left: self.frontiers_left(),
             blacklisted: self.blacklisted().len(),
+            slam: self.slam().map(|s| SlamSummary {
+                w_g: self.config().weights.w_g,
+                trajectory_error_m: s.trajectory_error_m(),
+                map_error_cells: map_error_cells(
+                    self.grid(),
+                    self.world(),
+                    &self.config().thresholds,
+                ),
+                ln_d_opt: s.ln_d_opt(),
+                loop_closures: s.closures().len(),
+                nodes: s.graph().node_count(),
+            }),
         }
     }
 }

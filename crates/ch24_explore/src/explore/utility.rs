@@ -9,8 +9,9 @@
 //! scan from there is worth. The candidate carries
 //! * `I` — expected information gain of that scan, bits;
 //! * `C` — navigation-field path cost to the target, metres;
-//! * `Δ` — the graph-information term (kept for the pose-graph chapter; the
-//!   grid explorer has no pose graph, so it is 0 here and `w_G` multiplies 0);
+//! * `Δ` — the graph-information term: the predicted change in ln Dopt of the
+//!   pose graph (see [`crate::explore::GraphGainModel`]); absent with ideal
+//!   localization, which keeps no graph;
 //! * `U = w_I·I + w_G·Δ − w_C·C`.
 //!
 //! Candidates are sorted by `U` descending; equal utilities go to the cheaper
@@ -32,8 +33,9 @@ use crate::explore::{Pose, SensingParams};
 pub struct UtilityWeights {
     /// Price of one expected bit (1 for the utility policy, 0 for nearest).
     pub w_i: f64,
-    /// Price of one nat of graph information. The grid explorer localizes
-    /// ideally and keeps no pose graph, so [`Config::validate`] holds it at 0.
+    /// Price of one nat of graph information per degree of freedom. Ideal
+    /// localization keeps no pose graph, so [`Config::validate`] holds it at 0
+    /// there.
     ///
     /// [`Config::validate`]: crate::explore::Config::validate
     pub w_g: f64,
@@ -55,8 +57,12 @@ impl Default for UtilityWeights {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Candidate {
-    /// Index into the frontier list the candidate was built from.
-    pub frontier: usize,
+    /// Index into the frontier list the candidate was built from; `None` for a
+    /// loop-closing candidate.
+    pub frontier: Option<usize>,
+    /// The old pose-graph node a loop-closing candidate drives back to
+    /// re-observe (the chapter's `CloseLoop { node }`); `None` for a frontier.
+    pub close_loop: Option<usize>,
     /// Target cell `[x, y]`.
     pub target: [usize; 2],
     /// Heading of the sensing pose, radians (towards the region's centroid).
@@ -73,10 +79,16 @@ pub struct Candidate {
     pub utility: f64,
 }
 
+/// The graph term of a candidate: `Δ` for the sensing pose at the end of a
+/// path of so many metres.
+pub type GraphGainFn<'a> = &'a dyn Fn(&Pose, f64) -> f64;
+
 /// Scores one candidate per reachable frontier region.
 ///
 /// The target is given by [`region_target`]; a region none of whose cells is
-/// reachable has no candidate.
+/// reachable has no candidate. `graph_gain` is `None` for a run that keeps no
+/// pose graph: its candidates' `graph_gain` is then absent.
+#[allow(clippy::too_many_arguments)]
 pub fn score_candidates(
     grid: &OccGrid,
     frontiers: &[Frontier],
@@ -85,6 +97,7 @@ pub fn score_candidates(
     weights: &UtilityWeights,
     radius: usize,
     gain: &mut InfoGainEstimator,
+    graph_gain: Option<GraphGainFn<'_>>,
 ) -> Vec<Candidate> {
     let mut out = Vec::with_capacity(frontiers.len());
     for (k, f) in frontiers.iter().enumerate() {
@@ -100,12 +113,13 @@ pub fn score_candidates(
         };
         let pose = Pose::at_cell(grid, (tx, ty), heading);
         let info = gain.expected_gain(grid, &pose, sensor);
-        // Ideal localization: no pose graph, so no graph term (not a zero one).
-        let graph_gain: Option<f64> = None;
+        // Without a pose graph there is no graph term (not a zero one).
+        let graph_gain = graph_gain.map(|g| g(&pose, cost));
         let graph_term = graph_gain.map_or(0.0, |g| weights.w_g * g);
         let utility = weights.w_i * info + graph_term - weights.w_c * cost;
         out.push(Candidate {
-            frontier: k,
+            frontier: Some(k),
+            close_loop: None,
             target: [tx, ty],
             heading,
             info_bits: info,
@@ -154,13 +168,15 @@ pub fn region_target(
     nav.cheapest_reachable((member[0], member[1]), radius)
 }
 
-/// Best first: utility descending, then cost ascending, then frontier index.
+/// Best first: utility descending, then cost ascending, then frontier index
+/// (loop-closing candidates first), then the loop's node.
 pub fn sort_candidates(c: &mut [Candidate]) {
     c.sort_by(|a, b| {
         b.utility
             .total_cmp(&a.utility)
             .then_with(|| a.cost_m.total_cmp(&b.cost_m))
             .then_with(|| a.frontier.cmp(&b.frontier))
+            .then_with(|| a.close_loop.cmp(&b.close_loop))
     });
 }
 
@@ -195,16 +211,18 @@ mod tests {
             &UtilityWeights::default(),
             1,
             &mut InfoGainEstimator::new(),
+            None,
         );
         assert_eq!(c.len(), 1);
-        assert_eq!(c[0].frontier, 0);
+        assert_eq!(c[0].frontier, Some(0));
         assert!(c[0].info_bits > 0.0);
     }
 
     #[test]
     fn sorted_best_first_with_deterministic_ties() {
         let mk = |frontier, utility, cost_m| Candidate {
-            frontier,
+            frontier: Some(frontier),
+            close_loop: None,
             target: [0, 0],
             heading: 0.0,
             info_bits: 0.0,
@@ -219,14 +237,15 @@ mod tests {
             mk(3, 1.0, 1.0),
         ];
         sort_candidates(&mut c);
-        let order: Vec<usize> = c.iter().map(|c| c.frontier).collect();
+        let order: Vec<usize> = c.iter().filter_map(|c| c.frontier).collect();
         assert_eq!(order, vec![1, 2, 3, 0]);
     }
 
     #[test]
     fn candidate_serializes_for_javascript() {
         let c = Candidate {
-            frontier: 2,
+            frontier: Some(2),
+            close_loop: None,
             target: [3, 4],
             heading: 0.5,
             info_bits: 12.0,
