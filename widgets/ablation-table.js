@@ -20,6 +20,7 @@ function settingsText(o, defaults) {
   if (o.d_min_m !== defaults.d_min_m) parts.push(`d_min ${o.d_min_m} m`);
   if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits} bits`);
   if (o.split_cells !== defaults.split_cells) parts.push(`regions split over ${o.split_cells} cells`);
+  if (o.localization === 'slam') parts.push(`SLAM with odometry drift, w_G = ${o.w_g} for utility`);
   return parts.join(', ');
 }
 

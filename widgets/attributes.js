@@ -80,7 +80,7 @@ export function clampNumber(value, min, max, fallback) {
 const SPEED = { type: 'number', min: 1, max: 200, default: 30, step: 1 };
 const OFF = { type: 'bool', default: false };
 
-// The Frontier Chaser's failure modes and remedies: attribute → [its spec in
+// The Frontier Chaser's failure modes and remedies, and its localization: attribute → [its spec in
 // widgetLimits().chaser.robustness, the field of the core's `Robustness`, which is what
 // ExplorationRun and ablationRow take as `options`].
 const ROBUSTNESS_ATTRIBUTES = {
@@ -90,6 +90,8 @@ const ROBUSTNESS_ATTRIBUTES = {
   'd-min': ['d_min', 'd_min_m'],
   hysteresis: ['hysteresis', 'hysteresis_bits'],
   'split-cells': ['split_cells', 'split_cells'],
+  localization: ['localization', 'localization'],
+  'w-g': ['w_g', 'w_g'],
 };
 export const ROBUSTNESS_NAMES = Object.keys(ROBUSTNESS_ATTRIBUTES);
 const ROBUSTNESS = Object.fromEntries(Object.entries(ROBUSTNESS_ATTRIBUTES)

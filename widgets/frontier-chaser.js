@@ -60,6 +60,12 @@ export class FrontierChaser extends ChapterWidget {
     });
     this.robustness = parts;
     this.body.append(root);
+    // The active-SLAM panel: its inputs sync and permalink like the robustness panel's.
+    const slam = paint.slamControls(h, this.schema, { change: (name, value) => this.changeSetting(name, value) });
+    Object.assign(this.robustness.inputs, slam.inputs);
+    Object.assign(this.robustness.outputs, slam.outputs);
+    this.slamReadout = slam.readout;
+    this.body.append(slam.root);
   }
 
   buildView() {
@@ -296,9 +302,14 @@ export class FrontierChaser extends ChapterWidget {
       if (input.type === 'checkbox') input.checked = v;
       else {
         input.value = v;
-        this.robustness.outputs[name].textContent = paint.robustnessValueText(name, v, this.run.resolution);
+        const out = this.robustness.outputs[name];
+        if (out) out.textContent = paint.robustnessValueText(name, v, this.run.resolution);
       }
     }
+    const slam = this.values.localization === 'slam';
+    this.robustness.inputs['w-g'].disabled = !slam;
+    this.candidateBody.closest('table').classList.toggle('with-graph', slam);
+    this.slamShownAt = -Infinity;
     this.robustness.listedBody.replaceChildren();
   }
 
@@ -361,6 +372,14 @@ export class FrontierChaser extends ChapterWidget {
     for (const [key, out] of Object.entries(this.readout)) out.textContent = text[key];
     this.readout.distance.dataset.value = last.distance_m;
     this.readout.steps.dataset.value = last.step;
+    // The SLAM readouts factor the graph: every few steps, and at the end, is enough.
+    if (last.step - this.slamShownAt >= 5 || this.run.isDone()) {
+      this.slamShownAt = last.step;
+      const readouts = this.run.slamReadouts();
+      const texts = paint.slamReadoutTexts(readouts);
+      for (const [key, out] of Object.entries(this.slamReadout)) out.textContent = texts[key];
+      if (readouts) this.slamReadout.trajectory.dataset.value = readouts.trajectory_error_m;
+    }
   }
 
   showStop(summary) {
@@ -383,10 +402,18 @@ export class FrontierChaser extends ChapterWidget {
       candidates, highlight: this.highlight,
       blacklisted: this.listed, listedHighlight: this.listedHighlight,
     }, this.theme);
+    if (this.settings.options.localization === 'slam') {
+      paint.drawGraph(this.canvas.getContext('2d'), this.run.graph(), this.run.resolution, this.theme);
+    }
     paint.drawSparkline(this.spark.getContext('2d'), this.trace, this.theme);
   }
 
-  /** The current decision: `{ candidates, chosen, target, best_rate, stop, number }`. */
+  /** The SLAM readouts now (`null` with ideal localization): see ExplorationRun.slamReadouts. */
+  slamReadouts() {
+    return this.run?.slamReadouts() ?? null;
+  }
+
+  /** The current decision: `{ candidates, chosen, target, best_rate, stop, close_loop, number }`. */
   decision() {
     return this.decisionNow ?? null;
   }

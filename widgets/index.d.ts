@@ -15,8 +15,10 @@ import type { CandidateScore } from './generated/CandidateScore';
 import type { TrialSummary } from './generated/TrialSummary';
 import type { BranchSummary } from './generated/BranchSummary';
 import type { Branch } from './generated/Branch';
+import type { SlamSummary } from './generated/SlamSummary';
+import type { Localization } from './generated/Localization';
 
-export type { Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary, BranchSummary, Branch };
+export type { Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary, BranchSummary, Branch, SlamSummary, Localization };
 
 /** Events of `ChapterWidget`: name → event (listen with addEventListener). */
 export interface ChapterWidgetEvents {
@@ -39,8 +41,11 @@ export declare class ChapterWidget extends HTMLElement {
 }
 
 
-/** One exploration run; the same fields and digest as a line of `autonomous_explore --json`. */
-export type ExplorationSummary = Summary;
+/**
+ * One exploration run; the same fields and digest as a line of `autonomous_explore --json`.
+ * A run with SLAM localization also carries the SLAM readouts.
+ */
+export type ExplorationSummary = Summary & Partial<SlamSummary>;
 
 /** A candidate as the widget hands it out: the core's, and whether it was chosen. */
 export type FrontierCandidate = Candidate & { chosen: boolean };
@@ -56,11 +61,14 @@ export interface FrontierChaserEvents {
 
 /**
  * `<frontier-chaser seed policy w-c speed autoplay windows inflation blacklist d-min
- * hysteresis split-cells>`; the last six are the robustness panel's (the core's `Robustness`).
+ * hysteresis split-cells localization w-g>`; the last eight are the core's `Robustness`
+ * (the robustness panel's six, then the active-SLAM panel's: `ideal` or `slam`, and w_G).
  */
 export declare class FrontierChaser extends ChapterWidget {
   runToEnd(): Promise<ExplorationSummary>;
   decision(): FrontierDecision | null;
+  /** Trajectory error, map error, ln Dopt, loop closures now; null with ideal localization. */
+  slamReadouts(): SlamSummary | null;
   step(n?: number): Promise<number>;
   startRun(): void;
   /** The underlying wasm handle (read from it; stepping it directly bypasses the drawing). */

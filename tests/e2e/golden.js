@@ -21,7 +21,10 @@ export function field(name, key) {
 }
 
 // A robustness golden name's part → the chaser's attribute ("on"/"off" → a boolean attribute).
-const ROBUSTNESS_ATTRIBUTE = { window: 'windows', inflation: 'inflation', blacklist: 'blacklist', d_min: 'd-min', hysteresis: 'hysteresis', split: 'split-cells' };
+const ROBUSTNESS_ATTRIBUTE = {
+  window: 'windows', inflation: 'inflation', blacklist: 'blacklist', d_min: 'd-min', hysteresis: 'hysteresis', split: 'split-cells',
+  localization: 'localization', w_g: 'w-g',
+};
 export const ROBUSTNESS_ATTRIBUTES = Object.values(ROBUSTNESS_ATTRIBUTE);
 
 /** The <frontier-chaser> attributes of a golden name such as `robustness/…/window=on/blacklist=on`. */

@@ -18,6 +18,8 @@ export const limits = () => ({
       d_min: { type: 'number', min: 0, max: 5, default: 0, step: 0.1 },
       hysteresis: { type: 'number', min: 0, max: 50, default: 0, step: 0.5 },
       split_cells: { type: 'int', min: 0, max: 60, default: 0, step: 1 },
+      localization: { type: 'enum', values: ['ideal', 'slam'], default: 'ideal' },
+      w_g: { type: 'number', min: 0, max: 2000, default: 300, step: 50 },
     },
     stop_reasons: [
       { value: 'no_frontiers', words: 'no frontier is left on the map' },

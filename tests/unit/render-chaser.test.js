@@ -182,14 +182,60 @@ test('a blacklisted target is crossed out, in the focus colour when highlighted,
   assert.equal(rows[0].attrs.tabindex, 0);
 });
 
-test('the robustness panel has one control per attribute, and says "off" for a remedy at 0', () => {
+test('the robustness and SLAM panels have one control per attribute, and say "off" for a remedy at 0', () => {
   const schema = schemaFrom(ATTRIBUTES['frontier-chaser'], limits());
   const panel = paint.robustnessControls(el, schema, () => 0.15, { change: () => {}, listed: () => {} });
-  assert.deepEqual(Object.keys(panel.inputs), ROBUSTNESS_NAMES);
+  const changed = [];
+  const slam = paint.slamControls(el, schema, { change: (name, value) => changed.push([name, value]) });
+  assert.deepEqual([...Object.keys(panel.inputs), ...Object.keys(slam.inputs)], ROBUSTNESS_NAMES);
+  assert.deepEqual(slam.inputs.localization.children.map((o) => o.attrs.value), ['ideal', 'slam']);
+  assert.equal(slam.inputs['w-g'].attrs.max, 2000);
+  slam.inputs.localization.attrs.onchange({ target: { value: 'slam' } });
+  slam.inputs['w-g'].attrs.onchange({ target: { value: '450' } });
+  assert.deepEqual(changed, [['localization', 'slam'], ['w-g', 450]]);
+  assert.deepEqual(Object.keys(slam.readout), ['trajectory', 'mapError', 'dopt', 'closures']);
   assert.equal(panel.inputs['d-min'].attrs.max, 5);
   assert.equal(panel.inputs.inflation.attrs.max, 4);
   assert.equal(paint.robustnessValueText('inflation', 3, 0.15), '3 cells (0.45 m)');
   assert.equal(paint.robustnessValueText('d-min', 0, 0.15), 'off');
   assert.equal(paint.robustnessValueText('d-min', 0.5, 0.15), '0.5 m');
   assert.equal(paint.robustnessValueText('split-cells', 12, 0.15), '12 cells');
+});
+
+test('with a pose graph the rows, tooltip and announcement carry G; a loop candidate names its node', () => {
+  const frontier = { ...candidate(9, 30, true), graph_gain: -0.0012, close_loop: null };
+  const loop = { ...candidate(4, 5, false, null), graph_gain: 0.0734, close_loop: 17 };
+  const rows = paint.candidateRows(el, [frontier, loop], 'utility', () => {});
+  assert.equal(text(rows[0].children[4]), '-0.001');
+  assert.equal(text(rows[1].children[4]), '0.073');
+  assert.match(rows[1].attrs['aria-label'], /loop closure with node 17/);
+  assert.match(paint.tooltipText(loop, 1), /G = 0\.0734 nats\/dof · U = /);
+  assert.match(paint.decisionText(loop), /^Going back to close the loop with node 17 at 4, 5: .*G 0\.0734/);
+  // Without a pose graph G is absent, not a zero.
+  const ideal = { ...candidate(9, 30, true), graph_gain: null, close_loop: null };
+  assert.equal(text(paint.candidateRows(el, [ideal], 'utility', () => {})[0].children[4]), '—');
+  assert.doesNotMatch(paint.tooltipText(ideal, 0), /G =/);
+  assert.match(paint.decisionText(ideal), /^Heading for frontier at 9, 30/);
+});
+
+test('the SLAM readouts print each figure, and dashes with ideal localization', () => {
+  const t = paint.slamReadoutTexts({ trajectory_error_m: 0.0634, map_error_cells: 1, ln_d_opt: 9.1234, loop_closures: 22 });
+  assert.deepEqual(t, { trajectory: '0.063 m', mapError: '1 cell', dopt: '9.123', closures: '22' });
+  assert.deepEqual(Object.values(paint.slamReadoutTexts(null)), ['—', '—', '—', '—']);
+});
+
+test('the graph overlay draws odometry and loop closures apart, in metres scaled to the map', () => {
+  const { ctx, calls } = fakeContext();
+  const graph = {
+    nodes: [0.15, 0.15, 0, 0.3, 0.15, 0, 0.3, 0.3, 1.5], truth: [],
+    factors: [0, 1, 0, 1, 2, 0, 0, 2, 1], true_path: [0.15, 0.15, 0.31, 0.16], true_pose: [0.3, 0.3, 0],
+  };
+  paint.drawGraph(ctx, graph, 0.15, { ...theme, truth: 'crimson', graph: 'steelblue' });
+  const lines = calls.filter(([k]) => k === 'lineTo').map(([, x, y]) => [x, y]);
+  // The true path (1 segment), two odometry factors, one loop closure.
+  assert.equal(lines.length, 4);
+  assert.deepEqual(lines[3], [16, 16]); // node 2 at (0.3, 0.3) m = 2 cells = 16 px
+  const widths = calls.filter(([k]) => k === 'lineWidth=').map(([, w]) => w);
+  assert.ok(widths.includes(3), 'loop closures drawn thick');
+  paint.drawGraph(ctx, null, 0.15, theme); // ideal: nothing
 });

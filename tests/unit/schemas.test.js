@@ -66,9 +66,14 @@ test('a limit missing from the core is an error naming it, not a silent default'
 test("the robustness attributes map to the core's Robustness fields, with the core's defaults", () => {
   const l = limits();
   const schema = schemaFrom(ATTRIBUTES['frontier-chaser'], l);
-  const r = parseAttributes(schema, read({ windows: '', inflation: '9', 'd-min': '0.5', 'split-cells': 'x' }));
-  assert.deepEqual(robustnessOf(r.values),
-    { windows: true, inflation: 4, blacklist: false, d_min_m: 0.5, hysteresis_bits: 0, split_cells: 0 });
+  const r = parseAttributes(schema, read({ windows: '', inflation: '9', 'd-min': '0.5', 'split-cells': 'x', localization: 'gps' }));
+  assert.deepEqual(robustnessOf(r.values), {
+    windows: true, inflation: 4, blacklist: false, d_min_m: 0.5, hysteresis_bits: 0, split_cells: 0,
+    localization: 'ideal', w_g: 300,
+  });
+  assert.ok(r.errors.some((n) => n.includes('localization="gps" is not one of ideal, slam')), r.errors.join(' '));
+  const slam = parseAttributes(schema, read({ localization: 'slam', 'w-g': '5000' }));
+  assert.deepEqual([slam.values.localization, slam.values['w-g']], ['slam', 2000]);
   assert.ok(r.notes.some((n) => n.includes('inflation="9" is outside 0–4')), r.notes.join(' '));
   assert.ok(r.errors.some((n) => n.includes('split-cells="x" is not a number')), r.errors.join(' '));
   const table = schemaFrom(ATTRIBUTES['ablation-table'], l);

@@ -168,14 +168,27 @@ export function candidateAt(candidates, x, y) {
   return best;
 }
 
-const figures = (c, sep) => `I ${fmt(c.info_bits)} bits${sep}C ${fmt(c.cost_m, 2)} m${sep}U ${fmt(c.utility, 2)}`;
+/** Δ (the graph term), nats per degree of freedom: absent without a pose graph. */
+export const graphGainText = (g, digits = 4) => (g === null || g === undefined ? '—' : g.toFixed(digits));
+
+/** A candidate's terms, `I 12.3 bits` (or `I = 12.3 bits` with `eq`), joined by `sep`. */
+const figures = (c, sep, eq = ' ') => [
+  `I${eq}${fmt(c.info_bits)} bits`,
+  `C${eq}${fmt(c.cost_m, 2)} m`,
+  ...(c.graph_gain == null ? [] : [`G${eq}${graphGainText(c.graph_gain)} nats/dof`]),
+  `U${eq}${fmt(c.utility, 2)}`,
+].join(sep);
+
+const what = (c) => (c.close_loop == null ? 'frontier' : `loop closure with node ${c.close_loop}`);
 
 /** The tooltip over candidate `k`. */
 export const tooltipText = (c, k) =>
-  `#${k + 1}${c.chosen ? ' (chosen)' : ''}\nI = ${fmt(c.info_bits)} bits · C = ${fmt(c.cost_m, 2)} m · U = ${fmt(c.utility, 2)}`;
+  `#${k + 1}${c.chosen ? ' (chosen)' : ''}: ${what(c)}\n${figures(c, ' · ', ' = ')}`;
 
 /** What the live region says when a decision is made. */
-export const decisionText = (c) => `Heading for frontier at ${c.target.join(', ')}: ${figures(c, ', ')}.`;
+export const decisionText = (c) => (c.close_loop == null
+  ? `Heading for frontier at ${c.target.join(', ')}: ${figures(c, ', ')}.`
+  : `Going back to close the loop with node ${c.close_loop} at ${c.target.join(', ')}: ${figures(c, ', ')}.`);
 
 /**
  * The candidate table's rows, built with `h`; `highlight(k | null)` is called when a row
@@ -186,12 +199,12 @@ export function candidateRows(h, candidates, policy, highlight) {
     const why = policy === 'lawnmower'
       ? 'The lawnmower scores nothing: it follows a sweep written before it saw the map.'
       : 'No candidates.';
-    return [h('tr', {}, h('td', { colspan: 5, class: 'empty', text: why }))];
+    return [h('tr', {}, h('td', { colspan: 6, class: 'empty', text: why }))];
   }
   return candidates.map((c, k) => h('tr', {
     tabindex: 0, 'data-k': k, class: c.chosen ? 'chosen' : null,
-    'aria-label': `candidate ${k + 1}${c.chosen ? ', chosen' : ''}: target ${c.target.join(', ')}, ` +
-      `I ${fmt(c.info_bits)} bits, C ${fmt(c.cost_m, 2)} metres, U ${fmt(c.utility, 2)}`,
+    'aria-label': `candidate ${k + 1}${c.chosen ? ', chosen' : ''}: ${what(c)}, target ${c.target.join(', ')}, ` +
+      `${figures(c, ', ')}`,
     onfocus: () => highlight(k),
     onblur: () => highlight(null),
     onpointerenter: () => highlight(k),
@@ -201,7 +214,107 @@ export function candidateRows(h, candidates, policy, highlight) {
   h('td', { text: `${c.target[0]}, ${c.target[1]}` }),
   h('td', { class: 'info', text: fmt(c.info_bits) }),
   h('td', { class: 'cost', text: fmt(c.cost_m, 2) }),
+  h('td', { class: 'graph', text: graphGainText(c.graph_gain, 3) }),
   h('td', { class: 'utility', text: fmt(c.utility, 2) })));
+}
+
+/** The SLAM readouts' text from run.slamReadouts() (null with ideal localization). */
+export function slamReadoutTexts(r) {
+  if (!r) return { trajectory: '—', mapError: '—', dopt: '—', closures: '—' };
+  return {
+    trajectory: `${fmt(r.trajectory_error_m, 3)} m`,
+    mapError: plural(r.map_error_cells, 'cell'),
+    dopt: r.ln_d_opt === null ? '—' : fmt(r.ln_d_opt, 3),
+    closures: String(r.loop_closures),
+  };
+}
+
+/**
+ * The pose graph over the map (run.graph(), metres; `resolution` metres per cell): the
+ * true trajectory faint and dashed, odometry factors and nodes in the estimate's colour,
+ * loop closures thick in the truth's, and the true robot as a ring.
+ */
+export function drawGraph(ctx, graph, resolution, theme) {
+  if (!graph) return;
+  const px = (m) => (m / resolution) * CELL_PX;
+  const { nodes, factors, true_path: truePath, true_pose: truePose } = graph;
+  ctx.save();
+  ctx.globalAlpha = 0.45;
+  ctx.strokeStyle = theme.truth;
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash([3, 3]);
+  ctx.beginPath();
+  for (let k = 0; k < truePath.length; k += 2) {
+    if (k === 0) ctx.moveTo(px(truePath[0]), px(truePath[1]));
+    else ctx.lineTo(px(truePath[k]), px(truePath[k + 1]));
+  }
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.globalAlpha = 0.9;
+  for (const [loop, colour, width] of [[0, theme.graph, 1.5], [1, theme.truth, 3]]) {
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = width;
+    ctx.beginPath();
+    for (let k = 0; k < factors.length; k += 3) {
+      if (factors[k + 2] !== loop) continue;
+      const [a, b] = [3 * factors[k], 3 * factors[k + 1]];
+      ctx.moveTo(px(nodes[a]), px(nodes[a + 1]));
+      ctx.lineTo(px(nodes[b]), px(nodes[b + 1]));
+    }
+    ctx.stroke();
+  }
+  ctx.fillStyle = theme.graph;
+  ctx.beginPath();
+  for (let k = 0; k < nodes.length; k += 3) {
+    ctx.moveTo(px(nodes[k]) + 2.5, px(nodes[k + 1]));
+    ctx.arc(px(nodes[k]), px(nodes[k + 1]), 2.5, 0, 2 * Math.PI);
+  }
+  ctx.fill();
+  ctx.globalAlpha = 1;
+  ctx.strokeStyle = theme.truth;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.arc(px(truePose[0]), px(truePose[1]), CELL_PX * 0.9, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.restore();
+}
+
+/**
+ * The active-SLAM panel, built with `h` from the attribute schema: localization and w_G,
+ * and the four readouts. `on.change(name, value)` is called with the attribute's name.
+ */
+export function slamControls(h, schema, on) {
+  const inputs = {};
+  const outputs = {};
+  inputs.localization = h('select', { name: 'localization', 'aria-label': 'localization',
+    onchange: (e) => on.change('localization', e.target.value) },
+  ...schema.localization.values.map((v) => h('option', { value: v, text: v === 'slam' ? 'SLAM (odometry drift, pose graph)' : 'ideal (the pose is known)' })));
+  const { min, max, step } = schema['w-g'];
+  const read = (e) => Number(e.target.value);
+  inputs['w-g'] = h('input', {
+    type: 'range', name: 'w-g', min, max, step, 'aria-label': 'w_G',
+    oninput: (e) => (outputs['w-g'].textContent = robustnessValueText('w-g', read(e))),
+    onchange: (e) => on.change('w-g', read(e)),
+  });
+  outputs['w-g'] = h('output', {});
+  const readout = {};
+  const item = (key, label, hint) => {
+    readout[key] = h('output', { class: key });
+    return h('span', { title: hint }, `${label} `, readout[key]);
+  };
+  const root = h('details', { class: 'slam' },
+    h('summary', {}, 'Active SLAM: odometry drift, the pose graph and w_G'),
+    h('div', { class: 'controls' },
+      h('label', {}, 'localization ', inputs.localization),
+      h('label', { title: 'The price of one nat of graph information per degree of freedom (SLAM only).' },
+        'w_G ', inputs['w-g'], outputs['w-g'])),
+    h('div', { class: 'readouts' },
+      item('trajectory', 'trajectory error', 'RMS of the nodes’ estimated positions against the true ones'),
+      item('mapError', 'map error', 'cells mapped free or occupied that the apartment contradicts'),
+      item('dopt', 'ln Dopt', 'of the pose graph, nats per degree of freedom'),
+      item('closures', 'loop closures', 'found by the simulated scan matcher')),
+    h('p', { class: 'hint', text: 'Dashed: the true trajectory. Dots and thin lines: the pose graph’s nodes and odometry; thick lines: loop closures. A new setting starts the run over.' }));
+  return { root, inputs, outputs, readout };
 }
 
 /** The readouts' text for the run's latest trace point; `h0` is the initial entropy in bits. */
@@ -262,6 +375,8 @@ export function chaserTheme(css, scratch) {
     focus: css('--ch24-focus'),
     fg: css('--ch24-fg'),
     muted: css('--ch24-muted'),
+    truth: css('--ch24-truth'),
+    graph: css('--ch24-prior'),
   };
 }
 
@@ -273,10 +388,12 @@ export function chaserView(h) {
   const canvas = h('canvas', { class: 'map', role: 'img', 'aria-label': 'Belief map of the apartment' });
   const tooltip = h('div', { class: 'tooltip', hidden: true, role: 'tooltip' });
   const candidateBody = h('tbody');
-  const th = (text) => h('th', { scope: 'col', text });
+  const th = (text, attrs = {}) => h('th', { scope: 'col', text, ...attrs });
+  // G (the graph term) has a column only while the run keeps a pose graph (`with-graph`).
   const candidateTable = h('table', { class: 'candidates' },
     h('caption', { text: 'Candidates of the current decision, best first' }),
-    h('thead', {}, h('tr', {}, th('#'), th('target'), th('I (bits)'), th('C (m)'), th('U'))),
+    h('thead', {}, h('tr', {}, th('#'), th('target'), th('I (bits)'), th('C (m)'),
+      th('G', { class: 'graph', title: 'predicted change in ln Dopt, nats per degree of freedom' }), th('U'))),
     candidateBody);
   const readout = {};
   const item = (key, label) => {
@@ -384,6 +501,7 @@ export function robustnessValueText(name, v, resolution) {
     case 'd-min': return v > 0 ? `${fmt(v)} m` : 'off';
     case 'hysteresis': return v > 0 ? `${fmt(v)} bits` : 'off';
     case 'split-cells': return v > 0 ? plural(v, 'cell') : 'off';
+    case 'w-g': return fmt(v, 0);
     default: return String(v);
   }
 }

@@ -24,7 +24,9 @@
 //! `W_G_DEFAULT`), and prints the two rows side by side; with `--json`, every
 //! run's summary with `w_g`, `trajectory_error_m`, `map_error_cells`,
 //! `ln_d_opt` and `loop_closures`. `--golden-slam` prints the digests of
-//! `tests/golden/slam.txt`.
+//! `tests/golden/slam.txt`. `--decision-at STEP` prints, as JSON, the last
+//! decision of the utility run (seed 1, the chosen localization and `w_G`)
+//! after that many steps: the page's `decision()` must equal it.
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
@@ -45,6 +47,8 @@ struct Args {
     exercise_6: bool,
     localization: Localization,
     w_g: Option<f64>,
+    /// `--decision-at STEP`: print the last decision after that many steps (slam, seed 1).
+    decision_at: Option<usize>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -59,6 +63,7 @@ fn parse_args() -> Result<Args, String> {
         golden_slam: false,
         localization: Localization::Ideal,
         w_g: None,
+        decision_at: None,
     };
     let r = &mut a.robustness;
     let mut it = std::env::args().skip(1);
@@ -80,6 +85,13 @@ fn parse_args() -> Result<Args, String> {
                     .map_err(|_| format!("--w-c {v:?} is not a number"))?;
             }
             "--json" => a.json = true,
+            "--decision-at" => {
+                let v = it.next().ok_or("--decision-at needs a number of steps")?;
+                a.decision_at = Some(
+                    v.parse()
+                        .map_err(|_| format!("--decision-at {v:?} is not a whole number"))?,
+                );
+            }
             "--localization" => {
                 let v = it.next().ok_or("--localization needs ideal or slam")?;
                 a.localization = Localization::parse(&v)?;
@@ -176,6 +188,10 @@ fn main() {
     }
     if args.golden_slam {
         golden_slam();
+        return;
+    }
+    if let Some(steps) = args.decision_at {
+        decision_at(&args, steps);
         return;
     }
     if args.localization == Localization::Slam {
@@ -371,6 +387,8 @@ const GOLDEN_ROBUSTNESS: [(Policy, u64, Robustness); 7] = {
             d_min_m: 0.0,
             hysteresis_bits: 0.0,
             split_cells: 0,
+            localization: Localization::Ideal,
+            w_g: 0.0,
         }
     }
     let chapter = with(false, 1, false);
@@ -555,4 +573,23 @@ fn print_json(runs: &[ch24_explore::explore::AblationRun]) {
             serde_json::to_string(&r.summary).expect("a summary serialises")
         );
     }
+}
+
+/// `--decision-at STEP`: the utility run's last decision after STEP steps, as JSON.
+fn decision_at(args: &Args, steps: usize) {
+    let mut config = Config::new(Policy::Utility).with_w_c(args.w_c);
+    if args.localization == Localization::Slam {
+        config = config.with_slam(args.w_g.unwrap_or(W_G_DEFAULT));
+    }
+    let mut e = or_exit(Explorer::new(World::apartment(), config, 1));
+    e.decide(); // as the widget does before its first step
+    for _ in 0..steps {
+        if !e.step() {
+            break;
+        }
+    }
+    println!(
+        "{}",
+        serde_json::to_string(&e.last_decision()).expect("a decision serialises")
+    );
 }

@@ -143,6 +143,10 @@ pub struct RobustnessLimits {
     pub hysteresis: Range,
     /// Centroid splitting's region size, cells (0 = off).
     pub split_cells: Range,
+    /// [`explore::Localization::ALL`]: ideal, or SLAM with drift and a pose graph.
+    pub localization: Choice,
+    /// The graph term's weight `w_G` (SLAM only).
+    pub w_g: Range,
 }
 
 /// `<frontier-chaser>`, `<ablation-table>`, `<stopping-curve>`, `<reference-run>`.
@@ -237,6 +241,19 @@ fn robustness_limits() -> RobustnessLimits {
         d_min: Range::number(0.0, D_MIN_MAX, d.d_min_m, D_MIN_STEP),
         hysteresis: Range::number(0.0, HYSTERESIS_MAX, d.hysteresis_bits, HYSTERESIS_STEP),
         split_cells: Range::int(0, SPLIT_CELLS_MAX as u64, d.split_cells as u64),
+        localization: Choice::new(
+            explore::Localization::ALL
+                .iter()
+                .map(|l| l.as_str())
+                .collect(),
+            d.localization.as_str(),
+        ),
+        w_g: Range::number(
+            explore::W_G_MIN,
+            explore::W_G_MAX,
+            explore::W_G_DEFAULT,
+            explore::W_G_STEP,
+        ),
     }
 }
 
@@ -313,6 +330,7 @@ mod tests {
             l.chaser.robustness.d_min,
             l.chaser.robustness.hysteresis,
             l.chaser.robustness.split_cells,
+            l.chaser.robustness.w_g,
             l.detour.seed,
             l.detour.noise,
             l.detour.trials,
@@ -338,8 +356,18 @@ mod tests {
             d_min_m: r.d_min.max,
             hysteresis_bits: r.hysteresis.max,
             split_cells: r.split_cells.max as usize,
+            localization: explore::Localization::Slam,
+            w_g: r.w_g.max,
         };
         assert!(top.config(explore::Policy::Utility, W_C_DEFAULT).is_ok());
+        assert_eq!(r.localization.values, ["ideal", "slam"]);
+        let heavier = explore::Robustness {
+            w_g: r.w_g.max + r.w_g.step,
+            ..top
+        };
+        assert!(heavier
+            .config(explore::Policy::Utility, W_C_DEFAULT)
+            .is_err());
         let over = explore::Robustness {
             inflation: r.inflation.max as usize + 1,
             ..top

@@ -7,6 +7,7 @@
 //! [`ExplorationRun::log_odds_ptr`] (and rebuilds it when memory grows).
 //! Decisions, traces and summaries cross as plain objects.
 
+use ch24_explore::dopt::FactorKind;
 use ch24_explore::explore::Candidate;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::{Explorer, Summary};
@@ -46,8 +47,25 @@ struct DecisionView<'a> {
     path: &'a [[usize; 2]],
     best_rate: Option<f64>,
     stop: Option<&'static str>,
+    /// The chapter's `CloseLoop { node }`: the node the chosen candidate revisits.
+    close_loop: Option<usize>,
     /// How many decisions the run has made, this one included.
     number: usize,
+}
+
+/// The pose graph under the map, in metres, for the overlay.
+#[derive(Serialize)]
+struct GraphView {
+    /// `[x, y, θ]` of each node's estimate, flat.
+    nodes: Vec<f64>,
+    /// `[x, y, θ]` of each node's true pose, flat.
+    truth: Vec<f64>,
+    /// `[from, to, kind]` per factor, flat; kind 0 odometry, 1 loop closure.
+    factors: Vec<u32>,
+    /// `[x, y]` of the true pose at every scan, flat (the faint true trajectory).
+    true_path: Vec<f64>,
+    /// The robot's true pose `[x, y, θ]`.
+    true_pose: [f64; 3],
 }
 
 fn build(seed: f64, policy: &str, w_c: f64, options: JsValue) -> Result<Explorer, JsError> {
@@ -157,6 +175,7 @@ impl ExplorationRun {
             path: &d.path,
             best_rate: d.best_rate,
             stop: d.stop.map(|r| r.as_str()),
+            close_loop: d.close_loop,
             number: self.explorer.decisions(),
         };
         to_js_nullable(&view)
@@ -176,6 +195,44 @@ impl ExplorationRun {
 
     pub fn digest(&self) -> String {
         self.explorer.digest()
+    }
+
+    /// `{ w_g, trajectory_error_m, map_error_cells, ln_d_opt, loop_closures,
+    /// nodes }` now, or `null` with ideal localization.
+    #[wasm_bindgen(js_name = slamReadouts)]
+    pub fn slam_readouts(&self) -> Result<JsValue, JsError> {
+        to_js_nullable(&self.explorer.slam_summary())
+    }
+
+    /// The pose graph `{ nodes, truth, factors, true_path, true_pose }` (see
+    /// the fields' units above), or `null` with ideal localization.
+    pub fn graph(&self) -> Result<JsValue, JsError> {
+        let Some(s) = self.explorer.slam() else {
+            return Ok(JsValue::NULL);
+        };
+        let g = s.graph();
+        let view = GraphView {
+            nodes: g
+                .nodes()
+                .iter()
+                .flat_map(|n| n.estimate.to_array())
+                .collect(),
+            truth: s.node_truth().iter().flat_map(|p| p.to_array()).collect(),
+            factors: g
+                .factors()
+                .iter()
+                .flat_map(|f| {
+                    [
+                        f.from as u32,
+                        f.to as u32,
+                        u32::from(f.kind == FactorKind::LoopClosure),
+                    ]
+                })
+                .collect(),
+            true_path: s.true_path().iter().flat_map(|p| [p.x, p.y]).collect(),
+            true_pose: s.truth().to_array(),
+        };
+        to_js(&view)
     }
 
     // ---- the map ---------------------------------------------------------

@@ -176,7 +176,63 @@ fn options_of(r: &Robustness) -> JsValue {
     set("d_min_m", r.d_min_m.into());
     set("hysteresis_bits", r.hysteresis_bits.into());
     set("split_cells", (r.split_cells as f64).into());
+    set("localization", r.localization.as_str().into());
+    set("w_g", r.w_g.into());
     o.into()
+}
+
+#[wasm_bindgen_test]
+fn slam_runs_reproduce_their_native_golden_digests() {
+    let entries =
+        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/slam.txt"));
+    assert_eq!(entries.len(), 4);
+    for (name, expected) in entries {
+        let r = Robustness::from_description(&name).unwrap();
+        let seed: f64 = field(&name, "seed").parse().unwrap();
+        let mut run = ExplorationRun::new(seed, "utility", 0.35, options_of(&r)).unwrap();
+        run.run_to_end().unwrap();
+        assert_eq!(run.digest(), expected, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_slam_decision_carries_graph_gains_equal_to_the_native_ones() {
+    let r = Robustness {
+        localization: ch24_explore::explore::Localization::Slam,
+        ..Robustness::default()
+    };
+    let config = r
+        .config(ch24_explore::explore::Policy::Utility, 0.35)
+        .unwrap();
+    let mut native = ch24_explore::explore::Explorer::new(r.world(), config, 1).unwrap();
+    let mut run = ExplorationRun::new(1.0, "utility", 0.35, options_of(&r)).unwrap();
+    run.step_many(150);
+    for _ in 0..150 {
+        native.step();
+    }
+    let d = run.decide().unwrap();
+    let expected = native.decide().clone();
+    let candidates: js_sys::Array = get(&d, "candidates").into();
+    assert_eq!(candidates.length() as usize, expected.candidates.len());
+    let mut nonzero = 0;
+    for (k, c) in expected.candidates.iter().enumerate() {
+        let g = get(&candidates.get(k as u32), "graph_gain")
+            .as_f64()
+            .unwrap();
+        assert_eq!(
+            g.to_bits(),
+            c.graph_gain.unwrap().to_bits(),
+            "candidate {k}"
+        );
+        nonzero += usize::from(g != 0.0);
+    }
+    assert!(nonzero > 0);
+    let readouts = run.slam_readouts().unwrap();
+    assert!(get(&readouts, "loop_closures").as_f64().is_some());
+    let graph = run.graph().unwrap();
+    let nodes: js_sys::Array = get(&graph, "nodes").into();
+    assert_eq!(nodes.length() % 3, 0);
+    assert!(nodes.length() > 3);
 }
 
 #[wasm_bindgen_test]

@@ -1,15 +1,18 @@
-//! The failure modes and remedies one Frontier Chaser run is given, as one
-//! value: what the widget's robustness panel, its attributes, the live table
-//! and the golden entries all pass to the core.
+//! The failure modes and remedies one Frontier Chaser run is given, and how it
+//! localizes, as one value: what the widget's panels, its attributes, the live
+//! table and the golden entries all pass to the core.
 //!
 //! The failure modes change the world or the planner (windows, inflation);
 //! the remedies change the explorer (blacklist, `d_min`, hysteresis,
-//! centroid splitting). [`Robustness::default`] is the chapter's run: no
-//! window, one cell of inflation, every remedy off.
+//! centroid splitting); `localization` and `w_G` choose ideal localization or
+//! SLAM with the graph term (`w_G` prices the utility policy's `Δ`; nearest
+//! frontier is `w_I = w_G = 0` by definition). [`Robustness::default`] is the
+//! chapter's run: no window, one cell of inflation, every remedy off, ideal
+//! localization.
 
 use serde::{Deserialize, Serialize};
 
-use crate::explore::{BlacklistRule, Config, Policy, World};
+use crate::explore::{validate_w_g, BlacklistRule, Config, Localization, Policy, World};
 
 /// The most obstacle inflation accepted, cells: at 4 (0.6 m) every doorway
 /// of the apartment is closed, so more shows nothing new.
@@ -35,6 +38,11 @@ pub struct Robustness {
     pub hysteresis_bits: f64,
     /// Centroid splitting: regions over this many cells are split (0 = off).
     pub split_cells: usize,
+    /// Ideal localization, or SLAM with odometry drift and a pose graph.
+    pub localization: Localization,
+    /// The graph term's weight for a SLAM run of the utility policy (kept,
+    /// and unused, with ideal localization, so a toggle does not lose it).
+    pub w_g: f64,
 }
 
 impl Default for Robustness {
@@ -47,19 +55,23 @@ impl Default for Robustness {
             d_min_m: chapter.d_min_m,
             hysteresis_bits: chapter.hysteresis_bits,
             split_cells: chapter.split_cells,
+            localization: chapter.localization,
+            w_g: crate::explore::W_G_DEFAULT,
         }
     }
 }
 
 impl Robustness {
     /// The field names, as an options object from JavaScript spells them.
-    pub const FIELDS: [&'static str; 6] = [
+    pub const FIELDS: [&'static str; 8] = [
         "windows",
         "inflation",
         "blacklist",
         "d_min_m",
         "hysteresis_bits",
         "split_cells",
+        "localization",
+        "w_g",
     ];
     /// The fields that are whole numbers.
     pub const WHOLE_FIELDS: [&'static str; 2] = ["inflation", "split_cells"];
@@ -80,6 +92,9 @@ impl Robustness {
         config.d_min_m = self.d_min_m;
         config.hysteresis_bits = self.hysteresis_bits;
         config.split_cells = self.split_cells;
+        config.localization = self.localization;
+        let priced = config.policy == Policy::Utility && self.localization == Localization::Slam;
+        config.weights.w_g = if priced { self.w_g } else { 0.0 };
         config
     }
 
@@ -106,7 +121,7 @@ impl Robustness {
                 self.split_cells
             ));
         }
-        Ok(())
+        validate_w_g(Localization::Slam, self.w_g)
     }
 
     /// The settings that differ from the chapter's, as `key=value` parts of a
@@ -133,6 +148,12 @@ impl Robustness {
         if self.split_cells != d.split_cells {
             parts.push(format!("split={}", self.split_cells));
         }
+        if self.localization != d.localization {
+            parts.push(format!("localization={}", self.localization));
+        }
+        if self.localization == Localization::Slam && self.w_g != d.w_g {
+            parts.push(format!("w_g={}", self.w_g));
+        }
         parts
     }
 
@@ -158,6 +179,8 @@ impl Robustness {
                 "d_min" => r.d_min_m = value.parse().map_err(|_| bad())?,
                 "hysteresis" => r.hysteresis_bits = value.parse().map_err(|_| bad())?,
                 "split" => r.split_cells = value.parse().map_err(|_| bad())?,
+                "localization" => r.localization = Localization::parse(value)?,
+                "w_g" => r.w_g = value.parse().map_err(|_| bad())?,
                 _ => {}
             }
         }
@@ -188,6 +211,8 @@ mod tests {
             d_min_m: 0.5,
             hysteresis_bits: 2.5,
             split_cells: 12,
+            localization: Localization::Slam,
+            w_g: 300.0,
         };
         let name = format!("explore/policy=utility/{}", r.describe().join("/"));
         assert_eq!(Robustness::from_description(&name), Ok(r));
@@ -219,5 +244,28 @@ mod tests {
             ..base
         })
         .contains("hysteresis"));
+        for w_g in [f64::NAN, -1.0, crate::explore::W_G_MAX + 1.0] {
+            assert!(bad(Robustness { w_g, ..base }).contains("w_G must be a number"));
+        }
+    }
+
+    #[test]
+    fn the_graph_weight_prices_the_utility_policy_only() {
+        let r = Robustness {
+            localization: Localization::Slam,
+            w_g: 300.0,
+            ..Robustness::default()
+        };
+        let u = r.config(Policy::Utility, 0.35).unwrap();
+        assert_eq!((u.localization, u.weights.w_g), (Localization::Slam, 300.0));
+        let n = r.config(Policy::Nearest, 0.35).unwrap();
+        assert_eq!((n.localization, n.weights.w_g), (Localization::Slam, 0.0));
+        let ideal = Robustness {
+            localization: Localization::Ideal,
+            ..r
+        };
+        let i = ideal.config(Policy::Utility, 0.35).unwrap();
+        assert_eq!((i.localization, i.weights.w_g), (Localization::Ideal, 0.0));
+        assert!(ideal.describe().is_empty());
     }
 }

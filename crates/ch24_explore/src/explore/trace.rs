@@ -232,18 +232,20 @@ impl Explorer {
             distance_to_99_m: first(&|t| t.cells_resolved >= 0.99),
             frontiers_left: self.frontiers_left(),
             blacklisted: self.blacklisted().len(),
-            slam: self.slam().map(|s| SlamSummary {
-                w_g: self.config().weights.w_g,
-                trajectory_error_m: s.trajectory_error_m(),
-                map_error_cells: map_error_cells(
-                    self.grid(),
-                    self.world(),
-                    &self.config().thresholds,
-                ),
-                ln_d_opt: s.ln_d_opt(),
-                loop_closures: s.closures().len(),
-                nodes: s.graph().node_count(),
-            }),
+            slam: self.slam_summary(),
         }
+    }
+
+    /// The SLAM readouts now (`None` with ideal localization): what the
+    /// widget prints under the map, and what the summary carries.
+    pub fn slam_summary(&self) -> Option<SlamSummary> {
+        self.slam().map(|s| SlamSummary {
+            w_g: self.config().weights.w_g,
+            trajectory_error_m: s.trajectory_error_m(),
+            map_error_cells: map_error_cells(self.grid(), self.world(), &self.config().thresholds),
+            ln_d_opt: s.ln_d_opt(),
+            loop_closures: s.closures().len(),
+            nodes: s.graph().node_count(),
+        })
     }
 }
