@@ -6,7 +6,7 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { golden, field } from './golden.js';
-import { chaser, shadow, fresh } from './chaser-page.js';
+import { chaser, shadow, fresh, timeFrames } from './chaser-page.js';
 
 const rows = (page) =>
   page.evaluate(() =>
@@ -256,26 +256,7 @@ for (const speed of [60, 200]) {
   test(`a frame (steps + draw) at ${speed} steps/s takes at most 4 ms`, async ({ page }) => {
     await page.goto('/');
     await chaser(page).scrollIntoViewIfNeeded();
-    const stats = await page.evaluate(async (stepsPerSecond) => {
-      const el = document.querySelector('#chaser');
-      const table = document.querySelector('ablation-table');
-      await Promise.all([el.whenReady(), table.whenReady()]);
-      if (!table.table) await table.nextTable();
-      el.setAttribute('speed', String(stepsPerSecond));
-      el.startRun();
-      const times = [];
-      const tick = el.tick.bind(el);
-      el.tick = (dt) => {
-        const t0 = performance.now();
-        tick(dt);
-        times.push(performance.now() - t0);
-      };
-      el.playing = true;
-      while (times.length < 300 && !el.run.isDone()) await new Promise((r) => requestAnimationFrame(r));
-      el.playing = false;
-      times.sort((a, b) => a - b);
-      return { n: times.length, median: times[times.length >> 1], p95: times[Math.floor(times.length * 0.95)] };
-    }, speed);
+    const stats = await timeFrames(page, { speed });
     console.log(`[chaser] frame at ${speed} steps/s: ${stats.n} frames, median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms`);
     // At the top speed a loaded machine's long frames take many steps each, so the run
     // can end in fewer frames; enough of them still to speak of a median.

@@ -5,7 +5,7 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { golden, field, robustnessAttributes } from './golden.js';
-import { chaser, shadow, fresh } from './chaser-page.js';
+import { chaser, shadow, fresh, timeFrames } from './chaser-page.js';
 
 test('slam runs reproduce their golden digests in the page, with the readouts in the summary', async ({ page }) => {
   await page.goto('/');
@@ -68,4 +68,16 @@ test('the panel switches to SLAM: readouts, G column and the graph overlay', asy
   mkdirSync('test-results', { recursive: true });
   await page.evaluate(() => document.querySelector('#chaser').step(150));
   await chaser(page).screenshot({ path: 'test-results/chaser-slam.png' });
+});
+
+test('a SLAM frame (steps, readouts, graph overlay) at 60 steps/s', async ({ page }) => {
+  await page.goto('/');
+  await chaser(page).scrollIntoViewIfNeeded();
+  const stats = await timeFrames(page, { speed: 60, attrs: { localization: 'slam' }, frames: 400 });
+  stats.closures = stats.slam.loop_closures;
+  console.log(`[chaser] slam frame at 60 steps/s: ${stats.n} frames, ${stats.closures} loop closures, `
+    + `median ${stats.median.toFixed(2)} ms, 95th ${stats.p95.toFixed(2)} ms, longest ${stats.max.toFixed(1)} ms`);
+  expect(stats.n).toBeGreaterThan(100);
+  expect(stats.closures).toBeGreaterThan(0);
+  expect(stats.median).toBeLessThanOrEqual(4);
 });

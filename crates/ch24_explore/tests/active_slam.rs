@@ -109,6 +109,39 @@ fn a_graph_weight_closes_more_loops_with_lower_errors_over_ten_seeds() {
     // What it costs: more driving, every run still mapping 4000 bits.
     assert!(weighted.mean_total_distance_m > zero.mean_total_distance_m);
     assert_eq!(weighted.reached, 10);
+    // The README's table states these figures as the core computes them.
+    for row in &t.rows {
+        let expected = vec![
+            row.loop_closures.to_string(),
+            format!("{:.3} m", row.median_trajectory_error_m),
+            format!("{:.0} cells", row.median_map_error_cells),
+            format!("{:.1} m", row.mean_total_distance_m),
+            format!("{}/{}", row.reached, row.runs),
+        ];
+        assert_eq!(
+            readme_row(&format!("{}", row.w_g)),
+            expected,
+            "README row w_G = {}",
+            row.w_g
+        );
+    }
+}
+
+/// The cells after the first of the README's active-SLAM table row starting `| w_g |`.
+fn readme_row(w_g: &str) -> Vec<String> {
+    const README: &str = include_str!("../../../README.md");
+    let section = &README[README
+        .find("## Active SLAM in the Frontier Chaser")
+        .expect("the README has the active-SLAM section")..];
+    let line = section
+        .lines()
+        .find(|l| l.starts_with(&format!("| {w_g} |")))
+        .unwrap_or_else(|| panic!("README has no row for w_G = {w_g}"));
+    line.trim_matches('|')
+        .split('|')
+        .skip(1)
+        .map(|c| c.trim().to_string())
+        .collect()
 }
 
 #[test]
