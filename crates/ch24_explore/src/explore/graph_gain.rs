@@ -51,8 +51,6 @@ pub struct GraphGainModel {
     cross: Vec<Matrix3<f64>>,
     /// Mean log det of the odometry factors.
     odometry_log_det: f64,
-    /// The newest node's estimate ∘ the offset driven since = the robot's estimate.
-    robot: Pose2,
     since_m: f64,
     /// Variance per metre of straight driving, per axis.
     rate: [f64; 3],
@@ -111,9 +109,6 @@ impl GraphGainModel {
             marginal,
             cross,
             odometry_log_det,
-            robot: graph.nodes()[last]
-                .estimate
-                .compose(&slam.since_node_offset()),
             since_m: slam.since_node_m(),
             rate,
             keyframe_m: p.keyframe_m,
@@ -195,11 +190,6 @@ impl GraphGainModel {
         let m = (m + m.transpose()) * 0.5;
         let lm = m.cholesky()?;
         Some(2.0 * lm.l().diagonal().iter().map(|v| libm::log(*v)).sum::<f64>())
-    }
-
-    /// The robot's estimated pose.
-    pub fn robot(&self) -> Pose2 {
-        self.robot
     }
 
     /// Node estimates, for loop-closure candidates.

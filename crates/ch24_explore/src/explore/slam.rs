@@ -152,10 +152,6 @@ impl Slam {
     pub fn since_node_m(&self) -> f64 {
         self.since.distance
     }
-    /// Where the estimate is relative to the last node.
-    pub fn since_node_offset(&self) -> Pose2 {
-        self.since.offset
-    }
 
     /// Executes a commanded motion that takes the estimate to `target`.
     /// Returns the commanded distance, metres.
