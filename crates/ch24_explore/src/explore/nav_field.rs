@@ -21,6 +21,12 @@ use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 const NONE: u32 = u32::MAX;
 
+/// The padded copy's state bits: classified free; may be entered (free, and
+/// not inflated unless near the source); taken from the queue.
+const FREE: u8 = 1;
+const ENTER: u8 = 2;
+const DONE: u8 = 4;
+
 /// Dijkstra costs and parents from one source cell.
 #[derive(Clone, Debug)]
 pub struct NavField {
@@ -38,55 +44,69 @@ impl NavField {
         let n = w * h;
         let blocked = inflated(grid, th, inflate);
         // Work on a copy padded with one ring of non-free cells, so that the
-        // inner loop needs no bounds checks. State bits: 1 free, 2 inflated.
+        // inner loop needs no bounds tests of its own.
         let pw = w + 2;
         let pn = pw * (h + 2);
+        let psource = if source < n {
+            (source / w + 1) * pw + source % w + 1
+        } else {
+            usize::MAX
+        };
         let mut state = vec![0u8; pn];
         let probs = grid.probabilities();
         for y in 0..h {
-            for x in 0..w {
-                let i = y * w + x;
-                if th.classify(probs[i]) == CellClass::Free {
-                    state[(y + 1) * pw + x + 1] = 1 | (u8::from(blocked[i]) << 1);
+            let row = &mut state[(y + 1) * pw + 1..][..w];
+            for ((s, &p), &inflated) in row
+                .iter_mut()
+                .zip(&probs[y * w..][..w])
+                .zip(&blocked[y * w..][..w])
+            {
+                let free = th.classify(p) == CellClass::Free;
+                *s = (u8::from(free) * FREE) | (u8::from(free & !inflated) * ENTER);
+            }
+        }
+        // An inflated cell may be entered only near the source: the way out.
+        if source < n {
+            let (sx, sy) = (psource % pw, psource / pw);
+            for y in sy.saturating_sub(inflate).max(1)..=(sy + inflate).min(h) {
+                for x in sx.saturating_sub(inflate).max(1)..=(sx + inflate).min(w) {
+                    let s = &mut state[y * pw + x];
+                    *s |= (*s & FREE) * ENTER;
                 }
             }
         }
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
         let pwi = pw as isize;
-        // (offset, step, the two cells a diagonal squeezes between).
-        let moves: [(isize, f64, isize, isize); 8] = [
-            (1, res, 0, 0),
-            (-1, res, 0, 0),
-            (pwi, res, 0, 0),
-            (-pwi, res, 0, 0),
-            (pwi + 1, diag, 1, pwi),
-            (pwi - 1, diag, -1, pwi),
-            (-pwi + 1, diag, 1, -pwi),
-            (-pwi - 1, diag, -1, -pwi),
+        // (offset, step, the two axis moves whose cells a diagonal squeezes
+        // between; 4 names no cell).
+        let moves: [(isize, f64, usize, usize); 8] = [
+            (1, res, 4, 4),
+            (-1, res, 4, 4),
+            (pwi, res, 4, 4),
+            (-pwi, res, 4, 4),
+            (pwi + 1, diag, 0, 2),
+            (pwi - 1, diag, 1, 2),
+            (-pwi + 1, diag, 0, 3),
+            (-pwi - 1, diag, 1, 3),
         ];
         let mut pcost = vec![f64::INFINITY; pn];
-        let mut pparent = vec![NONE; pn];
-        let mut done = vec![false; pn];
+        // The move that reached each cell (an index into `moves`; 8: none).
+        let mut pmove = vec![8u8; pn];
         // Dial's bucket queue with buckets one resolution wide. No edge is
         // shorter than a bucket, so every cell in the lowest non-empty bucket
         // already has its final cost, and an edge (≤ √2 buckets) lands at most
         // two buckets ahead: a ring of three buckets suffices. Within a bucket
-        // cells are taken last-in first-out, which fixes the tie-breaking.
+        // cells are taken last-in first-out, which fixes the tie-breaking. A
+        // cell queued twice is taken once: costs only fall, and an entry's
+        // bucket is the one its cost had when queued, so a later, lower cost
+        // was queued in an earlier bucket and taken first.
         let bucket_of = |c: f64| (c / res) as usize;
-        let mut ring: [Vec<usize>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        let mut ring: [Vec<u32>; 3] = [Vec::new(), Vec::new(), Vec::new()];
         let mut pending = 0usize;
-        let psource = if source < n {
-            (source / w + 1) * pw + source % w + 1
-        } else {
-            usize::MAX
-        };
-        let (sx, sy) = (psource % pw, psource / pw);
-        // An inflated cell may be entered only near the source: the way out.
-        let near_source = |j: usize| (j % pw).abs_diff(sx).max((j / pw).abs_diff(sy)) <= inflate;
         if source < n {
             pcost[psource] = 0.0;
-            ring[0].push(psource);
+            ring[0].push(psource as u32);
             pending = 1;
         }
         let mut b = 0usize;
@@ -95,53 +115,53 @@ impl NavField {
                 b += 1;
                 continue;
             };
+            let i = i as usize;
             pending -= 1;
-            if done[i] || bucket_of(pcost[i]) != b {
+            if state[i] & DONE != 0 {
                 continue;
             }
-            done[i] = true;
+            state[i] |= DONE;
             let c = pcost[i];
-            for &(off, step, sa, sb) in &moves {
+            // The tests of a move are combined into one branch (which way it
+            // goes is unpredictable; four branches cost four mispredictions).
+            let mut side = [FREE; 5];
+            for (s, &(off, ..)) in side.iter_mut().zip(&moves[..4]) {
+                *s = state[(i as isize + off) as usize];
+            }
+            for (k, &(off, step, sa, sb)) in moves.iter().enumerate() {
                 let j = (i as isize + off) as usize;
-                let sj = state[j];
-                if sj & 1 == 0 || done[j] || (sj & 2 != 0 && !near_source(j)) {
-                    continue;
-                }
-                if sa != 0
-                    && (state[(i as isize + sa) as usize] & 1 == 0
-                        || state[(i as isize + sb) as usize] & 1 == 0)
-                {
-                    continue;
-                }
                 let next = c + step;
-                if next < pcost[j] {
+                let open = (state[j] & (ENTER | DONE) == ENTER)
+                    & (side[sa] & side[sb] & FREE != 0)
+                    & (next < pcost[j]);
+                if open {
                     pcost[j] = next;
-                    pparent[j] = i as u32;
-                    ring[bucket_of(next) % 3].push(j);
+                    pmove[j] = k as u8;
+                    ring[bucket_of(next) % 3].push(j as u32);
                     pending += 1;
                 }
             }
         }
-        let mut cost = vec![f64::INFINITY; n];
-        let mut parent = vec![NONE; n];
+        // Undo the padding: the same move, in the unpadded grid, from the
+        // parent to the cell (8 maps to no parent).
+        let mut back = [0isize; 9];
+        for (b, &(off, ..)) in back.iter_mut().zip(&moves) {
+            let dy = (off + pwi / 2).div_euclid(pwi);
+            *b = -(off - dy * pwi + dy * w as isize);
+        }
+        let mut cost = Vec::with_capacity(n);
+        let mut parent = Vec::with_capacity(n);
         for y in 0..h {
-            for x in 0..w {
-                let p = (y + 1) * pw + x + 1;
-                cost[y * w + x] = pcost[p];
-                let q = pparent[p];
-                if q != NONE {
-                    // Parents are neighbours: undo the padding by offset.
-                    let d = q as isize - p as isize;
-                    let (dy, dx) = if d > pwi / 2 {
-                        (1, d - pwi)
-                    } else if d < -pwi / 2 {
-                        (-1, d + pwi)
-                    } else {
-                        (0, d)
-                    };
-                    parent[y * w + x] = ((y as isize + dy) * w as isize + x as isize + dx) as u32;
+            let p = (y + 1) * pw + 1;
+            cost.extend_from_slice(&pcost[p..p + w]);
+            parent.extend(pmove[p..p + w].iter().enumerate().map(|(x, &k)| {
+                let q = ((y * w + x) as isize + back[k as usize]) as u32;
+                if k < 8 {
+                    q
+                } else {
+                    NONE
                 }
-            }
+            }));
         }
         Self {
             width: w,
