@@ -118,7 +118,17 @@ pub struct OccGrid {
     memo: Vec<(u64, f64, f64)>,
 }
 
-const MEMO_SIZE: usize = 256;
+const MEMO_BITS: u32 = 9;
+const MEMO_SIZE: usize = 1 << MEMO_BITS;
+
+/// The memo slot of a log-odds value: the top bits of a mixed copy of its
+/// bits (MurmurHash3's finaliser step), so that every bit counts. Evidence in
+/// steps of ½ differs only in the exponent and the mantissa's first bits; a
+/// slot taken from the low bits would put most of a map's values in one slot.
+fn memo_slot(bits: u64) -> usize {
+    let z = (bits ^ (bits >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
+    ((z ^ (z >> 33)) >> (64 - MEMO_BITS)) as usize
+}
 const MEMO_EMPTY: u64 = 0x7ff8_0000_dead_0001;
 
 impl OccGrid {
@@ -239,7 +249,7 @@ impl OccGrid {
         }
         self.log_odds[i] = l;
         let bits = l.to_bits();
-        let slot = ((bits ^ (bits >> 23) ^ (bits >> 41)) as usize) & (MEMO_SIZE - 1);
+        let slot = memo_slot(bits);
         let (p, h) = if self.memo[slot].0 == bits {
             (self.memo[slot].1, self.memo[slot].2)
         } else {
@@ -413,6 +423,32 @@ mod tests {
         let g = OccGrid::new(80, 60, RESOLUTION);
         assert_eq!(g.entropy_bits(), 4800.0);
         assert_eq!(g.resolved_count(&ClassThresholds::default()), 0);
+    }
+
+    /// Every value the chapter's inverse model can give a cell (sums of its
+    /// two increments, clamped) has a memo slot of its own, so that painting
+    /// a scan never recomputes p and H_b after the first few scans.
+    #[test]
+    fn the_inverse_models_values_each_have_their_own_memo_slot() {
+        let m = crate::explore::InverseModel::default();
+        let c = LOG_ODDS_CLAMP;
+        let mut values = vec![0.0f64];
+        let mut next = 0;
+        while next < values.len() {
+            let v = values[next];
+            next += 1;
+            for d in [m.l_occ, m.l_free] {
+                let w = (v + d).clamp(-c, c);
+                if !values.iter().any(|x| x.to_bits() == w.to_bits()) {
+                    values.push(w);
+                }
+            }
+        }
+        assert!(values.len() > 60, "{} values", values.len());
+        let mut slots: Vec<usize> = values.iter().map(|v| memo_slot(v.to_bits())).collect();
+        slots.sort_unstable();
+        slots.dedup();
+        assert_eq!(slots.len(), values.len());
     }
 
     #[test]

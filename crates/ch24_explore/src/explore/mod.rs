@@ -52,8 +52,8 @@ pub use self::pgm::{belief_from_pgm, parse_pgm, trinary, Pgm, Trinary};
 pub use self::policy::Policy;
 pub use self::robustness::{Robustness, INFLATION_MAX, SPLIT_CELLS_MAX};
 pub use self::sensor::{
-    beam_bearing, beam_end, integrate_scan, simulate_scan, Beam, InverseModel, Pose, RangeSensor,
-    Scan, ScanScratch, SensingParams,
+    beam_bearing, beam_end, integrate_scan, integrate_scan_into, simulate_scan, Beam, InverseModel,
+    Pose, RangeSensor, Scan, ScanScratch, SensingParams,
 };
 pub use self::slam::{map_error_cells, Closure, Slam};
 pub use self::slam_ablation::{slam_comparison, SlamComparison, SlamRow};

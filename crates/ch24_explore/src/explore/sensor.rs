@@ -273,11 +273,16 @@ pub fn simulate_scan(
 }
 
 /// Scratch space for [`integrate_scan`]: a per-cell stamp so that each cell
-/// is updated at most once per scan, without a hash set.
+/// is updated at most once per scan, without a hash set, and the scan's
+/// painted cells.
 #[derive(Clone, Debug, Default)]
 pub struct ScanScratch {
     stamp: Vec<u32>,
     current: u32,
+    /// The cells the last rasterized scan paints, in order: (index, hit).
+    painted: Vec<(u32, bool)>,
+    /// Each hit beam's walk in pass 1, before its end cell (flat).
+    walked: Vec<u32>,
 }
 
 impl ScanScratch {
@@ -291,13 +296,14 @@ impl ScanScratch {
             self.stamp.iter_mut().for_each(|s| *s = 0);
             self.current = 1;
         }
+        self.painted.clear();
+        self.walked.clear();
     }
-    fn first_visit(&mut self, i: usize) -> bool {
-        if self.stamp[i] == self.current {
-            false
-        } else {
+    /// Paints cell `i` unless this scan has painted it already.
+    fn paint(&mut self, i: usize, hit: bool) {
+        if self.stamp[i] != self.current {
             self.stamp[i] = self.current;
-            true
+            self.painted.push((i as u32, hit));
         }
     }
 }
@@ -315,6 +321,40 @@ pub fn integrate_scan(
     model: &InverseModel,
     scratch: &mut ScanScratch,
 ) -> usize {
+    rasterize(grid, scan, scratch);
+    let mut changed = 0;
+    for &(i, hit) in &scratch.painted {
+        let delta = if hit { model.l_occ } else { model.l_free };
+        changed += usize::from(grid.update(i as usize, delta));
+    }
+    changed
+}
+
+/// What [`integrate_scan`] does to the log odds, into `log_odds` (one value
+/// per cell of `grid`, clamped at its clamp as it would clamp them), leaving
+/// the grid itself alone: for repainting a whole map from stored scans, where
+/// the probabilities and entropies are needed only at the end.
+pub fn integrate_scan_into(
+    log_odds: &mut [f64],
+    grid: &OccGrid,
+    scan: &Scan,
+    model: &InverseModel,
+    scratch: &mut ScanScratch,
+) {
+    rasterize(grid, scan, scratch);
+    let c = grid.clamp();
+    for &(i, hit) in &scratch.painted {
+        let delta = if hit { model.l_occ } else { model.l_free };
+        let l = &mut log_odds[i as usize];
+        *l = (*l + delta).clamp(-c, c);
+    }
+}
+
+/// The cells a scan paints, each once and in the order painted, into
+/// `scratch.painted`: first every hit beam's end (a hit outranks another
+/// beam's pass-through within one scan), then each beam's free cells up to
+/// (not including) its end. Reads only the grid's geometry.
+fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
     scratch.begin(grid.len());
     let origin = grid.world_to_cell([scan.pose.x, scan.pose.y]);
     let half = 0.5 * grid.resolution();
@@ -329,51 +369,56 @@ pub fn integrate_scan(
         let r = (range - half).max(0.0);
         r * r
     };
-    let mut changed = 0;
-    // Pass 1: find each beam's end; hits are painted first, so that within
-    // one scan a hit outranks another beam's pass-through.
+    // Pass 1: each hit beam's end cell. The cells walked before it are kept:
+    // pass 2 walks the same line from the origin to the same end.
     type Cell = (i64, i64);
-    let mut ends: Vec<(Cell, Option<Cell>)> = Vec::with_capacity(scan.beams.len());
+    let mut ends: Vec<(Option<Cell>, usize, usize)> = Vec::with_capacity(scan.beams.len());
     for b in &scan.beams {
-        let far = b.far;
         let mut end = None;
+        let from = scratch.walked.len();
         if b.hit {
             let r2 = reach2(b.range);
-            for c in bresenham(origin, far).skip(1) {
+            for c in bresenham(origin, b.far).skip(1) {
                 let Some(i) = grid.index_checked(c.0, c.1) else {
                     break;
                 };
                 if dist2(grid, c) >= r2 {
                     end = Some(c);
-                    if scratch.first_visit(i) && grid.update(i, model.l_occ) {
-                        changed += 1;
-                    }
+                    scratch.paint(i, true);
                     break;
                 }
+                scratch.walked.push(i as u32);
             }
         }
-        ends.push((far, end));
+        ends.push((end, from, scratch.walked.len()));
     }
     // Pass 2: free evidence up to (not including) the end.
-    for (b, &(far, end)) in scan.beams.iter().zip(&ends) {
-        let stop_short = b.hit && end.is_none();
-        let r2 = reach2(b.range);
-        for c in bresenham(origin, far) {
-            if Some(c) == end {
-                break;
+    let origin_cell = grid.index_checked(origin.0, origin.1);
+    for (b, &(end, from, to)) in scan.beams.iter().zip(&ends) {
+        if end.is_some() {
+            // The origin, then pass 1's walk (every cell of it in the grid).
+            let Some(o) = origin_cell else {
+                continue;
+            };
+            scratch.paint(o, false);
+            for k in from..to {
+                let i = scratch.walked[k] as usize;
+                scratch.paint(i, false);
             }
+            continue;
+        }
+        let stop_short = b.hit;
+        let r2 = reach2(b.range);
+        for c in bresenham(origin, b.far) {
             let Some(i) = grid.index_checked(c.0, c.1) else {
                 break;
             };
             if stop_short && dist2(grid, c) >= r2 {
                 break;
             }
-            if scratch.first_visit(i) && grid.update(i, model.l_free) {
-                changed += 1;
-            }
+            scratch.paint(i, false);
         }
     }
-    changed
 }
 
 #[cfg(test)]
@@ -415,6 +460,34 @@ mod tests {
         }
         assert_eq!(grid.classify(grid.index(9, 1), &th), CellClass::Occupied);
         assert_eq!(grid.classify(grid.index(5, 0), &th), CellClass::Unknown);
+    }
+
+    /// Painting scans into log odds apart gives the grid's own values, bit
+    /// for bit, including beams that leave the grid and scans from its edge.
+    #[test]
+    fn painting_apart_gives_the_grids_log_odds() {
+        let world = World::apartment();
+        let mut grid = world.blank_grid();
+        let mut apart = vec![0.0; grid.len()];
+        let (model, sensor) = (InverseModel::default(), RangeSensor::default());
+        let (mut rng, mut scratch) = (SeededRng::new(3), ScanScratch::default());
+        for k in 0..200 {
+            let (x, y) = (
+                rng.below(grid.width() as u64),
+                rng.below(grid.height() as u64),
+            );
+            let pose = Pose::at_cell(&grid, (x as usize, y as usize), k as f64 * 0.37);
+            let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
+            integrate_scan_into(&mut apart, &grid, &scan, &model, &mut scratch);
+            integrate_scan(&mut grid, &scan, &model, &mut scratch);
+        }
+        let same = grid
+            .log_odds()
+            .iter()
+            .zip(&apart)
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        assert!(same);
+        assert!(grid.log_odds().iter().any(|&l| l == grid.clamp()));
     }
 
     #[test]

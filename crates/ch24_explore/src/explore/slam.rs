@@ -30,8 +30,8 @@ use crate::dopt::{
     FactorMethod, GaussNewton, Pose2, PoseGraph,
 };
 use crate::explore::{
-    beam_end, integrate_scan, Beam, CellClass, ClassThresholds, InverseModel, OccGrid, Pose, Scan,
-    ScanScratch, SlamParams, World,
+    beam_end, integrate_scan, integrate_scan_into, Beam, CellClass, ClassThresholds, InverseModel,
+    OccGrid, Pose, Scan, ScanScratch, SlamParams, World,
 };
 use crate::rng::SeededRng;
 
@@ -290,19 +290,22 @@ impl Slam {
     }
 
     /// Repaints `grid` (blank, at its clamp) from every stored scan at its
-    /// node's current estimate.
+    /// node's current estimate. The log odds are summed apart and set once
+    /// at the end (the same values, cell by cell, as painting the grid).
     pub fn rebuild(&self, grid: &mut OccGrid, model: &InverseModel, scratch: &mut ScanScratch) {
         let clamp = grid.clamp();
-        for i in 0..grid.len() {
-            grid.set_log_odds(i, 0.0);
-        }
+        let mut log_odds = vec![0.0; grid.len()];
         for s in &self.scans {
             let at = to_pose(&self.graph.nodes()[s.node].estimate.compose(&s.offset));
             let (x, y) = grid.world_to_cell([at.x, at.y]);
             if let Some(i) = grid.index_checked(x, y) {
-                grid.set_log_odds(i, -clamp);
+                log_odds[i] = -clamp;
             }
-            paint(grid, &at, s.max_range, &s.beams, model, scratch);
+            let scan = recast(grid, &at, s.max_range, &s.beams);
+            integrate_scan_into(&mut log_odds, grid, &scan, model, scratch);
+        }
+        for (i, l) in log_odds.into_iter().enumerate() {
+            grid.set_log_odds(i, l);
         }
     }
 
@@ -394,7 +397,7 @@ fn to_pose(p: &Pose2) -> Pose {
     }
 }
 
-/// Integrates beams measured at `at`: each beam's line is recast from `at`.
+/// Integrates beams measured at `at`.
 fn paint(
     grid: &mut OccGrid,
     at: &Pose,
@@ -403,6 +406,12 @@ fn paint(
     model: &InverseModel,
     scratch: &mut ScanScratch,
 ) {
+    let scan = recast(grid, at, max_range, beams);
+    integrate_scan(grid, &scan, model, scratch);
+}
+
+/// The scan of `beams` measured at `at`: each beam's line is recast from `at`.
+fn recast(grid: &OccGrid, at: &Pose, max_range: f64, beams: &[Beam]) -> Scan {
     let beams = beams
         .iter()
         .map(|b| Beam {
@@ -410,10 +419,9 @@ fn paint(
             ..*b
         })
         .collect();
-    let scan = Scan {
+    Scan {
         pose: *at,
         max_range,
         beams,
-    };
-    integrate_scan(grid, &scan, model, scratch);
+    }
 }
