@@ -30,8 +30,8 @@ use crate::dopt::{
     FactorMethod, GaussNewton, Pose2, PoseGraph,
 };
 use crate::explore::{
-    beam_end, integrate_scan, integrate_scan_into, Beam, CellClass, ClassThresholds, InverseModel,
-    OccGrid, Pose, Scan, ScanScratch, SlamParams, World,
+    integrate_scan, integrate_scan_into, Beam, CellClass, ClassThresholds, InverseModel, OccGrid,
+    Pose, Scan, ScanScratch, SlamParams, World,
 };
 use crate::rng::SeededRng;
 
@@ -99,6 +99,9 @@ pub struct Slam {
     closures: Vec<Closure>,
     /// The true pose at every scan, for the widget's faint true trajectory.
     true_path: Vec<Pose2>,
+    /// Each beam's bearing with its cosine and sine (one sensor, so one
+    /// table): a scan is recast with two trigonometric calls, not two per beam.
+    directions: Vec<Direction>,
     stamp: Vec<u32>,
     stamp_now: u32,
 }
@@ -122,6 +125,7 @@ impl Slam {
             scans: Vec::new(),
             closures: Vec::new(),
             true_path: Vec::new(),
+            directions: Vec::new(),
             stamp: Vec::new(),
             stamp_now: 0,
         }
@@ -221,8 +225,12 @@ impl Slam {
             beams: scan.beams.clone(),
         });
         self.true_path.push(self.truth);
+        if !same_bearings(&self.directions, &scan.beams) {
+            self.directions = directions(&scan.beams);
+        }
         let at = to_pose(&self.estimate);
-        paint(grid, &at, scan.max_range, &scan.beams, model, scratch);
+        let scan = recast(grid, &at, scan.max_range, &scan.beams, &self.directions);
+        integrate_scan(grid, &scan, model, scratch);
     }
 
     /// The simulated scan matcher at node `node`: the best old node to close a
@@ -301,7 +309,14 @@ impl Slam {
             if let Some(i) = grid.index_checked(x, y) {
                 log_odds[i] = -clamp;
             }
-            let scan = recast(grid, &at, s.max_range, &s.beams);
+            let own;
+            let dirs = if same_bearings(&self.directions, &s.beams) {
+                &self.directions
+            } else {
+                own = directions(&s.beams);
+                &own
+            };
+            let scan = recast(grid, &at, s.max_range, &s.beams, dirs);
             integrate_scan_into(&mut log_odds, grid, &scan, model, scratch);
         }
         for (i, l) in log_odds.into_iter().enumerate() {
@@ -397,25 +412,45 @@ fn to_pose(p: &Pose2) -> Pose {
     }
 }
 
-/// Integrates beams measured at `at`.
-fn paint(
-    grid: &mut OccGrid,
-    at: &Pose,
-    max_range: f64,
-    beams: &[Beam],
-    model: &InverseModel,
-    scratch: &mut ScanScratch,
-) {
-    let scan = recast(grid, at, max_range, beams);
-    integrate_scan(grid, &scan, model, scratch);
+/// A beam's bearing, and its cosine and sine.
+#[derive(Clone, Copy, Debug)]
+struct Direction {
+    bearing: f64,
+    cos: f64,
+    sin: f64,
 }
 
-/// The scan of `beams` measured at `at`: each beam's line is recast from `at`.
-fn recast(grid: &OccGrid, at: &Pose, max_range: f64, beams: &[Beam]) -> Scan {
+fn directions(beams: &[Beam]) -> Vec<Direction> {
+    beams
+        .iter()
+        .map(|b| Direction {
+            bearing: b.bearing,
+            cos: libm::cos(b.bearing),
+            sin: libm::sin(b.bearing),
+        })
+        .collect()
+}
+
+fn same_bearings(dirs: &[Direction], beams: &[Beam]) -> bool {
+    dirs.len() == beams.len()
+        && dirs
+            .iter()
+            .zip(beams)
+            .all(|(d, b)| d.bearing.to_bits() == b.bearing.to_bits())
+}
+
+/// The scan of `beams` measured at `at`: each beam's line is recast from
+/// `at`, its direction the heading's rotation of the bearing's.
+fn recast(grid: &OccGrid, at: &Pose, max_range: f64, beams: &[Beam], dirs: &[Direction]) -> Scan {
+    let (c, s) = (libm::cos(at.heading), libm::sin(at.heading));
     let beams = beams
         .iter()
-        .map(|b| Beam {
-            far: beam_end(grid, at, b.bearing, max_range),
+        .zip(dirs)
+        .map(|(b, d)| Beam {
+            far: grid.world_to_cell([
+                at.x + max_range * (c * d.cos - s * d.sin),
+                at.y + max_range * (s * d.cos + c * d.sin),
+            ]),
             ..*b
         })
         .collect();
