@@ -98,9 +98,10 @@ impl NavField {
         // already has its final cost, and an edge (≤ √2 buckets) lands at most
         // two buckets ahead: a ring of three buckets suffices. Within a bucket
         // cells are taken last-in first-out, which fixes the tie-breaking. A
-        // cell queued twice is taken once: costs only fall, and an entry's
-        // bucket is the one its cost had when queued, so a later, lower cost
-        // was queued in an earlier bucket and taken first.
+        // cell queued twice is expanded once: its first entry to come out
+        // comes out in the bucket of the cell's lowest cost (costs only fall,
+        // and every entry is queued in its cost's bucket), where that cost is
+        // final; any later entry finds the cell done.
         let bucket_of = |c: f64| (c / res) as usize;
         let mut ring: [Vec<u32>; 3] = [Vec::new(), Vec::new(), Vec::new()];
         let mut pending = 0usize;
