@@ -1,10 +1,13 @@
 //! Active SLAM in the Frontier Chaser: drift, the pose graph under the map,
 //! the graph term `w_G·Δ`, and what it buys over seeds 1–10.
 
+mod common;
+
 use ch24_explore::digest::parse_golden;
 use ch24_explore::explore::{
     map_error_cells, slam_comparison, Config, Explorer, Localization, Policy, World, W_G_DEFAULT,
 };
+use common::readme_row;
 
 fn slam_run(seed: u64, w_g: f64) -> Explorer {
     Explorer::new(
@@ -119,29 +122,15 @@ fn a_graph_weight_closes_more_loops_with_lower_errors_over_ten_seeds() {
             format!("{}/{}", row.reached, row.runs),
         ];
         assert_eq!(
-            readme_row(&format!("{}", row.w_g)),
+            readme_row(
+                &format!("{} |", row.w_g),
+                "## Active SLAM in the Frontier Chaser"
+            ),
             expected,
             "README row w_G = {}",
             row.w_g
         );
     }
-}
-
-/// The cells after the first of the README's active-SLAM table row starting `| w_g |`.
-fn readme_row(w_g: &str) -> Vec<String> {
-    const README: &str = include_str!("../../../README.md");
-    let section = &README[README
-        .find("## Active SLAM in the Frontier Chaser")
-        .expect("the README has the active-SLAM section")..];
-    let line = section
-        .lines()
-        .find(|l| l.starts_with(&format!("| {w_g} |")))
-        .unwrap_or_else(|| panic!("README has no row for w_G = {w_g}"));
-    line.trim_matches('|')
-        .split('|')
-        .skip(1)
-        .map(|c| c.trim().to_string())
-        .collect()
 }
 
 #[test]

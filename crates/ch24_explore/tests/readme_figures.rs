@@ -13,24 +13,8 @@ use ch24_explore::explore::World;
 use ch24_explore::explore::{ablation, ablation_configured, AblationRow};
 use ch24_explore::explore::{Config, Explorer};
 
-const README: &str = include_str!("../../../README.md");
-
-/// The cells of the first table row that starts with `| label`, each cut at
-/// its first " (" (where the README puts the chapter's figure).
-fn ours(label: &str, after: &str) -> Vec<String> {
-    let start = README
-        .find(after)
-        .unwrap_or_else(|| panic!("README has no {after:?}"));
-    let line = README[start..]
-        .lines()
-        .find(|l| l.starts_with(&format!("| {label}")))
-        .unwrap_or_else(|| panic!("README has no row {label:?} after {after:?}"));
-    line.trim_matches('|')
-        .split('|')
-        .skip(1)
-        .map(|cell| cell.split(" (").next().unwrap().trim().to_string())
-        .collect()
-}
+mod common;
+use common::{readme_row as ours, README};
 
 fn row_cells(row: &AblationRow) -> Vec<String> {
     let median = row
