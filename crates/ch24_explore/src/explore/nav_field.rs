@@ -68,8 +68,8 @@ impl NavField {
         // An inflated cell may be entered only near the source: the way out.
         if source < n {
             let (sx, sy) = (psource % pw, psource / pw);
-            for y in sy.saturating_sub(inflate).max(1)..=(sy + inflate).min(h) {
-                for x in sx.saturating_sub(inflate).max(1)..=(sx + inflate).min(w) {
+            for y in sy.saturating_sub(inflate).max(1)..=sy.saturating_add(inflate).min(h) {
+                for x in sx.saturating_sub(inflate).max(1)..=sx.saturating_add(inflate).min(w) {
                     let s = &mut state[y * pw + x];
                     *s |= (*s & FREE) * ENTER;
                 }
@@ -291,6 +291,14 @@ mod tests {
         let path = nav.path_to(g.index(2, 2));
         assert_eq!(path.first(), Some(&g.index(2, 0)));
         assert_eq!(path.last(), Some(&g.index(2, 2)));
+    }
+
+    #[test]
+    fn an_inflation_wider_than_the_map_neither_panics_nor_strands_the_source() {
+        let g = grid_from(&["fff", "f#f", "fff"]);
+        let th = ClassThresholds::default();
+        let nav = NavField::new(&g, 0, &th, usize::MAX);
+        assert_eq!(nav.cost(0), 0.0);
     }
 
     #[test]

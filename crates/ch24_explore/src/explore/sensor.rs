@@ -346,7 +346,10 @@ pub fn integrate_scan_into(
     for &(i, hit) in &scratch.painted {
         let delta = if hit { model.l_occ } else { model.l_free };
         let l = &mut log_odds[i as usize];
-        *l = (*l + delta).clamp(-c, c);
+        // As `OccGrid::set_log_odds` would: NaN (a model that was never
+        // validated) becomes 0, anything else is clamped.
+        let v = *l + delta;
+        *l = if v.is_nan() { 0.0 } else { v.clamp(-c, c) };
     }
 }
 
@@ -469,25 +472,28 @@ mod tests {
         let world = World::apartment();
         let mut grid = world.blank_grid();
         let mut apart = vec![0.0; grid.len()];
-        let (model, sensor) = (InverseModel::default(), RangeSensor::default());
+        let sensor = RangeSensor::default();
         let (mut rng, mut scratch) = (SeededRng::new(3), ScanScratch::default());
-        for k in 0..200 {
-            let (x, y) = (
-                rng.below(grid.width() as u64),
-                rng.below(grid.height() as u64),
-            );
-            let pose = Pose::at_cell(&grid, (x as usize, y as usize), k as f64 * 0.37);
-            let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
-            integrate_scan_into(&mut apart, &grid, &scan, &model, &mut scratch);
-            integrate_scan(&mut grid, &scan, &model, &mut scratch);
+        // Scans from random cells (some at the edge, some in walls), then
+        // with a model that was never validated (NaN evidence).
+        let nan = InverseModel {
+            l_occ: f64::NAN,
+            ..InverseModel::default()
+        };
+        for (model, scans) in [(InverseModel::default(), 200), (nan, 20)] {
+            for k in 0..scans {
+                let x = rng.below(grid.width() as u64) as usize;
+                let y = rng.below(grid.height() as u64) as usize;
+                let pose = Pose::at_cell(&grid, (x, y), k as f64 * 0.37);
+                let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
+                integrate_scan_into(&mut apart, &grid, &scan, &model, &mut scratch);
+                integrate_scan(&mut grid, &scan, &model, &mut scratch);
+            }
+            let same = grid.log_odds().iter().zip(&apart);
+            assert!(same.clone().all(|(a, b)| a.to_bits() == b.to_bits()));
+            assert!(!same.clone().any(|(a, _)| a.is_nan()));
+            assert!(same.clone().any(|(&a, _)| a.abs() == grid.clamp()));
         }
-        let same = grid
-            .log_odds()
-            .iter()
-            .zip(&apart)
-            .all(|(a, b)| a.to_bits() == b.to_bits());
-        assert!(same);
-        assert!(grid.log_odds().iter().any(|&l| l == grid.clamp()));
     }
 
     #[test]

@@ -99,8 +99,9 @@ pub struct Slam {
     closures: Vec<Closure>,
     /// The true pose at every scan, for the widget's faint true trajectory.
     true_path: Vec<Pose2>,
-    /// Each beam's bearing with its cosine and sine (one sensor, so one
-    /// table): a scan is recast with two trigonometric calls, not two per beam.
+    /// The last scan's bearings with their cosines and sines: a scan with
+    /// the same bearings (every scan, unless windows drop the beams that meet
+    /// glass) is recast with two trigonometric calls, not two per beam.
     directions: Vec<Direction>,
     stamp: Vec<u32>,
     stamp_now: u32,
