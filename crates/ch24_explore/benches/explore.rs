@@ -5,14 +5,15 @@
 //! ```
 //! Targets: one mid-run decision on the apartment ≤ 0.2 ms; a `slam`
 //! decision with `Δ` for every candidate ≤ 1 ms; the 3 × 10
-//! ablation ≤ 0.5 s; a frontier pass over a 1000 × 1000 grid ≤ 10 ms.
+//! ablation ≤ 0.5 s; the 10-seed `slam` runs ≤ 2 s; a frontier pass over a
+//! 1000 × 1000 grid ≤ 10 ms.
 
 use std::hint::black_box;
 
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ClassThresholds, OccGrid};
+use ch24_explore::explore::{ClassThresholds, OccGrid, ScanScratch};
 use ch24_explore::explore::{Config, Explorer};
 use ch24_explore::rng::SeededRng;
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -65,6 +66,37 @@ fn ablation(c: &mut Criterion) {
     g.finish();
 }
 
+/// The map rebuilt from every stored scan of a whole `slam` run, as after a
+/// loop closure, and the 10 seeds of `slam` runs (the budget: ≤ 2 s).
+fn slam_runs(c: &mut Criterion) {
+    let cfg = Config::new(Policy::Utility).with_slam(ch24_explore::explore::W_G_DEFAULT);
+    let mut e = Explorer::new(World::apartment(), cfg.clone(), 1).unwrap();
+    e.run_to_end();
+    let slam = e.slam().expect("a slam run");
+    let scans = slam.true_path().len();
+    let mut grid = e.grid().clone();
+    let mut scratch = ScanScratch::default();
+    let mut g = c.benchmark_group("slam");
+    g.sample_size(10);
+    g.bench_function(format!("map rebuild ({scans} scans)"), |b| {
+        b.iter(|| {
+            slam.rebuild(&mut grid, &cfg.inverse, &mut scratch);
+            black_box(grid.entropy_bits())
+        })
+    });
+    g.bench_function("10 seeds (w_G default)", |b| {
+        b.iter(|| {
+            let mut total = 0.0;
+            for seed in 1..=10 {
+                let mut e = Explorer::new(World::apartment(), cfg.clone(), seed).unwrap();
+                total += e.run_to_end().total_distance_m;
+            }
+            black_box(total)
+        })
+    });
+    g.finish();
+}
+
 fn big_frontier_pass(c: &mut Criterion) {
     // A 1000 × 1000 belief: free blobs, walls and unknown space in 20-cell tiles.
     let (w, h) = (1000, 1000);
@@ -100,6 +132,7 @@ criterion_group!(
     mid_run_decision,
     slam_decision,
     ablation,
+    slam_runs,
     big_frontier_pass
 );
 criterion_main!(benches);

@@ -390,6 +390,46 @@ impl Iterator for Bresenham {
     }
 }
 
+/// Bresenham's lines from the origin to every offset within [`LineTable::REACH`]
+/// cells on each axis, each walked on first use and kept. The line from `a` to
+/// `b` is the line from the origin to `b − a`, moved by `a` (the algorithm sees
+/// only the differences), so a table of offsets replaces the walk's
+/// data-dependent branches with a read. Longer lines are not kept.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LineTable {
+    /// Per offset, `(start, len)` in `cells`; `len == 0`: not walked yet.
+    spans: Vec<(u32, u32)>,
+    cells: Vec<(i16, i16)>,
+}
+
+impl LineTable {
+    /// The largest offset per axis kept: beyond the default sensor's 30 cells.
+    pub(crate) const REACH: i64 = 40;
+    const SIDE: i64 = 2 * Self::REACH + 1;
+
+    /// The cells of `bresenham((0, 0), d)` as offsets, both ends included;
+    /// `None` if `d` is beyond the reach.
+    pub(crate) fn line(&mut self, d: (i64, i64)) -> Option<&[(i16, i16)]> {
+        let r = Self::REACH;
+        if d.0.abs() > r || d.1.abs() > r {
+            return None;
+        }
+        if self.spans.is_empty() {
+            self.spans = vec![(0, 0); (Self::SIDE * Self::SIDE) as usize];
+        }
+        let k = ((d.1 + r) * Self::SIDE + d.0 + r) as usize;
+        if self.spans[k].1 == 0 {
+            let start = self.cells.len();
+            // Within the reach every offset fits an i16.
+            self.cells
+                .extend(bresenham((0, 0), d).map(|(x, y)| (x as i16, y as i16)));
+            self.spans[k] = (start as u32, (self.cells.len() - start) as u32);
+        }
+        let (start, len) = self.spans[k];
+        Some(&self.cells[start as usize..(start + len) as usize])
+    }
+}
+
 /// Convenience wrapper around [`Bresenham`].
 pub fn bresenham(from: (i64, i64), to: (i64, i64)) -> Bresenham {
     Bresenham::new(from, to)
@@ -489,6 +529,28 @@ mod tests {
         assert_eq!(g.neighbours4(0).count(), 2);
         assert_eq!(g.neighbours8(0).count(), 3);
         assert_eq!(g.neighbours8(g.index(1, 1)).count(), 8);
+    }
+
+    #[test]
+    fn the_line_table_holds_bresenhams_lines_to_every_offset_in_reach() {
+        let mut table = LineTable::default();
+        let r = LineTable::REACH;
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let walked: Vec<_> = bresenham((3, -7), (3 + dx, -7 + dy)).collect();
+                let kept: Vec<_> = table
+                    .line((dx, dy))
+                    .expect("within reach")
+                    .iter()
+                    .map(|&(x, y)| (3 + x as i64, -7 + y as i64))
+                    .collect();
+                assert_eq!(kept, walked, "offset ({dx}, {dy})");
+            }
+        }
+        // Asked again, the same lines (now read, not walked).
+        assert_eq!(table.line((r, -1)).map(<[_]>::len), Some(r as usize + 1));
+        assert!(table.line((r + 1, 0)).is_none());
+        assert!(table.line((0, -r - 1)).is_none());
     }
 
     #[test]

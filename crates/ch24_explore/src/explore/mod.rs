@@ -35,6 +35,7 @@ pub use self::config::{
 pub use self::explorer::Explorer;
 pub use self::frontier::{detect_frontiers, frontier_mask, split_frontier, Frontier};
 pub use self::graph_gain::{loop_candidates, GraphGainModel, Prediction, LOOP_CANDIDATES};
+pub(crate) use self::grid::LineTable;
 pub use self::grid::{
     binary_entropy, bresenham, log_odds_of, probability, Bresenham, CellClass, ClassThresholds,
     OccGrid, LOG_ODDS_CLAMP, NEIGHBOURS8, RESOLUTION,

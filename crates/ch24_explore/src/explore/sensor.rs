@@ -16,7 +16,7 @@
 use serde::Serialize;
 
 use crate::explore::World;
-use crate::explore::{bresenham, OccGrid};
+use crate::explore::{bresenham, LineTable, OccGrid};
 use crate::rng::SeededRng;
 
 /// Where the robot is and which way it faces (metres, radians from +x to +y).
@@ -273,19 +273,28 @@ pub fn simulate_scan(
 }
 
 /// Scratch space for [`integrate_scan`]: a per-cell stamp so that each cell
-/// is updated at most once per scan, without a hash set, and the scan's
-/// painted cells.
+/// is updated at most once per scan, without a hash set, the scan's painted
+/// cells, and the beams' lines, kept from scan to scan.
 #[derive(Clone, Debug, Default)]
 pub struct ScanScratch {
+    marks: Marks,
+    /// Each hit beam's walk in pass 1, before its end cell (flat).
+    walked: Vec<u32>,
+    /// Per beam: whether pass 1 found its end, and its span of `walked`.
+    ends: Vec<(bool, usize, usize)>,
+    lines: LineTable,
+}
+
+/// The cells one scan paints, each once.
+#[derive(Clone, Debug, Default)]
+struct Marks {
     stamp: Vec<u32>,
     current: u32,
     /// The cells the last rasterized scan paints, in order: (index, hit).
     painted: Vec<(u32, bool)>,
-    /// Each hit beam's walk in pass 1, before its end cell (flat).
-    walked: Vec<u32>,
 }
 
-impl ScanScratch {
+impl Marks {
     fn begin(&mut self, n: usize) {
         if self.stamp.len() != n {
             self.stamp = vec![0; n];
@@ -297,7 +306,6 @@ impl ScanScratch {
             self.current = 1;
         }
         self.painted.clear();
-        self.walked.clear();
     }
     /// Paints cell `i` unless this scan has painted it already.
     fn paint(&mut self, i: usize, hit: bool) {
@@ -323,7 +331,7 @@ pub fn integrate_scan(
 ) -> usize {
     rasterize(grid, scan, scratch);
     let mut changed = 0;
-    for &(i, hit) in &scratch.painted {
+    for &(i, hit) in &scratch.marks.painted {
         let delta = if hit { model.l_occ } else { model.l_free };
         changed += usize::from(grid.update(i as usize, delta));
     }
@@ -343,7 +351,7 @@ pub fn integrate_scan_into(
 ) {
     rasterize(grid, scan, scratch);
     let c = grid.clamp();
-    for &(i, hit) in &scratch.painted {
+    for &(i, hit) in &scratch.marks.painted {
         let delta = if hit { model.l_occ } else { model.l_free };
         let l = &mut log_odds[i as usize];
         // As `OccGrid::set_log_odds` would: NaN (a model that was never
@@ -354,18 +362,26 @@ pub fn integrate_scan_into(
 }
 
 /// The cells a scan paints, each once and in the order painted, into
-/// `scratch.painted`: first every hit beam's end (a hit outranks another
+/// `scratch.marks.painted`: first every hit beam's end (a hit outranks another
 /// beam's pass-through within one scan), then each beam's free cells up to
 /// (not including) its end. Reads only the grid's geometry.
 fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
-    scratch.begin(grid.len());
+    let ScanScratch {
+        marks,
+        walked,
+        ends,
+        lines,
+    } = scratch;
+    marks.begin(grid.len());
+    walked.clear();
+    ends.clear();
     let origin = grid.world_to_cell([scan.pose.x, scan.pose.y]);
     let half = 0.5 * grid.resolution();
     let (px, py) = (scan.pose.x, scan.pose.y);
     // Squared distance from the pose to a cell centre.
-    let dist2 = |g: &OccGrid, c: (i64, i64)| {
-        let dx = g.origin()[0] + (c.0 as f64 + 0.5) * g.resolution() - px;
-        let dy = g.origin()[1] + (c.1 as f64 + 0.5) * g.resolution() - py;
+    let dist2 = |c: Cell| {
+        let dx = grid.origin()[0] + (c.0 as f64 + 0.5) * grid.resolution() - px;
+        let dy = grid.origin()[1] + (c.1 as f64 + 0.5) * grid.resolution() - py;
         dx * dx + dy * dy
     };
     let reach2 = |range: f64| {
@@ -374,52 +390,97 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
     };
     // Pass 1: each hit beam's end cell. The cells walked before it are kept:
     // pass 2 walks the same line from the origin to the same end.
-    type Cell = (i64, i64);
-    let mut ends: Vec<(Option<Cell>, usize, usize)> = Vec::with_capacity(scan.beams.len());
     for b in &scan.beams {
-        let mut end = None;
-        let from = scratch.walked.len();
+        let mut end = false;
+        let from = walked.len();
         if b.hit {
             let r2 = reach2(b.range);
-            for c in bresenham(origin, b.far).skip(1) {
-                let Some(i) = grid.index_checked(c.0, c.1) else {
-                    break;
-                };
-                if dist2(grid, c) >= r2 {
-                    end = Some(c);
-                    scratch.paint(i, true);
-                    break;
+            walk(lines, grid, origin, b.far, 1, |c, i| {
+                if dist2(c) >= r2 {
+                    end = true;
+                    marks.paint(i, true);
+                    return false;
                 }
-                scratch.walked.push(i as u32);
-            }
+                walked.push(i as u32);
+                true
+            });
         }
-        ends.push((end, from, scratch.walked.len()));
+        ends.push((end, from, walked.len()));
     }
     // Pass 2: free evidence up to (not including) the end.
     let origin_cell = grid.index_checked(origin.0, origin.1);
-    for (b, &(end, from, to)) in scan.beams.iter().zip(&ends) {
-        if end.is_some() {
+    for (b, &(end, from, to)) in scan.beams.iter().zip(ends.iter()) {
+        if end {
             // The origin, then pass 1's walk (every cell of it in the grid).
             let Some(o) = origin_cell else {
                 continue;
             };
-            scratch.paint(o, false);
-            for k in from..to {
-                let i = scratch.walked[k] as usize;
-                scratch.paint(i, false);
+            marks.paint(o, false);
+            for &i in &walked[from..to] {
+                marks.paint(i as usize, false);
             }
             continue;
         }
         let stop_short = b.hit;
         let r2 = reach2(b.range);
-        for c in bresenham(origin, b.far) {
-            let Some(i) = grid.index_checked(c.0, c.1) else {
-                break;
-            };
-            if stop_short && dist2(grid, c) >= r2 {
-                break;
+        walk(lines, grid, origin, b.far, 0, |c, i| {
+            if stop_short && dist2(c) >= r2 {
+                return false;
             }
-            scratch.paint(i, false);
+            marks.paint(i, false);
+            true
+        });
+    }
+}
+
+type Cell = (i64, i64);
+
+/// Visits the cells of Bresenham's line from `from` to `to`, from its
+/// `skip`-th on, with their grid indices, until the first cell off the grid
+/// or until `visit` returns `false`. A line in reach is read from `lines`;
+/// one whose ends are both on the grid lies on it throughout (the line stays
+/// in its ends' bounding box), so its cells go unchecked.
+fn walk(
+    lines: &mut LineTable,
+    grid: &OccGrid,
+    from: Cell,
+    to: Cell,
+    skip: usize,
+    mut visit: impl FnMut(Cell, usize) -> bool,
+) {
+    let Some(line) = lines.line((to.0 - from.0, to.1 - from.1)) else {
+        for c in bresenham(from, to).skip(skip) {
+            let Some(i) = grid.index_checked(c.0, c.1) else {
+                return;
+            };
+            if !visit(c, i) {
+                return;
+            }
+        }
+        return;
+    };
+    let cells = line
+        .get(skip..)
+        .unwrap_or_default()
+        .iter()
+        .map(|&(dx, dy)| (from.0 + i64::from(dx), from.1 + i64::from(dy)));
+    let inside =
+        grid.index_checked(from.0, from.1).is_some() && grid.index_checked(to.0, to.1).is_some();
+    if inside {
+        let w = grid.width() as i64;
+        for c in cells {
+            if !visit(c, (c.1 * w + c.0) as usize) {
+                return;
+            }
+        }
+    } else {
+        for c in cells {
+            let Some(i) = grid.index_checked(c.0, c.1) else {
+                return;
+            };
+            if !visit(c, i) {
+                return;
+            }
         }
     }
 }

@@ -103,6 +103,9 @@ pub struct Slam {
     /// the same bearings (every scan, unless windows drop the beams that meet
     /// glass) is recast with two trigonometric calls, not two per beam.
     directions: Vec<Direction>,
+    /// Each node's hit cells at its estimate, computed on first use and
+    /// kept until an optimization moves the estimates.
+    hits: Vec<Option<Vec<usize>>>,
     stamp: Vec<u32>,
     stamp_now: u32,
 }
@@ -127,6 +130,7 @@ impl Slam {
             closures: Vec::new(),
             true_path: Vec::new(),
             directions: Vec::new(),
+            hits: Vec::new(),
             stamp: Vec::new(),
             stamp_now: 0,
         }
@@ -249,26 +253,28 @@ impl Slam {
             return None;
         }
         let here = self.graph.nodes()[node].estimate;
-        let mine = self.hit_cells(grid, node);
-        if mine.is_empty() {
-            return None;
-        }
-        self.begin_stamp(grid.len());
+        let mut hits = std::mem::take(&mut self.hits);
+        hits.resize(self.graph.node_count(), None);
+        let mine = self.hit_cells(grid, node, &mut hits).to_vec();
         let mut best: Option<(usize, f64)> = None;
-        for j in 0..=node - p.closure_gap {
-            let there = self.graph.nodes()[j].estimate;
-            if here.distance(&there) > p.closure_radius_m {
-                continue;
-            }
-            let theirs = self.hit_cells(grid, j);
-            if theirs.is_empty() {
-                continue;
-            }
-            let overlap = self.overlap(grid, &mine, &theirs);
-            if overlap >= p.closure_overlap && best.is_none_or(|(_, o)| overlap > o) {
-                best = Some((j, overlap));
+        if !mine.is_empty() {
+            self.begin_stamp(grid.len());
+            for j in 0..=node - p.closure_gap {
+                let there = self.graph.nodes()[j].estimate;
+                if here.distance(&there) > p.closure_radius_m {
+                    continue;
+                }
+                let theirs = self.hit_cells(grid, j, &mut hits);
+                if theirs.is_empty() {
+                    continue;
+                }
+                let overlap = self.overlap(grid, &mine, theirs);
+                if overlap >= p.closure_overlap && best.is_none_or(|(_, o)| overlap > o) {
+                    best = Some((j, overlap));
+                }
             }
         }
+        self.hits = hits;
         let (from, _) = best?;
         let truth = self.node_truth[from].between(&self.node_truth[node]);
         let z = noisy_measurement(&truth, &p.closure_sigmas, &mut self.rng);
@@ -280,6 +286,7 @@ impl Slam {
         let mut correction_m = 0.0;
         if let Ok(report) = optimize(&self.graph, &OPTIMIZER) {
             if self.graph.set_estimates(&report.estimates).is_ok() {
+                self.hits.clear();
                 let last = self.graph.nodes()[self.graph.node_count() - 1].estimate;
                 self.estimate = last.compose(&self.since.offset);
                 correction_m = before
@@ -325,11 +332,23 @@ impl Slam {
         }
     }
 
-    /// The grid cells of the hits of node `node`'s scan, at its estimate.
-    fn hit_cells(&self, grid: &OccGrid, node: usize) -> Vec<usize> {
+    /// The grid cells of the hits of node `node`'s scan, at its estimate:
+    /// from `hits` if computed since the estimates last moved.
+    fn hit_cells<'h>(
+        &self,
+        grid: &OccGrid,
+        node: usize,
+        hits: &'h mut [Option<Vec<usize>>],
+    ) -> &'h [usize] {
+        // A node without its scan yet has no hits, and is not remembered so.
         let Some(&k) = self.node_scan.get(node) else {
-            return Vec::new();
+            return &[];
         };
+        hits[node].get_or_insert_with(|| self.cells_hit(grid, k))
+    }
+
+    /// The grid cells of the hits of stored scan `k`, at its node's estimate.
+    fn cells_hit(&self, grid: &OccGrid, k: usize) -> Vec<usize> {
         let s = &self.scans[k];
         let at = self.graph.nodes()[s.node].estimate.compose(&s.offset);
         s.beams
