@@ -428,6 +428,56 @@ impl LineTable {
         let (start, len) = self.spans[k];
         Some(&self.cells[start as usize..(start + len) as usize])
     }
+
+    /// Visits the cells of Bresenham's line from `from` to `to`, from its
+    /// `skip`-th on, with their grid indices, until the first cell off the grid
+    /// or until `visit` returns `false`. A line in reach is read from the table;
+    /// one whose ends are both on the grid lies on it throughout (the line stays
+    /// in its ends' bounding box), so its cells go unchecked.
+    pub(crate) fn walk(
+        &mut self,
+        grid: &OccGrid,
+        from: (i64, i64),
+        to: (i64, i64),
+        skip: usize,
+        mut visit: impl FnMut((i64, i64), usize) -> bool,
+    ) {
+        let Some(line) = self.line((to.0 - from.0, to.1 - from.1)) else {
+            for c in bresenham(from, to).skip(skip) {
+                let Some(i) = grid.index_checked(c.0, c.1) else {
+                    return;
+                };
+                if !visit(c, i) {
+                    return;
+                }
+            }
+            return;
+        };
+        let cells = line
+            .get(skip..)
+            .unwrap_or_default()
+            .iter()
+            .map(|&(dx, dy)| (from.0 + i64::from(dx), from.1 + i64::from(dy)));
+        let inside = grid.index_checked(from.0, from.1).is_some()
+            && grid.index_checked(to.0, to.1).is_some();
+        if inside {
+            let w = grid.width() as i64;
+            for c in cells {
+                if !visit(c, (c.1 * w + c.0) as usize) {
+                    return;
+                }
+            }
+        } else {
+            for c in cells {
+                let Some(i) = grid.index_checked(c.0, c.1) else {
+                    return;
+                };
+                if !visit(c, i) {
+                    return;
+                }
+            }
+        }
+    }
 }
 
 /// Convenience wrapper around [`Bresenham`].

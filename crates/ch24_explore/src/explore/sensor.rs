@@ -395,7 +395,7 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
         let from = walked.len();
         if b.hit {
             let r2 = reach2(b.range);
-            walk(lines, grid, origin, b.far, 1, |c, i| {
+            lines.walk(grid, origin, b.far, 1, |c, i| {
                 if dist2(c) >= r2 {
                     end = true;
                     marks.paint(i, true);
@@ -423,7 +423,7 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
         }
         let stop_short = b.hit;
         let r2 = reach2(b.range);
-        walk(lines, grid, origin, b.far, 0, |c, i| {
+        lines.walk(grid, origin, b.far, 0, |c, i| {
             if stop_short && dist2(c) >= r2 {
                 return false;
             }
@@ -434,56 +434,6 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
 }
 
 type Cell = (i64, i64);
-
-/// Visits the cells of Bresenham's line from `from` to `to`, from its
-/// `skip`-th on, with their grid indices, until the first cell off the grid
-/// or until `visit` returns `false`. A line in reach is read from `lines`;
-/// one whose ends are both on the grid lies on it throughout (the line stays
-/// in its ends' bounding box), so its cells go unchecked.
-fn walk(
-    lines: &mut LineTable,
-    grid: &OccGrid,
-    from: Cell,
-    to: Cell,
-    skip: usize,
-    mut visit: impl FnMut(Cell, usize) -> bool,
-) {
-    let Some(line) = lines.line((to.0 - from.0, to.1 - from.1)) else {
-        for c in bresenham(from, to).skip(skip) {
-            let Some(i) = grid.index_checked(c.0, c.1) else {
-                return;
-            };
-            if !visit(c, i) {
-                return;
-            }
-        }
-        return;
-    };
-    let cells = line
-        .get(skip..)
-        .unwrap_or_default()
-        .iter()
-        .map(|&(dx, dy)| (from.0 + i64::from(dx), from.1 + i64::from(dy)));
-    let inside =
-        grid.index_checked(from.0, from.1).is_some() && grid.index_checked(to.0, to.1).is_some();
-    if inside {
-        let w = grid.width() as i64;
-        for c in cells {
-            if !visit(c, (c.1 * w + c.0) as usize) {
-                return;
-            }
-        }
-    } else {
-        for c in cells {
-            let Some(i) = grid.index_checked(c.0, c.1) else {
-                return;
-            };
-            if !visit(c, i) {
-                return;
-            }
-        }
-    }
-}
 
 #[cfg(test)]
 mod tests {

@@ -317,14 +317,7 @@ impl Slam {
             if let Some(i) = grid.index_checked(x, y) {
                 log_odds[i] = -clamp;
             }
-            let own;
-            let dirs = if same_bearings(&self.directions, &s.beams) {
-                &self.directions
-            } else {
-                own = directions(&s.beams);
-                &own
-            };
-            let scan = recast(grid, &at, s.max_range, &s.beams, dirs);
+            let scan = recast(grid, &at, s.max_range, &s.beams, &self.directions);
             integrate_scan_into(&mut log_odds, grid, &scan, model, scratch);
         }
         for (i, l) in log_odds.into_iter().enumerate() {
@@ -460,8 +453,16 @@ fn same_bearings(dirs: &[Direction], beams: &[Beam]) -> bool {
 }
 
 /// The scan of `beams` measured at `at`: each beam's line is recast from
-/// `at`, its direction the heading's rotation of the bearing's.
-fn recast(grid: &OccGrid, at: &Pose, max_range: f64, beams: &[Beam], dirs: &[Direction]) -> Scan {
+/// `at`, its direction the heading's rotation of the bearing's, taken from
+/// `table` if it holds the beams' bearings (else computed here).
+fn recast(grid: &OccGrid, at: &Pose, max_range: f64, beams: &[Beam], table: &[Direction]) -> Scan {
+    let own;
+    let dirs = if same_bearings(table, beams) {
+        table
+    } else {
+        own = directions(beams);
+        &own
+    };
     let (c, s) = (libm::cos(at.heading), libm::sin(at.heading));
     let beams = beams
         .iter()
