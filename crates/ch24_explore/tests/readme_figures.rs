@@ -14,7 +14,7 @@ use ch24_explore::explore::{ablation, ablation_configured, AblationRow};
 use ch24_explore::explore::{Config, Explorer};
 
 mod common;
-use common::{readme_row as ours, README};
+use common::{readme_row, README};
 
 fn row_cells(row: &AblationRow) -> Vec<String> {
     let median = row
@@ -39,7 +39,7 @@ fn the_ablation_table_is_the_one_the_core_computes() {
         .iter()
         .zip(["lawnmower", "nearest frontier", "utility"])
     {
-        assert_eq!(ours(label, header), row_cells(row), "{label}");
+        assert_eq!(readme_row(label, header), row_cells(row), "{label}");
     }
     // Nearest frontier's stall, as the paragraph under the table counts it.
     let nearest = &table.rows[1];
@@ -62,7 +62,7 @@ fn the_stopping_table_is_the_one_the_core_computes() {
             format!("{:.1} m", s.remaining_m),
             format!("{:.1} %", 100.0 * s.remaining_share),
         ];
-        assert_eq!(ours(&format!("{eps} |"), header), want, "ε = {eps}");
+        assert_eq!(readme_row(&format!("{eps} |"), header), want, "ε = {eps}");
     }
     let full = format!(
         "the full run with the floor off drives\n{:.1} m, clears {:.0} bits",
@@ -120,7 +120,7 @@ fn the_detour_figures_are_the_ones_the_core_computes() {
             format!("`{}`", s.digest),
         ];
         assert_eq!(
-            ours(label, "| policy | success | digest |"),
+            readme_row(label, "| policy | success | digest |"),
             want,
             "{label}"
         );
@@ -160,7 +160,7 @@ fn the_exercise_7_table_is_the_one_the_core_computes() {
             ];
             // The last cell, milliseconds, is this machine's and not checked.
             let row = format!("{layout_label} | {label} |");
-            assert_eq!(ours(&row, header)[..4], want[..], "{row}");
+            assert_eq!(readme_row(&row, header)[..4], want[..], "{row}");
         }
     }
 }
@@ -179,7 +179,7 @@ fn the_d_optimality_figures_are_the_ones_the_core_computes() {
             format!("{:.2} → {:.2}", b.d_opt_before, b.d_opt_after),
             format!("{:.2} → {:.2} m", b.error_before_m, b.error_after_m),
         ];
-        assert_eq!(ours("| ours", after)[1..], want, "{after}");
+        assert_eq!(readme_row("| ours", after)[1..], want, "{after}");
     }
     let closure = worked_example(CHAIN_SEED).unwrap().loop_closure;
     let text = format!(
@@ -207,7 +207,7 @@ fn the_exercise_6_table_is_the_one_the_core_computes() {
                 format!("split over {split} cells")
             };
             let label = format!("{}, {remedy} |", row.policy.as_str());
-            assert_eq!(ours(&label, header), row_cells(row), "{label}");
+            assert_eq!(readme_row(&label, header), row_cells(row), "{label}");
         }
     }
 }

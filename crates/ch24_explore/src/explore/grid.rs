@@ -238,12 +238,18 @@ impl OccGrid {
     }
 
     /// Sets one cell's log odds (clamped). Returns whether the value changed.
-    pub fn set_log_odds(&mut self, i: usize, l: f64) -> bool {
-        let l = if l.is_nan() {
+    /// The value the grid stores for log odds `l`: clamped at its clamp, and
+    /// NaN (evidence from a model that was never validated) as 0.
+    pub fn clamped(&self, l: f64) -> f64 {
+        if l.is_nan() {
             0.0
         } else {
             l.clamp(-self.clamp, self.clamp)
-        };
+        }
+    }
+
+    pub fn set_log_odds(&mut self, i: usize, l: f64) -> bool {
+        let l = self.clamped(l);
         if l.to_bits() == self.log_odds[i].to_bits() {
             return false;
         }
@@ -442,11 +448,10 @@ impl LineTable {
         skip: usize,
         mut visit: impl FnMut((i64, i64), usize) -> bool,
     ) {
+        // Cells of the grid in line order, up to the first one off it.
+        let on_grid = |c: (i64, i64)| grid.index_checked(c.0, c.1).map(|i| (c, i));
         let Some(line) = self.line((to.0 - from.0, to.1 - from.1)) else {
-            for c in bresenham(from, to).skip(skip) {
-                let Some(i) = grid.index_checked(c.0, c.1) else {
-                    return;
-                };
+            for (c, i) in bresenham(from, to).skip(skip).map_while(on_grid) {
                 if !visit(c, i) {
                     return;
                 }
@@ -458,9 +463,7 @@ impl LineTable {
             .unwrap_or_default()
             .iter()
             .map(|&(dx, dy)| (from.0 + i64::from(dx), from.1 + i64::from(dy)));
-        let inside = grid.index_checked(from.0, from.1).is_some()
-            && grid.index_checked(to.0, to.1).is_some();
-        if inside {
+        if on_grid(from).is_some() && on_grid(to).is_some() {
             let w = grid.width() as i64;
             for c in cells {
                 if !visit(c, (c.1 * w + c.0) as usize) {
@@ -468,10 +471,7 @@ impl LineTable {
                 }
             }
         } else {
-            for c in cells {
-                let Some(i) = grid.index_checked(c.0, c.1) else {
-                    return;
-                };
+            for (c, i) in cells.map_while(on_grid) {
                 if !visit(c, i) {
                     return;
                 }

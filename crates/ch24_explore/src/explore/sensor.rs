@@ -350,14 +350,10 @@ pub fn integrate_scan_into(
     scratch: &mut ScanScratch,
 ) {
     rasterize(grid, scan, scratch);
-    let c = grid.clamp();
     for &(i, hit) in &scratch.marks.painted {
         let delta = if hit { model.l_occ } else { model.l_free };
         let l = &mut log_odds[i as usize];
-        // As `OccGrid::set_log_odds` would: NaN (a model that was never
-        // validated) becomes 0, anything else is clamped.
-        let v = *l + delta;
-        *l = if v.is_nan() { 0.0 } else { v.clamp(-c, c) };
+        *l = grid.clamped(*l + delta);
     }
 }
 
