@@ -55,11 +55,11 @@ pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
     mark
 }
 
-/// The frontier regions of `grid` with `min_size` cells or more, in an order
+/// The frontier regions of `belief` with `min_size` cells or more, in an order
 /// fixed by the grid alone (no hash-map order).
-pub fn detect_frontiers(grid: &OccGrid, th: &ClassThresholds, min_size: usize) -> Vec<Frontier> {
-    let mark = frontier_mask(grid, th);
-    let (w, h) = (grid.width() as i64, grid.height() as i64);
+pub fn detect_frontiers(belief: &OccGrid, th: &ClassThresholds, min_size: usize) -> Vec<Frontier> {
+    let mark = frontier_mask(belief, th);
+    let (w, h) = (belief.width() as i64, belief.height() as i64);
     let mut seen = vec![false; mark.len()];
     let mut out = Vec::new();
     let mut queue = std::collections::VecDeque::new();
@@ -90,7 +90,7 @@ pub fn detect_frontiers(grid: &OccGrid, th: &ClassThresholds, min_size: usize) -
             continue;
         }
         members.sort_unstable();
-        out.push(region(grid, &members));
+        out.push(region(belief, &members));
     }
     out
 }
