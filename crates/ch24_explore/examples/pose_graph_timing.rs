@@ -12,9 +12,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use ch24_explore::dopt::{
-    a_opt_from, criteria, e_opt_from, envelope_entries, factor_envelope, information_factor_with,
-    manhattan_world, minimum_degree, Envelope, FactorMethod, InformationFactor, OrderingBudget,
-    PoseGraph,
+    a_opt_from, approximate_minimum_degree, criteria, e_opt_from, envelope_entries, factor_blocks,
+    factor_envelope, information_factor_with, manhattan_world, Envelope, FactorMethod,
+    InformationFactor, PoseGraph,
 };
 
 fn arg(args: &[String], name: &str, default: usize) -> Result<usize, String> {
@@ -78,17 +78,16 @@ fn main() -> ExitCode {
             graph.factors().len(),
             envelope_entries(&graph.envelope_first_blocks())
         );
+        let adjacency = graph.free_adjacency();
         let start = Instant::now();
-        let budget = OrderingBudget {
-            factor_blocks: usize::MAX,
-            work: usize::MAX,
-        };
-        let ordering = minimum_degree(&graph.free_adjacency(), budget)
-            .map_err(|_| "unbounded ordering".to_string())?;
+        let order = approximate_minimum_degree(&adjacency);
+        let t_order = ms(start);
+        let start = Instant::now();
+        let blocks = factor_blocks(&adjacency, usize::MAX).map_err(|_| "unbounded count")?;
+        let t_count = ms(start);
         println!(
-            "ordering alone {:.1} ms: {} off-diagonal blocks",
-            ms(start),
-            ordering.factor_blocks
+            "ordering alone {t_order:.1} ms ({} poses); ordering and symbolic count {t_count:.1} ms: {blocks} off-diagonal blocks",
+            order.len()
         );
         let start = Instant::now();
         let c = criteria(&graph).map_err(|e| e.to_string())?;

@@ -4,6 +4,7 @@ mod common;
 
 use ch24_explore::dopt::Pose2;
 use ch24_explore::dopt::{a_opt_from, e_opt_from, information_factor_with, FactorMethod};
+use ch24_explore::dopt::{approximate_minimum_degree, factor_blocks};
 use ch24_explore::dopt::{chi2, optimize, GaussNewton};
 use ch24_explore::dopt::{
     criteria, envelope_entries, envelope_information_factor, factor_log_det, graph_log_det,
@@ -137,6 +138,40 @@ proptest! {
             }
         }
         prop_assert!(inside >= 6 * z.dim() / 3, "every diagonal block is inside");
+    }
+
+    #[test]
+    fn the_ordering_is_a_permutation_and_the_symbolic_count_is_the_fill_of_eliminating_in_it(seed in any::<u64>(), n in 1usize..40, edges in 0usize..120) {
+        let mut rng = SeededRng::new(seed);
+        let mut adjacency = vec![Vec::new(); n];
+        for _ in 0..edges {
+            let (a, b) = (rng.below(n as u64) as usize, rng.below(n as u64) as usize);
+            adjacency[a].push(b);
+            adjacency[b].push(a);
+        }
+        let order = approximate_minimum_degree(&adjacency);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        prop_assert_eq!(sorted, (0..n).collect::<Vec<_>>());
+        // Eliminate explicitly in that order: each vertex's remaining neighbours become a clique.
+        let mut neighbours: Vec<std::collections::BTreeSet<usize>> = adjacency
+            .iter()
+            .enumerate()
+            .map(|(v, l)| l.iter().copied().filter(|&u| u != v).collect())
+            .collect();
+        let mut fill = 0;
+        for &v in &order {
+            let clique: Vec<usize> = std::mem::take(&mut neighbours[v]).into_iter().collect();
+            fill += clique.len();
+            for &u in &clique {
+                neighbours[u].remove(&v);
+                neighbours[u].extend(clique.iter().copied().filter(|&w| w != u));
+            }
+        }
+        prop_assert_eq!(factor_blocks(&adjacency, usize::MAX), Ok(fill));
+        if fill > 0 {
+            prop_assert!(factor_blocks(&adjacency, fill - 1).is_err());
+        }
     }
 
     #[test]
@@ -328,10 +363,10 @@ fn a_street_grid_s_sparse_criteria_are_pinned_to_their_bits() {
     assert_eq!(
         [c.log_det, c.d_opt, c.a_opt, c.e_opt],
         [
-            8633.800103655276,
-            1356.7746533597347,
-            103.45939695547474,
-            0.1239650643016628
+            8633.800103655254,
+            1356.7746533597094,
+            103.45939695547987,
+            0.12396506430167178
         ]
     );
 }

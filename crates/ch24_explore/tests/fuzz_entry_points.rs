@@ -88,9 +88,10 @@ proptest! {
 
 #[test]
 fn a_g2o_graph_too_large_to_factor_is_refused_with_a_message() {
-    // 2500 poses in a chain, each also tied to four poses drawn at random: an expander,
-    // whose factor is nearly dense in any ordering (~28 M entries).
-    let n = 2500u64;
+    // 4000 poses in a chain, each also tied to four poses drawn at random: an expander,
+    // whose factor has a dense core in any ordering (in approximate-minimum-degree order,
+    // 7.6 M entries at 2500 poses; at 4000, past the limit of 16.8 M).
+    let n = 4000u64;
     let mut text = String::new();
     for i in 0..n {
         text.push_str(&format!("VERTEX_SE2 {i} {} 0 0\n", i as f64 * 0.1));

@@ -243,10 +243,10 @@ fn a_g2o_graph_is_drawn_from_its_estimates_with_edges_by_kind() {
 /// The native criteria of `manhattan_world(400, 600, 2)`, which the entry point factors
 /// sparsely (tests/dopt_properties.rs pins the same values natively).
 const STREET_GRID: [f64; 4] = [
-    8633.800103655276,
-    1356.7746533597347,
-    103.45939695547474,
-    0.1239650643016628,
+    8633.800103655254,
+    1356.7746533597094,
+    103.45939695547987,
+    0.12396506430167178,
 ];
 
 #[wasm_bindgen_test]

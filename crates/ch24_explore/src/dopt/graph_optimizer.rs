@@ -5,7 +5,7 @@
 //! reduce to the chapter's `(−Ad(Z⁻¹), I)` when the residual is zero, so the
 //! Hessian at the solution is the Ω the criteria score. Each step solves with
 //! the factor `optimality` would choose for the graph (the envelope while it is
-//! narrow, else the sparse Cholesky in minimum-degree order), in a fixed
+//! narrow, else the sparse Cholesky in approximate-minimum-degree order), in a fixed
 //! order: the result is deterministic to the bit.
 
 use nalgebra::{Matrix3, Vector3};

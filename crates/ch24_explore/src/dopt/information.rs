@@ -6,7 +6,7 @@
 //! Two factorisations, one entry point ([`information_factor`]) choosing: the
 //! envelope below, for the graphs whose envelope is narrow (chains with a few
 //! closures, every graph of the chapter's figures), and the sparse Cholesky in
-//! minimum-degree order (`sparse_cholesky`) for the rest, where long loop
+//! approximate-minimum-degree order (`sparse_cholesky`) for the rest, where long loop
 //! closures make the envelope nearly dense.
 //!
 //! Ω is factored by an *envelope* (skyline) Cholesky over the node ordering:
@@ -18,8 +18,9 @@
 
 use nalgebra::{DMatrix, Matrix3};
 
-use crate::dopt::ordering::minimum_degree;
-use crate::dopt::sparse_cholesky::{ordering_budget, sparse_entries, SparseFactor, SparseFailure};
+use crate::dopt::sparse_cholesky::{
+    blocks_within, factor_blocks, sparse_entries, SparseFactor, SparseFailure,
+};
 use crate::dopt::{GraphError, Information, PoseGraph};
 
 const COMPONENT: [&str; 3] = ["x", "y", "theta"];
@@ -370,11 +371,11 @@ pub fn factor_entries(graph: &PoseGraph) -> Result<usize, GraphError> {
         return Ok(envelope_entries(&graph.envelope_first_blocks()));
     }
     let n = graph.free_node_count();
-    minimum_degree(
+    factor_blocks(
         &graph.free_adjacency(),
-        ordering_budget(n, MAX_FACTOR_ENTRIES),
+        blocks_within(n, MAX_FACTOR_ENTRIES),
     )
-    .map(|o| sparse_entries(n, o.factor_blocks))
+    .map(|blocks| sparse_entries(n, blocks))
     .map_err(|blocks| GraphError::FactorTooLarge {
         entries: sparse_entries(n, blocks),
         limit: MAX_FACTOR_ENTRIES,
@@ -386,7 +387,7 @@ pub fn factor_entries(graph: &PoseGraph) -> Result<usize, GraphError> {
 pub const MAX_FACTOR_ENTRIES: usize = 1 << 24;
 
 /// Checks connectivity, assembles Ω's blocks and factors them by the sparse
-/// Cholesky in minimum-degree order.
+/// Cholesky in approximate-minimum-degree order.
 pub fn sparse_information_factor(graph: &PoseGraph) -> Result<SparseFactor, GraphError> {
     graph.check_connected()?;
     sparse_factor_of(graph, &graph.information_blocks())

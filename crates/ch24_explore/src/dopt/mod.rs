@@ -41,7 +41,7 @@ pub use self::optimality::{
     e_opt_from, e_optimality, ellipse_from_covariance, factor_log_det, graph_log_det,
     log_det_with_factor, loop_closure_increment, marginal_covariances, CovarianceEllipse, Criteria,
 };
-pub use self::ordering::{minimum_degree, Ordering, OrderingBudget};
+pub use self::ordering::approximate_minimum_degree;
 pub use self::pose_graph::{
     information_from_sigmas, is_spd, Factor, FactorKind, GraphError, Information, Node, PoseGraph,
     Sigmas,
@@ -51,7 +51,7 @@ pub use self::selected_inverse::SelectedInverse;
 pub use self::simulate::{
     manhattan_world, noisy_measurement, random_odometry_chain, random_tree, simulate_odometry,
 };
-pub use self::sparse_cholesky::{sparse_entries, SparseFactor, SparseFailure};
+pub use self::sparse_cholesky::{factor_blocks, sparse_entries, SparseFactor, SparseFailure};
 pub use self::worked_example::{
     worked_example, ChainRow, LoopClosureCheck, WorkedExample, CHAIN_SEED, CHAIN_STEPS,
 };

@@ -7,11 +7,12 @@
 //! and simplicial: no supernodes, so each step is a handful of 3×3 products in
 //! a fixed order, with the same bits on every target. The symbolic pass counts
 //! each column before the numeric pass fills it, so memory is exactly the
-//! factor's non-zeros plus O(n) workspace.
+//! factor's non-zeros plus O(n) workspace, and a factor over its limit is
+//! refused before any of it is allocated.
 
 use nalgebra::Matrix3;
 
-use crate::dopt::ordering::{minimum_degree, OrderingBudget};
+use crate::dopt::ordering::approximate_minimum_degree;
 
 const NONE: usize = usize::MAX;
 
@@ -20,8 +21,8 @@ const NONE: usize = usize::MAX;
 pub enum SparseFailure {
     /// A pivot that is not clearly positive, at this (original) block and component.
     Pivot { block: usize, component: usize },
-    /// The factor would store more scalar entries than allowed (a lower bound when the
-    /// ordering gave up early).
+    /// The factor would store more scalar entries than allowed (a lower bound: the
+    /// count stops once past the limit).
     TooLarge { entries: usize },
 }
 
@@ -31,20 +32,99 @@ pub fn sparse_entries(n: usize, off_diagonal: usize) -> usize {
     9 * off_diagonal + 6 * n
 }
 
-/// The ordering's limits for a factor of at most `max_entries` scalar entries over `n` blocks.
-pub fn ordering_budget(n: usize, max_entries: usize) -> OrderingBudget {
-    OrderingBudget {
-        factor_blocks: max_entries.saturating_sub(6 * n) / 9,
-        // Clique updates beyond this many adjacency entries mean a nearly dense factor.
-        work: 512 * (max_entries / 9),
+/// The most strictly-lower blocks a factor of `n` blocks may have within `max_entries`
+/// scalar entries: [`sparse_entries`] inverted.
+pub fn blocks_within(n: usize, max_entries: usize) -> usize {
+    max_entries.saturating_sub(6 * n) / 9
+}
+
+/// The strictly-lower pattern of a symmetric matrix in the factor's order: block
+/// row k has the columns `cols[ptr[k]..ptr[k + 1]]`, all < k.
+struct LowerPattern {
+    ptr: Vec<usize>,
+    cols: Vec<usize>,
+}
+
+impl LowerPattern {
+    /// The pattern of the graph with these adjacency lists, renumbered by `position`.
+    fn of_graph(adjacency: &[Vec<usize>], position: &[usize]) -> Self {
+        let mut rows: Vec<Vec<usize>> = vec![Vec::new(); adjacency.len()];
+        for (u, list) in adjacency.iter().enumerate() {
+            for &v in list {
+                let (pu, pv) = (position[u], position[v]);
+                if pv < pu {
+                    rows[pu].push(pv);
+                }
+            }
+        }
+        let mut ptr = Vec::with_capacity(rows.len() + 1);
+        let mut cols = Vec::new();
+        ptr.push(0);
+        for mut row in rows {
+            row.sort_unstable();
+            row.dedup();
+            cols.extend(row);
+            ptr.push(cols.len());
+        }
+        Self { ptr, cols }
     }
+
+    fn row(&self, k: usize) -> &[usize] {
+        &self.cols[self.ptr[k]..self.ptr[k + 1]]
+    }
+}
+
+/// The blocks of L's columns in this order, counted row by row; `Err` with the count
+/// so far once it passes `max_blocks`.
+fn column_counts(
+    a: &LowerPattern,
+    parent: &[usize],
+    max_blocks: usize,
+) -> Result<Vec<usize>, usize> {
+    let n = parent.len();
+    let mut flag = vec![NONE; n];
+    let mut path = Vec::new();
+    let mut pattern = Vec::new();
+    let mut counts = vec![0usize; n];
+    let mut total = 0usize;
+    for k in 0..n {
+        row_pattern(a, parent, k, &mut flag, &mut path, &mut pattern);
+        total += pattern.len();
+        if total > max_blocks {
+            return Err(total);
+        }
+        for &j in &pattern {
+            counts[j] += 1;
+        }
+    }
+    Ok(counts)
+}
+
+/// The strictly-lower blocks of the factor of the graph with these adjacency lists,
+/// in its approximate-minimum-degree order (no numeric work); `Err` with a lower
+/// bound once past `max_blocks`.
+pub fn factor_blocks(adjacency: &[Vec<usize>], max_blocks: usize) -> Result<usize, usize> {
+    let perm = approximate_minimum_degree(adjacency);
+    let position = positions(&perm);
+    let a = LowerPattern::of_graph(adjacency, &position);
+    let parent = elimination_tree(&a);
+    column_counts(&a, &parent, max_blocks).map(|c| c.iter().sum())
+}
+
+/// `position[perm[k]] = k`.
+fn positions(perm: &[usize]) -> Vec<usize> {
+    let mut position = vec![0; perm.len()];
+    for (k, &b) in perm.iter().enumerate() {
+        position[b] = k;
+    }
+    position
 }
 
 /// The lower triangle of a block-symmetric matrix in the factor's order: for each
 /// block row k, the columns j < k with their summed blocks, and the diagonal block.
 struct LowerRows {
-    ptr: Vec<usize>,
-    cols: Vec<usize>,
+    pattern: LowerPattern,
+    /// `vals[p]` is the block at `pattern.cols[p]`.
     vals: Vec<Matrix3<f64>>,
     diag: Vec<Matrix3<f64>>,
 }
@@ -86,15 +166,10 @@ impl LowerRows {
             ptr[k + 1] += ptr[k];
         }
         Self {
-            ptr,
-            cols,
+            pattern: LowerPattern { ptr, cols },
             vals,
             diag,
         }
-    }
-
-    fn row(&self, k: usize) -> core::ops::Range<usize> {
-        self.ptr[k]..self.ptr[k + 1]
     }
 }
 
@@ -113,11 +188,12 @@ pub struct SparseFactor {
 }
 
 /// Elimination tree of the lower rows (Liu's algorithm with path compression).
-fn elimination_tree(a: &LowerRows, n: usize) -> Vec<usize> {
+fn elimination_tree(a: &LowerPattern) -> Vec<usize> {
+    let n = a.ptr.len() - 1;
     let mut parent = vec![NONE; n];
     let mut ancestor = vec![NONE; n];
     for k in 0..n {
-        for &j in &a.cols[a.row(k)] {
+        for &j in a.row(k) {
             let mut i = j;
             while i != NONE && i < k {
                 let next = ancestor[i];
@@ -135,7 +211,7 @@ fn elimination_tree(a: &LowerRows, n: usize) -> Vec<usize> {
 /// The pattern of block row k of L (columns j < k), in a topological order of the
 /// elimination tree, written to `out`. `flag` marks visited nodes with k.
 fn row_pattern(
-    a: &LowerRows,
+    a: &LowerPattern,
     parent: &[usize],
     k: usize,
     flag: &mut [usize],
@@ -144,7 +220,7 @@ fn row_pattern(
 ) {
     out.clear();
     flag[k] = k;
-    for &j in &a.cols[a.row(k)] {
+    for &j in a.row(k) {
         path.clear();
         let mut i = j;
         while flag[i] != k {
@@ -210,31 +286,15 @@ impl SparseFactor {
         blocks: &[(usize, usize, Matrix3<f64>)],
         max_entries: usize,
     ) -> Result<Self, SparseFailure> {
-        let ordering =
-            minimum_degree(adjacency, ordering_budget(n, max_entries)).map_err(|blocks| {
-                SparseFailure::TooLarge {
-                    entries: sparse_entries(n, blocks),
-                }
-            })?;
-        let perm = ordering.order;
-        let mut position = vec![0; n];
-        for (k, &b) in perm.iter().enumerate() {
-            position[b] = k;
-        }
+        let perm = approximate_minimum_degree(adjacency);
+        let position = positions(&perm);
         let a = LowerRows::assemble(n, &position, blocks);
-        let parent = elimination_tree(&a, n);
-
-        // Symbolic: the count of each column of L.
-        let mut flag = vec![NONE; n];
-        let mut path = Vec::new();
-        let mut pattern = Vec::new();
-        let mut counts = vec![0usize; n];
-        for k in 0..n {
-            row_pattern(&a, &parent, k, &mut flag, &mut path, &mut pattern);
-            for &j in &pattern {
-                counts[j] += 1;
-            }
-        }
+        let parent = elimination_tree(&a.pattern);
+        let counts = column_counts(&a.pattern, &parent, blocks_within(n, max_entries)).map_err(
+            |blocks| SparseFailure::TooLarge {
+                entries: sparse_entries(n, blocks),
+            },
+        )?;
         let mut col_ptr = vec![0; n + 1];
         for j in 0..n {
             col_ptr[j + 1] = col_ptr[j] + counts[j];
@@ -248,11 +308,12 @@ impl SparseFactor {
         let mut diag_inv = vec![Matrix3::zeros(); n];
         let mut next = col_ptr[..n].to_vec();
         let mut x = vec![Matrix3::zeros(); n];
-        flag.fill(NONE);
+        let mut flag = vec![NONE; n];
+        let (mut path, mut pattern) = (Vec::new(), Vec::new());
         for k in 0..n {
-            row_pattern(&a, &parent, k, &mut flag, &mut path, &mut pattern);
-            for p in a.row(k) {
-                x[a.cols[p]] = a.vals[p];
+            row_pattern(&a.pattern, &parent, k, &mut flag, &mut path, &mut pattern);
+            for p in a.pattern.ptr[k]..a.pattern.ptr[k + 1] {
+                x[a.pattern.cols[p]] = a.vals[p];
             }
             let mut d = a.diag[k];
             for &j in &pattern {
