@@ -172,6 +172,14 @@ proptest! {
         if fill > 0 {
             prop_assert!(factor_blocks(&adjacency, fill - 1).is_err());
         }
+        // Each edge listed at its smaller end only is the same graph.
+        let one_sided: Vec<Vec<usize>> = adjacency
+            .iter()
+            .enumerate()
+            .map(|(v, l)| l.iter().copied().filter(|&u| u >= v).collect())
+            .collect();
+        prop_assert_eq!(approximate_minimum_degree(&one_sided), order);
+        prop_assert_eq!(factor_blocks(&one_sided, usize::MAX), Ok(fill));
     }
 
     #[test]

@@ -42,21 +42,23 @@ enum Node {
     Gone,
 }
 
-/// The elimination order of the graph with the given adjacency lists (self loops
-/// and repeats are ignored): `order[k]` is the vertex eliminated k-th.
+/// The elimination order of the graph with the given adjacency lists (an edge may be
+/// listed at one end or both; self loops and repeats are ignored): `order[k]` is the
+/// vertex eliminated k-th.
 pub fn approximate_minimum_degree(adjacency: &[Vec<usize>]) -> Vec<usize> {
     let n = adjacency.len();
     // vars[i]: original neighbours of variable i not yet joined to it by an element.
-    let mut vars: Vec<Vec<usize>> = adjacency
-        .iter()
-        .enumerate()
-        .map(|(v, list)| {
-            let mut l: Vec<usize> = list.iter().copied().filter(|&u| u != v).collect();
-            l.sort_unstable();
-            l.dedup();
-            l
-        })
-        .collect();
+    let mut vars: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (v, list) in adjacency.iter().enumerate() {
+        for &u in list.iter().filter(|&&u| u != v) {
+            vars[v].push(u);
+            vars[u].push(v);
+        }
+    }
+    for l in &mut vars {
+        l.sort_unstable();
+        l.dedup();
+    }
     // elems[i]: the elements of variable i; members[e]: the variables of element e.
     let mut elems: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
@@ -83,6 +85,7 @@ pub fn approximate_minimum_degree(adjacency: &[Vec<usize>]) -> Vec<usize> {
     let mut order = Vec::with_capacity(n);
     let mut left = n;
     let mut lp: Vec<usize> = Vec::new();
+    let mut by_hash: Vec<(usize, usize)> = Vec::new();
     let mut step = 0usize;
     let eliminate = |v: usize, order: &mut Vec<usize>, next: &[usize]| {
         let mut m = v;
@@ -176,7 +179,8 @@ pub fn approximate_minimum_degree(adjacency: &[Vec<usize>]) -> Vec<usize> {
         lp.retain(|&i| node[i] == Node::Variable);
 
         // Supervariables: among equal hashes, equal lists merge into the first.
-        let mut by_hash: Vec<(usize, usize)> = lp.iter().map(|&i| (hash[i], i)).collect();
+        by_hash.clear();
+        by_hash.extend(lp.iter().map(|&i| (hash[i], i)));
         by_hash.sort_unstable();
         let mut g = 0;
         while g < by_hash.len() {

@@ -46,14 +46,15 @@ struct LowerPattern {
 }
 
 impl LowerPattern {
-    /// The pattern of the graph with these adjacency lists, renumbered by `position`.
+    /// The pattern of the graph with these adjacency lists (an edge at one end or both),
+    /// renumbered by `position`.
     fn of_graph(adjacency: &[Vec<usize>], position: &[usize]) -> Self {
         let mut rows: Vec<Vec<usize>> = vec![Vec::new(); adjacency.len()];
         for (u, list) in adjacency.iter().enumerate() {
             for &v in list {
                 let (pu, pv) = (position[u], position[v]);
-                if pv < pu {
-                    rows[pu].push(pv);
+                if pv != pu {
+                    rows[pu.max(pv)].push(pu.min(pv));
                 }
             }
         }
