@@ -42,9 +42,9 @@ enum Node {
     Gone,
 }
 
-/// The elimination order of the graph with the given adjacency lists (an edge may be
-/// listed at one end or both; self loops and repeats are ignored): `order[k]` is the
-/// vertex eliminated k-th.
+/// The elimination order of the graph with the given adjacency lists, whose entries
+/// are vertices below `adjacency.len()` (an edge may be listed at one end or both; self
+/// loops and repeats are ignored): `order[k]` is the vertex eliminated k-th.
 pub fn approximate_minimum_degree(adjacency: &[Vec<usize>]) -> Vec<usize> {
     let n = adjacency.len();
     // vars[i]: original neighbours of variable i not yet joined to it by an element.
