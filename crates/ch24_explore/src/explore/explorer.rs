@@ -617,6 +617,7 @@ impl Explorer {
                 &truth,
                 &self.config.sensor,
                 &mut self.rng,
+                &mut self.scan_scratch,
             );
             slam.integrate(
                 &mut self.grid,
@@ -633,6 +634,7 @@ impl Explorer {
             &pose,
             &self.config.sensor,
             &mut self.rng,
+            &mut self.scan_scratch,
         );
         integrate_scan(
             &mut self.grid,

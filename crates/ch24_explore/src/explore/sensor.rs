@@ -16,7 +16,7 @@
 use serde::Serialize;
 
 use crate::explore::World;
-use crate::explore::{bresenham, LineTable, OccGrid};
+use crate::explore::{LineTable, OccGrid};
 use crate::rng::SeededRng;
 
 /// Where the robot is and which way it faces (metres, radians from +x to +y).
@@ -212,27 +212,24 @@ pub struct Scan {
     pub beams: Vec<Beam>,
 }
 
-/// Casts every beam through the true world. Randomness: one Gaussian draw
-/// per beam that hits, in beam order.
+/// Casts every beam through the true world, along the lines of `scratch`'s
+/// table. Randomness: one Gaussian draw per beam that hits, in beam order.
 pub fn simulate_scan(
     world: &World,
     grid: &OccGrid,
     pose: &Pose,
     sensor: &RangeSensor,
     rng: &mut SeededRng,
+    scratch: &mut ScanScratch,
 ) -> Scan {
     let origin = grid.world_to_cell([pose.x, pose.y]);
     let mut beams = Vec::with_capacity(sensor.n_beams);
     for k in 0..sensor.n_beams {
         let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
         let end = beam_end(grid, pose, bearing, sensor.max_range);
-        let mut hit = None;
-        for c in bresenham(origin, end).skip(1) {
-            if world.is_wall(c.0, c.1) {
-                hit = Some(c);
-                break;
-            }
-        }
+        let hit = scratch
+            .lines
+            .first(origin, end, 1, |(x, y)| world.is_wall(x, y));
         if hit.is_some_and(|(x, y)| world.is_glass(x, y)) {
             continue; // no echo: nothing to integrate
         }
@@ -272,9 +269,9 @@ pub fn simulate_scan(
     }
 }
 
-/// Scratch space for [`integrate_scan`]: a per-cell stamp so that each cell
-/// is updated at most once per scan, without a hash set, the scan's painted
-/// cells, and the beams' lines, kept from scan to scan.
+/// Scratch space for [`simulate_scan`] and [`integrate_scan`]: a per-cell
+/// stamp so that each cell is updated at most once per scan, without a hash
+/// set, the scan's painted cells, and the beams' lines, kept from scan to scan.
 #[derive(Clone, Debug, Default)]
 pub struct ScanScratch {
     marks: Marks,
@@ -282,6 +279,10 @@ pub struct ScanScratch {
     walked: Vec<u32>,
     /// Per beam: whether pass 1 found its end, and its span of `walked`.
     ends: Vec<(bool, usize, usize)>,
+    /// Per column and per row of the grid, the squared offset of its cell
+    /// centres from the scan's pose along that axis.
+    dx2: Vec<f64>,
+    dy2: Vec<f64>,
     lines: LineTable,
 }
 
@@ -366,6 +367,8 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
         marks,
         walked,
         ends,
+        dx2,
+        dy2,
         lines,
     } = scratch;
     marks.begin(grid.len());
@@ -373,13 +376,19 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
     ends.clear();
     let origin = grid.world_to_cell([scan.pose.x, scan.pose.y]);
     let half = 0.5 * grid.resolution();
-    let (px, py) = (scan.pose.x, scan.pose.y);
-    // Squared distance from the pose to a cell centre.
-    let dist2 = |c: Cell| {
-        let dx = grid.origin()[0] + (c.0 as f64 + 0.5) * grid.resolution() - px;
-        let dy = grid.origin()[1] + (c.1 as f64 + 0.5) * grid.resolution() - py;
-        dx * dx + dy * dy
+    // Squared distance from the pose to the centre of a cell on the grid (the
+    // walks visit no other): each axis's square is the same for a whole
+    // column or row, so it is computed once per column and per row.
+    let squares = |out: &mut Vec<f64>, n: usize, origin: f64, at: f64| {
+        out.clear();
+        out.extend((0..n).map(|k| {
+            let d = origin + (k as f64 + 0.5) * grid.resolution() - at;
+            d * d
+        }));
     };
+    squares(dx2, grid.width(), grid.origin()[0], scan.pose.x);
+    squares(dy2, grid.height(), grid.origin()[1], scan.pose.y);
+    let dist2 = |c: Cell| dx2[c.0 as usize] + dy2[c.1 as usize];
     let reach2 = |range: f64| {
         let r = (range - half).max(0.0);
         r * r
@@ -451,11 +460,10 @@ mod tests {
             max_range: 3.0,
             noise_sigma: 0.0,
         };
-        let mut rng = SeededRng::new(1);
-        let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
+        let (mut rng, mut scratch) = (SeededRng::new(1), ScanScratch::default());
+        let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng, &mut scratch);
         assert!(scan.beams[0].hit);
         assert!((scan.beams[0].range - 8.0 * RESOLUTION).abs() < 1e-12);
-        let mut scratch = ScanScratch::default();
         let th = ClassThresholds::default();
         // The default model is timid: one pass leaves a cell unknown, two make it free.
         integrate_scan(&mut grid, &scan, &InverseModel::default(), &mut scratch);
@@ -492,7 +500,7 @@ mod tests {
                 let x = rng.below(grid.width() as u64) as usize;
                 let y = rng.below(grid.height() as u64) as usize;
                 let pose = Pose::at_cell(&grid, (x, y), k as f64 * 0.37);
-                let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng);
+                let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut rng, &mut scratch);
                 integrate_scan_into(&mut apart, &grid, &scan, &model, &mut scratch);
                 integrate_scan(&mut grid, &scan, &model, &mut scratch);
             }
@@ -523,7 +531,14 @@ mod tests {
             max_range: 1.5,
             noise_sigma: 0.0,
         };
-        let scan = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(3));
+        let scan = simulate_scan(
+            &world,
+            &grid,
+            &pose,
+            &sensor,
+            &mut SeededRng::new(3),
+            &mut ScanScratch::default(),
+        );
         assert!(!scan.beams[0].hit);
         integrate_scan(
             &mut grid,
@@ -541,8 +556,18 @@ mod tests {
         let s = world.start();
         let pose = Pose::at_cell(&grid, (s.0, s.1), 0.3);
         let sensor = RangeSensor::default();
-        let a = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));
-        let b = simulate_scan(&world, &grid, &pose, &sensor, &mut SeededRng::new(9));
+        let cast = |seed| {
+            let mut rng = SeededRng::new(seed);
+            simulate_scan(
+                &world,
+                &grid,
+                &pose,
+                &sensor,
+                &mut rng,
+                &mut ScanScratch::default(),
+            )
+        };
+        let (a, b) = (cast(9), cast(9));
         assert_eq!(a, b);
     }
 }
