@@ -295,9 +295,11 @@ impl OccGrid {
 
     /// Number of cells classified free or occupied.
     pub fn resolved_count(&self, th: &ClassThresholds) -> usize {
+        // `|`, not `||`: both tests on every cell, and no branch, so the
+        // loop runs over several cells at a time.
         self.prob
             .iter()
-            .map(|&p| usize::from(p < th.free_below || p > th.occupied_above))
+            .map(|&p| usize::from((p < th.free_below) | (p > th.occupied_above)))
             .sum()
     }
 

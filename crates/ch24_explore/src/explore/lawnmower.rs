@@ -124,7 +124,7 @@ impl Lawnmower {
             };
             let here = d2(cell);
             let mut best: Option<(i64, f64, usize)> = None;
-            for (i, &c) in nav.costs().iter().enumerate() {
+            for (i, c) in nav.costs().enumerate() {
                 if c.is_finite() {
                     let key = (d2(i), c, i);
                     if best.is_none_or(|b| key < b) {

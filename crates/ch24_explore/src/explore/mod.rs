@@ -48,7 +48,7 @@ pub use self::lawnmower::boustrophedon;
 pub use self::localization::{
     validate_w_g, Localization, OdometryNoise, SlamParams, W_G_DEFAULT, W_G_MAX, W_G_MIN, W_G_STEP,
 };
-pub use self::nav_field::{inflated, NavField};
+pub use self::nav_field::NavField;
 pub use self::pgm::{belief_from_pgm, parse_pgm, trinary, Pgm, Trinary};
 pub use self::policy::Policy;
 pub use self::robustness::{Robustness, INFLATION_MAX, SPLIT_CELLS_MAX};

@@ -19,8 +19,6 @@
 
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
-const NONE: u32 = u32::MAX;
-
 /// The padded copy's state bits: classified free; may be entered (free, and
 /// not inflated unless near the source); taken from the queue.
 const FREE: u8 = 1;
@@ -28,13 +26,18 @@ const ENTER: u8 = 2;
 const DONE: u8 = 4;
 
 /// Dijkstra costs and parents from one source cell.
+///
+/// Both are kept on the padded copy the search ran on (one ring of cells
+/// round the grid, never entered): a cell `(x, y)` of the grid is entry
+/// `(y + 1)·(width + 2) + x + 1`.
 #[derive(Clone, Debug)]
 pub struct NavField {
     width: usize,
     height: usize,
     source: usize,
     cost: Vec<f64>,
-    parent: Vec<u32>,
+    /// The padded-index step from each cell's parent to it (0: no parent).
+    back: Vec<i32>,
 }
 
 impl NavField {
@@ -42,7 +45,6 @@ impl NavField {
     pub fn new(grid: &OccGrid, source: usize, th: &ClassThresholds, inflate: usize) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let n = w * h;
-        let blocked = inflated(grid, th, inflate);
         // Work on a copy padded with one ring of non-free cells, so that the
         // inner loop needs no bounds tests of its own.
         let pw = w + 2;
@@ -56,13 +58,25 @@ impl NavField {
         let probs = grid.probabilities();
         for y in 0..h {
             let row = &mut state[(y + 1) * pw + 1..][..w];
-            for ((s, &p), &inflated) in row
-                .iter_mut()
-                .zip(&probs[y * w..][..w])
-                .zip(&blocked[y * w..][..w])
-            {
-                let free = th.classify(p) == CellClass::Free;
-                *s = (u8::from(free) * FREE) | (u8::from(free & !inflated) * ENTER);
+            for (s, &p) in row.iter_mut().zip(&probs[y * w..][..w]) {
+                *s = u8::from(th.classify(p) == CellClass::Free) * (FREE | ENTER);
+            }
+        }
+        // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
+        // may be entered.
+        if inflate > 0 {
+            let r = inflate.min(w.max(h));
+            for (i, &p) in probs.iter().enumerate() {
+                if th.classify(p) == CellClass::Occupied {
+                    let (x, y) = (i % w + 1, i / w + 1);
+                    for yy in y.saturating_sub(r).max(1)..=(y + r).min(h) {
+                        for s in &mut state
+                            [yy * pw + x.saturating_sub(r).max(1)..=yy * pw + (x + r).min(w)]
+                        {
+                            *s &= !ENTER;
+                        }
+                    }
+                }
             }
         }
         // An inflated cell may be entered only near the source: the way out.
@@ -143,34 +157,28 @@ impl NavField {
                 }
             }
         }
-        // Undo the padding: the same move, in the unpadded grid, from the
-        // parent to the cell (8 maps to no parent).
-        let mut back = [0isize; 9];
-        for (b, &(off, ..)) in back.iter_mut().zip(&moves) {
-            let dy = (off + pwi / 2).div_euclid(pwi);
-            *b = -(off - dy * pwi + dy * w as isize);
-        }
-        let mut cost = Vec::with_capacity(n);
-        let mut parent = Vec::with_capacity(n);
-        for y in 0..h {
-            let p = (y + 1) * pw + 1;
-            cost.extend_from_slice(&pcost[p..p + w]);
-            parent.extend(pmove[p..p + w].iter().enumerate().map(|(x, &k)| {
-                let q = ((y * w + x) as isize + back[k as usize]) as u32;
-                if k < 8 {
-                    q
-                } else {
-                    NONE
-                }
-            }));
-        }
+        // Each cell's step back to its parent, as a padded-index offset.
+        let back = pmove
+            .iter()
+            .map(|&k| moves.get(usize::from(k)).map_or(0, |m| m.0 as i32))
+            .collect();
         Self {
             width: w,
             height: h,
             source,
-            cost,
-            parent,
+            cost: pcost,
+            back,
         }
+    }
+
+    /// The padded index of cell `(x, y)` of the grid.
+    fn padded(&self, x: usize, y: usize) -> usize {
+        (y + 1) * (self.width + 2) + x + 1
+    }
+
+    /// The padded index of flat cell `i`, `None` off the grid.
+    fn padded_of(&self, i: usize) -> Option<usize> {
+        (i < self.width * self.height).then(|| self.padded(i % self.width, i / self.width))
     }
 
     pub fn source(&self) -> usize {
@@ -179,11 +187,15 @@ impl NavField {
 
     /// Path cost in metres to cell `i`; infinite when unreachable.
     pub fn cost(&self, i: usize) -> f64 {
-        self.cost.get(i).copied().unwrap_or(f64::INFINITY)
+        self.padded_of(i).map_or(f64::INFINITY, |p| self.cost[p])
     }
 
-    pub fn costs(&self) -> &[f64] {
-        &self.cost
+    /// Every cell's path cost, in index order.
+    pub fn costs(&self) -> impl Iterator<Item = f64> + '_ {
+        (0..self.height).flat_map(move |y| {
+            let p = self.padded(0, y);
+            self.cost[p..p + self.width].iter().copied()
+        })
     }
 
     pub fn is_reachable(&self, i: usize) -> bool {
@@ -207,7 +219,7 @@ impl NavField {
         .filter_map(move |(x, y)| {
             let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
             let i = y as usize * self.width + x as usize;
-            let c = self.cost[i];
+            let c = self.cost[self.padded(x as usize, y as usize)];
             (d2 <= r * r && c.is_finite()).then_some((i, c, d2))
         })
     }
@@ -239,37 +251,22 @@ impl NavField {
         if !self.is_reachable(goal) {
             return Vec::new();
         }
+        // Walk back on the padded grid; each step back is the same step on
+        // the grid itself, once the padding's extra two columns are undone.
+        let (pw, w) = ((self.width + 2) as isize, self.width as isize);
+        let mut p = self.padded_of(goal).expect("reachable: on the grid") as isize;
         let mut path = vec![goal];
-        let mut i = goal;
-        while i != self.source {
-            i = self.parent[i] as usize;
-            path.push(i);
+        let mut i = goal as isize;
+        while i as usize != self.source {
+            let step = self.back[p as usize] as isize;
+            let dy = (step + pw / 2).div_euclid(pw);
+            p -= step;
+            i -= step - dy * pw + dy * w;
+            path.push(i as usize);
         }
         path.reverse();
         path
     }
-}
-
-/// Cells within `r` (Chebyshev) of an occupied cell.
-pub fn inflated(grid: &OccGrid, th: &ClassThresholds, r: usize) -> Vec<bool> {
-    let (w, h) = (grid.width(), grid.height());
-    let mut out = vec![false; w * h];
-    if r == 0 {
-        return out;
-    }
-    let r = r as i64;
-    for (i, &p) in grid.probabilities().iter().enumerate() {
-        if th.classify(p) != CellClass::Occupied {
-            continue;
-        }
-        let (x, y) = ((i % w) as i64, (i / w) as i64);
-        for ny in (y - r).max(0)..=(y + r).min(h as i64 - 1) {
-            for nx in (x - r).max(0)..=(x + r).min(w as i64 - 1) {
-                out[ny as usize * w + nx as usize] = true;
-            }
-        }
-    }
-    out
 }
 
 #[cfg(test)]
@@ -335,7 +332,7 @@ mod tests {
         let nav = NavField::new(&g, g.index(3, 1), &th, 1);
         assert!(nav.is_reachable(g.index(3, 4)));
         // Without escape the field would be a single cell.
-        assert!(nav.costs().iter().filter(|c| c.is_finite()).count() > 10);
+        assert!(nav.costs().filter(|c| c.is_finite()).count() > 10);
     }
 
     #[test]
