@@ -5,8 +5,10 @@
 //   wasm module, gzip          ≤ 250 KB
 //   widget JavaScript, gzip    ≤ 40 KB   (all of dist/widgets/**/*.js, each gzipped)
 //   first widget frame         ≤ 300 ms after the page's load event, on localhost
-//   one decision in wasm       ≤ 1.3 × native (same machine, same run of this script)
-//   live ablation table        ≤ 1 s (3 policies × 10 seeds in Web Workers, warm)
+//   one decision, native       ≤ 60 µs (seed 1, utility, mid-run: examples/decision_timing.rs)
+//   one decision in wasm       ≤ 1.25 × native (same machine, same run of this script)
+//   live ablation table        ≤ 250 ms (3 policies × 10 seeds in Web Workers, warm), so
+//                              that it can follow the w_C slider while it moves
 import { readFileSync, readdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { spawn, execFileSync } from 'node:child_process';
@@ -65,7 +67,7 @@ try {
     walls.sort((a, b) => a - b);
     return walls[2];
   });
-  budget('live ablation table (median of 5)', tableMs, 1000, 'ms');
+  budget('live ablation table (median of 5)', tableMs, 250, 'ms');
 
   // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps.
   const wasmDecision = await page.evaluate(async (repeats) => {
@@ -85,7 +87,8 @@ try {
   }, 200);
   const native = Number(execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore', '--example',
     'decision_timing', '--', '200'], { encoding: 'utf8' }).trim());
-  budget('one decision, wasm ÷ native', wasmDecision / native, 1.3, '×');
+  budget('one decision, native', native, 0.060, 'ms');
+  budget('one decision, wasm ÷ native', wasmDecision / native, 1.25, '×');
   results.at(-1).detail = `median ${wasmDecision.toFixed(3)} ms in wasm, ${native.toFixed(3)} ms native`;
 } finally {
   await browser.close();
@@ -94,7 +97,7 @@ try {
 
 if (process.argv.includes('--json')) console.log(JSON.stringify(results, null, 2));
 else for (const r of results) {
-  const v = r.unit === '×' ? r.value.toFixed(2) : r.value.toFixed(1);
+  const v = r.value.toFixed(r.unit === '×' || r.value < 1 ? 3 : 1);
   console.log(`${r.ok ? 'ok  ' : 'OVER'} ${r.name.padEnd(36)} ${v} ${r.unit} (budget ${r.limit} ${r.unit})${r.detail ? ` — ${r.detail}` : ''}`);
 }
 process.exit(results.every((r) => r.ok) ? 0 : 1);
