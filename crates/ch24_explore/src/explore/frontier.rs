@@ -32,24 +32,44 @@ pub struct Frontier {
 /// Marks frontier cells: free, with an unknown 4-neighbour.
 pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
     let (w, h) = (grid.width(), grid.height());
-    let class: Vec<CellClass> = grid
-        .probabilities()
-        .iter()
-        .map(|&p| th.classify(p))
-        .collect();
-    let mut mark = vec![false; w * h];
+    let mark = padded_mask(grid, th);
+    (0..h)
+        .flat_map(|y| mark[(y + 1) * (w + 2) + 1..][..w].iter().map(|&m| m != 0))
+        .collect()
+}
+
+/// The frontier rule on a copy of the grid padded with one ring of cells that
+/// are neither free nor unknown (so a cell on the grid's edge has only its
+/// in-grid neighbours): entry `(y + 1)·(w + 2) + x + 1` is 1 for a frontier
+/// cell, else 0. Both passes are branch-free over whole rows.
+fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
+    const FREE: u8 = 1;
+    const UNKNOWN: u8 = 2;
+    let (w, h) = (grid.width(), grid.height());
+    let pw = w + 2;
+    let mut class = vec![0u8; pw * (h + 2)];
+    let probs = grid.probabilities();
     for y in 0..h {
-        let row = y * w;
-        for x in 0..w {
-            let i = row + x;
-            if class[i] != CellClass::Free {
-                continue;
-            }
-            let unknown = |j: usize| class[j] == CellClass::Unknown;
-            mark[i] = (x + 1 < w && unknown(i + 1))
-                || (x > 0 && unknown(i - 1))
-                || (y + 1 < h && unknown(i + w))
-                || (y > 0 && unknown(i - w));
+        let row = &mut class[(y + 1) * pw + 1..][..w];
+        for (c, &p) in row.iter_mut().zip(&probs[y * w..][..w]) {
+            *c = match th.classify(p) {
+                CellClass::Free => FREE,
+                CellClass::Unknown => UNKNOWN,
+                CellClass::Occupied => 0,
+            };
+        }
+    }
+    let mut mark = vec![0u8; class.len()];
+    for y in 1..=h {
+        let r = y * pw;
+        let (up, mid, down) = (
+            &class[r - pw..r],
+            &class[r..r + pw],
+            &class[r + pw..r + 2 * pw],
+        );
+        for (x, m) in mark[r..r + pw].iter_mut().enumerate().take(w + 1).skip(1) {
+            let near = mid[x - 1] | mid[x + 1] | up[x] | down[x];
+            *m = mid[x] & FREE & (near / UNKNOWN);
         }
     }
     mark
@@ -58,48 +78,39 @@ pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
 /// The frontier regions of `belief` with `min_size` cells or more, in an order
 /// fixed by the grid alone (no hash-map order).
 pub fn detect_frontiers(belief: &OccGrid, th: &ClassThresholds, min_size: usize) -> Vec<Frontier> {
-    let mark = frontier_mask(belief, th);
-    let (w, h) = (belief.width() as i64, belief.height() as i64);
-    let mut seen = vec![false; mark.len()];
+    let pw = belief.width() + 2;
+    // Frontier cells not yet in a region; the padding ring is never one, so
+    // the flood needs no bounds tests.
+    let mut open = padded_mask(belief, th);
+    let steps = crate::explore::NEIGHBOURS8.map(|(dx, dy)| dy as isize * pw as isize + dx as isize);
     let mut out = Vec::new();
-    let mut queue = std::collections::VecDeque::new();
+    let mut stack: Vec<usize> = Vec::new();
     let mut members: Vec<usize> = Vec::new();
-    for s in 0..mark.len() {
-        if !mark[s] || seen[s] {
+    for s in 0..open.len() {
+        if open[s] == 0 {
             continue;
         }
         members.clear();
-        seen[s] = true;
-        queue.push_back(s);
-        while let Some(i) = queue.pop_front() {
+        open[s] = 0;
+        stack.push(s);
+        while let Some(i) = stack.pop() {
             members.push(i);
-            let (x, y) = ((i as i64) % w, (i as i64) / w);
-            for &(dx, dy) in &crate::explore::NEIGHBOURS8 {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx < 0 || ny < 0 || nx >= w || ny >= h {
-                    continue;
-                }
-                let j = (ny * w + nx) as usize;
-                if mark[j] && !seen[j] {
-                    seen[j] = true;
-                    queue.push_back(j);
+            for &d in &steps {
+                let j = i.wrapping_add_signed(d);
+                if open[j] != 0 {
+                    open[j] = 0;
+                    stack.push(j);
                 }
             }
         }
         if members.len() < min_size.max(1) {
             continue;
         }
+        // Padded indices sort as the grid's row-major order does.
         members.sort_unstable();
-        out.push(region(belief, &members));
+        out.push(region_of(members.iter().map(|&i| [i % pw - 1, i / pw - 1])));
     }
     out
-}
-
-fn region(grid: &OccGrid, members: &[usize]) -> Frontier {
-    region_of(members.iter().map(|&i| {
-        let (x, y) = grid.xy(i);
-        [x, y]
-    }))
 }
 
 /// A region from its member cells, in the order given (row-major by the

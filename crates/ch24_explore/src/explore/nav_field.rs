@@ -25,6 +25,28 @@ const FREE: u8 = 1;
 const ENTER: u8 = 2;
 const DONE: u8 = 4;
 
+/// The moves, in the order they are tried (which fixes the ties): the four
+/// axis moves, then the diagonals. Each names its cell in the 3 × 3 block
+/// round the expanded cell (row-major, 4 is the centre), whether it is
+/// diagonal, and the two cells a diagonal squeezes between (an axis move
+/// names the centre twice, always passable).
+const MOVES: [(usize, bool, usize, usize); 8] = [
+    (5, false, 4, 4),
+    (3, false, 4, 4),
+    (7, false, 4, 4),
+    (1, false, 4, 4),
+    (8, true, 5, 7),
+    (6, true, 3, 7),
+    (2, true, 5, 1),
+    (0, true, 3, 1),
+];
+
+/// Each move's step in a padded grid `pw` cells wide.
+fn steps(pw: usize) -> [isize; 8] {
+    let pw = pw as isize;
+    MOVES.map(|(q, ..)| (q / 3) as isize * pw - pw + (q % 3) as isize - 1)
+}
+
 /// Dijkstra costs and parents from one source cell.
 ///
 /// Both are kept on the padded copy the search ran on (one ring of cells
@@ -36,8 +58,8 @@ pub struct NavField {
     height: usize,
     source: usize,
     cost: Vec<f64>,
-    /// The padded-index step from each cell's parent to it (0: no parent).
-    back: Vec<i32>,
+    /// The move that reached each cell (an index into [`MOVES`]; 8: none).
+    reached_by: Vec<u8>,
 }
 
 impl NavField {
@@ -64,15 +86,17 @@ impl NavField {
         }
         // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
         // may be entered.
-        if inflate > 0 {
+        if inflate > 0 && w > 0 {
             let r = inflate.min(w.max(h));
-            for (i, &p) in probs.iter().enumerate() {
-                if th.classify(p) == CellClass::Occupied {
-                    let (x, y) = (i % w + 1, i / w + 1);
+            for (y, row) in (1..=h).zip(probs.chunks_exact(w)) {
+                for (x, &p) in (1..=w).zip(row) {
+                    if th.classify(p) != CellClass::Occupied {
+                        continue;
+                    }
+                    let cols = x.saturating_sub(r).max(1)..=(x + r).min(w);
                     for yy in y.saturating_sub(r).max(1)..=(y + r).min(h) {
-                        for s in &mut state
-                            [yy * pw + x.saturating_sub(r).max(1)..=yy * pw + (x + r).min(w)]
-                        {
+                        let (a, b) = (yy * pw + cols.start(), yy * pw + cols.end());
+                        for s in &mut state[a..=b] {
                             *s &= !ENTER;
                         }
                     }
@@ -91,21 +115,9 @@ impl NavField {
         }
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
-        let pwi = pw as isize;
-        // (offset, step, the two axis moves whose cells a diagonal squeezes
-        // between; 4 names no cell).
-        let moves: [(isize, f64, usize, usize); 8] = [
-            (1, res, 4, 4),
-            (-1, res, 4, 4),
-            (pwi, res, 4, 4),
-            (-pwi, res, 4, 4),
-            (pwi + 1, diag, 0, 2),
-            (pwi - 1, diag, 1, 2),
-            (-pwi + 1, diag, 0, 3),
-            (-pwi - 1, diag, 1, 3),
-        ];
+        let step_of = steps(pw);
         let mut pcost = vec![f64::INFINITY; pn];
-        // The move that reached each cell (an index into `moves`; 8: none).
+        // The move that reached each cell (an index into `MOVES`; 8: none).
         let mut pmove = vec![8u8; pn];
         // Dial's bucket queue with buckets one resolution wide. No edge is
         // shorter than a bucket, so every cell in the lowest non-empty bucket
@@ -116,7 +128,9 @@ impl NavField {
         // comes out in the bucket of the cell's lowest cost (costs only fall,
         // and every entry is queued in its cost's bucket), where that cost is
         // final; any later entry finds the cell done.
-        let bucket_of = |c: f64| (c / res) as usize;
+        // (Costs stay far below 2³² buckets: a path has fewer steps than the
+        // grid has cells, and a side is at most 4096 cells.)
+        let bucket_of = |c: f64| (c / res) as u32 as usize;
         let mut ring: [Vec<u32>; 3] = [Vec::new(), Vec::new(), Vec::new()];
         let mut pending = 0usize;
         if source < n {
@@ -136,20 +150,25 @@ impl NavField {
                 continue;
             }
             state[i] |= DONE;
-            let c = pcost[i];
+            // The 3 × 3 block round the cell, read row by row.
+            let (mut near, mut costs) = ([0u8; 9], [0.0f64; 9]);
+            for r in 0..3 {
+                let start = i + r * pw - pw - 1;
+                near[3 * r..3 * r + 3].copy_from_slice(&state[start..start + 3]);
+                costs[3 * r..3 * r + 3].copy_from_slice(&pcost[start..start + 3]);
+            }
+            let c = costs[4];
+            let mut sides = near;
+            sides[4] = FREE;
             // The tests of a move are combined into one branch (which way it
             // goes is unpredictable; four branches cost four mispredictions).
-            let mut side = [FREE; 5];
-            for (s, &(off, ..)) in side.iter_mut().zip(&moves[..4]) {
-                *s = state[(i as isize + off) as usize];
-            }
-            for (k, &(off, step, sa, sb)) in moves.iter().enumerate() {
-                let j = (i as isize + off) as usize;
-                let next = c + step;
-                let open = (state[j] & (ENTER | DONE) == ENTER)
-                    & (side[sa] & side[sb] & FREE != 0)
-                    & (next < pcost[j]);
+            for (k, &(q, diagonal, sa, sb)) in MOVES.iter().enumerate() {
+                let next = c + if diagonal { diag } else { res };
+                let open = (near[q] & (ENTER | DONE) == ENTER)
+                    & (sides[sa] & sides[sb] & FREE != 0)
+                    & (next < costs[q]);
                 if open {
+                    let j = i.wrapping_add_signed(step_of[k]);
                     pcost[j] = next;
                     pmove[j] = k as u8;
                     ring[bucket_of(next) % 3].push(j as u32);
@@ -157,17 +176,12 @@ impl NavField {
                 }
             }
         }
-        // Each cell's step back to its parent, as a padded-index offset.
-        let back = pmove
-            .iter()
-            .map(|&k| moves.get(usize::from(k)).map_or(0, |m| m.0 as i32))
-            .collect();
         Self {
             width: w,
             height: h,
             source,
             cost: pcost,
-            back,
+            reached_by: pmove,
         }
     }
 
@@ -258,7 +272,7 @@ impl NavField {
         let mut path = vec![goal];
         let mut i = goal as isize;
         while i as usize != self.source {
-            let step = self.back[p as usize] as isize;
+            let step = steps(self.width + 2)[usize::from(self.reached_by[p as usize])];
             let dy = (step + pw / 2).div_euclid(pw);
             p -= step;
             i -= step - dy * pw + dy * w;
