@@ -119,17 +119,19 @@ pub struct OccGrid {
 }
 
 const MEMO_BITS: u32 = 9;
-const MEMO_SIZE: usize = 1 << MEMO_BITS;
+pub(crate) const MEMO_SIZE: usize = 1 << MEMO_BITS;
 
 /// The memo slot of a log-odds value: the top bits of a mixed copy of its
 /// bits (MurmurHash3's finaliser step), so that every bit counts. Evidence in
 /// steps of ½ differs only in the exponent and the mantissa's first bits; a
 /// slot taken from the low bits would put most of a map's values in one slot.
-fn memo_slot(bits: u64) -> usize {
+pub(crate) fn memo_slot(bits: u64) -> usize {
     let z = (bits ^ (bits >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
     ((z ^ (z >> 33)) >> (64 - MEMO_BITS)) as usize
 }
-const MEMO_EMPTY: u64 = 0x7ff8_0000_dead_0001;
+/// A bit pattern no stored log odds has (a NaN; the grid stores NaN as 0),
+/// marking an empty memo slot.
+pub(crate) const MEMO_EMPTY: u64 = 0x7ff8_0000_dead_0001;
 
 impl OccGrid {
     /// A virgin map: every cell at ℓ = 0 (p = ½, one bit of entropy).

@@ -13,8 +13,9 @@
 use serde::Serialize;
 
 pub use crate::explore::binary_entropy;
-use crate::explore::OccGrid;
+use crate::explore::grid::{memo_slot, MEMO_EMPTY, MEMO_SIZE};
 use crate::explore::{beam_bearing, beam_end, Pose, SensingParams};
+use crate::explore::{LineTable, OccGrid};
 
 /// Reach below which a beam's remaining cells are ignored.
 pub const MIN_REACH: f64 = 1e-3;
@@ -115,19 +116,18 @@ pub fn ray_info_gain(probs: &[f64], q: f64, min_reach: f64) -> RayGain {
 }
 
 /// Reusable state for [`InfoGainEstimator::expected_gain`]: the visited set as a
-/// stamp per cell, and a per-cell memo of I(p, q) keyed on the exact log-odds
-/// bits (so a memo hit returns exactly what a recomputation would).
+/// stamp per cell, a memo of I(p, q) keyed on the exact log-odds bits (so a
+/// hit returns exactly what a recomputation would; direct-mapped, as the
+/// grid's memo of p: evidence comes in steps, so a map holds few values), and
+/// the table of the beams' lines.
 #[derive(Clone, Debug, Default)]
 pub struct InfoGainEstimator {
     stamp: Vec<u32>,
     current: u32,
-    memo_l: Vec<u64>,
-    memo_mi: Vec<f64>,
+    memo: Vec<(u64, f64)>,
     memo_q: f64,
+    lines: LineTable,
 }
-
-/// A bit pattern no log odds can have (a NaN), marking an empty memo slot.
-const EMPTY: u64 = 0x7ff8_dead_beef_0001;
 
 impl InfoGainEstimator {
     pub fn new() -> Self {
@@ -139,9 +139,8 @@ impl InfoGainEstimator {
             self.stamp = vec![0; n];
             self.current = 0;
         }
-        if self.memo_l.len() != n || self.memo_q.to_bits() != q.to_bits() {
-            self.memo_l = vec![EMPTY; n];
-            self.memo_mi = vec![0.0; n];
+        if self.memo.is_empty() || self.memo_q.to_bits() != q.to_bits() {
+            self.memo = vec![(MEMO_EMPTY, 0.0); MEMO_SIZE];
             self.memo_q = q;
         }
         self.current = self.current.wrapping_add(1);
@@ -149,15 +148,6 @@ impl InfoGainEstimator {
             self.stamp.iter_mut().for_each(|s| *s = 0);
             self.current = 1;
         }
-    }
-
-    fn mi(&mut self, grid: &OccGrid, i: usize, q: f64) -> f64 {
-        let bits = grid.log_odds()[i].to_bits();
-        if self.memo_l[i] != bits {
-            self.memo_l[i] = bits;
-            self.memo_mi[i] = cell_mutual_information(grid.prob(i), q);
-        }
-        self.memo_mi[i]
     }
 
     /// Expected entropy reduction (bits) of one scan from `pose`.
@@ -169,20 +159,30 @@ impl InfoGainEstimator {
             let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
             let end = beam_end(grid, pose, bearing, sensor.max_range);
             let mut reach = 1.0f64;
-            for c in crate::explore::bresenham(origin, end) {
+            let Self {
+                stamp,
+                current,
+                memo,
+                lines,
+                ..
+            } = self;
+            lines.walk(grid, origin, end, 0, |_, i| {
                 if reach < MIN_REACH {
-                    break;
+                    return false;
                 }
-                let Some(i) = grid.index_checked(c.0, c.1) else {
-                    break;
-                };
-                if self.stamp[i] != self.current {
-                    self.stamp[i] = self.current;
-                    total += reach * self.mi(grid, i, sensor.q);
+                if stamp[i] != *current {
+                    stamp[i] = *current;
+                    let bits = grid.log_odds()[i].to_bits();
+                    let slot = &mut memo[memo_slot(bits)];
+                    if slot.0 != bits {
+                        *slot = (bits, cell_mutual_information(grid.prob(i), sensor.q));
+                    }
+                    total += reach * slot.1;
                 }
                 // Scored or not, the cell still stands in the beam's way.
                 reach *= 1.0 - grid.prob(i);
-            }
+                true
+            });
         }
         total
     }
