@@ -3,9 +3,9 @@
 //! ```text
 //! cargo bench -p ch24_explore --bench explore -- --warm-up-time 1 --measurement-time 3
 //! ```
-//! Targets: one mid-run decision on the apartment ≤ 0.2 ms; a `slam`
-//! decision with `Δ` for every candidate ≤ 1 ms; the 3 × 10
-//! ablation ≤ 0.5 s; the 10-seed `slam` runs ≤ 2 s; a frontier pass over a
+//! Targets (the README's budgets): one mid-run decision on the apartment
+//! ≤ 60 µs; a `slam` decision with `Δ` for every candidate ≤ 1 ms; the 3 × 10
+//! ablation ≤ 150 ms; the 10-seed `slam` runs ≤ 2 s; a frontier pass over a
 //! 1000 × 1000 grid ≤ 10 ms.
 
 use std::hint::black_box;

@@ -126,8 +126,14 @@ pub(crate) const MEMO_SIZE: usize = 1 << MEMO_BITS;
 /// steps of ½ differs only in the exponent and the mantissa's first bits; a
 /// slot taken from the low bits would put most of a map's values in one slot.
 pub(crate) fn memo_slot(bits: u64) -> usize {
+    slot_of(bits, MEMO_BITS)
+}
+
+/// The top `slot_bits` (1..=63) of a mixed copy of `bits`: a direct-mapped
+/// memo's slot for a key of 64 bits.
+pub(crate) fn slot_of(bits: u64, slot_bits: u32) -> usize {
     let z = (bits ^ (bits >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
-    ((z ^ (z >> 33)) >> (64 - MEMO_BITS)) as usize
+    ((z ^ (z >> 33)) >> (64 - slot_bits)) as usize
 }
 /// A bit pattern no stored log odds has (a NaN; the grid stores NaN as 0),
 /// marking an empty memo slot.

@@ -14,7 +14,8 @@ use serde::Serialize;
 
 pub use crate::explore::binary_entropy;
 use crate::explore::grid::{memo_slot, MEMO_EMPTY, MEMO_SIZE};
-use crate::explore::{beam_bearing, beam_end, Pose, SensingParams};
+use crate::explore::sensor::{beam_end_memo, Turns};
+use crate::explore::{beam_bearing, Pose, SensingParams};
 use crate::explore::{LineTable, OccGrid};
 
 /// Reach below which a beam's remaining cells are ignored.
@@ -119,7 +120,7 @@ pub fn ray_info_gain(probs: &[f64], q: f64, min_reach: f64) -> RayGain {
 /// stamp per cell, a memo of I(p, q) keyed on the exact log-odds bits (so a
 /// hit returns exactly what a recomputation would; direct-mapped, as the
 /// grid's memo of p: evidence comes in steps, so a map holds few values), and
-/// the table of the beams' lines.
+/// the table of the beams' lines and their directions' cosines and sines.
 #[derive(Clone, Debug, Default)]
 pub struct InfoGainEstimator {
     stamp: Vec<u32>,
@@ -127,6 +128,7 @@ pub struct InfoGainEstimator {
     memo: Vec<(u64, f64)>,
     memo_q: f64,
     lines: LineTable,
+    turns: Turns,
 }
 
 impl InfoGainEstimator {
@@ -157,7 +159,7 @@ impl InfoGainEstimator {
         let mut total = 0.0;
         for k in 0..sensor.n_beams {
             let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
-            let end = beam_end(grid, pose, bearing, sensor.max_range);
+            let end = beam_end_memo(grid, pose, bearing, sensor.max_range, &mut self.turns);
             let mut reach = 1.0f64;
             let Self {
                 stamp,

@@ -15,6 +15,7 @@
 
 use serde::Serialize;
 
+use crate::explore::grid::slot_of;
 use crate::explore::World;
 use crate::explore::{LineTable, OccGrid};
 use crate::rng::SeededRng;
@@ -186,10 +187,54 @@ pub fn beam_bearing(k: usize, n: usize, fov: f64) -> f64 {
 /// The cell a beam of length `range` from `pose` ends in (may be off-grid).
 pub fn beam_end(grid: &OccGrid, pose: &Pose, bearing: f64, range: f64) -> (i64, i64) {
     let theta = pose.heading + bearing;
-    grid.world_to_cell([
-        pose.x + range * libm::cos(theta),
-        pose.y + range * libm::sin(theta),
-    ])
+    end_along(grid, pose, (libm::cos(theta), libm::sin(theta)), range)
+}
+
+/// [`beam_end`] with the cosine and sine of the beam's direction given.
+fn end_along(grid: &OccGrid, pose: &Pose, (c, s): (f64, f64), range: f64) -> (i64, i64) {
+    grid.world_to_cell([pose.x + range * c, pose.y + range * s])
+}
+
+/// [`beam_end`], with the directions' cosines and sines kept in `turns`.
+pub(crate) fn beam_end_memo(
+    grid: &OccGrid,
+    pose: &Pose,
+    bearing: f64,
+    range: f64,
+    turns: &mut Turns,
+) -> (i64, i64) {
+    end_along(grid, pose, turns.cos_sin(pose.heading + bearing), range)
+}
+
+/// `(cos θ, sin θ)` by the bits of θ, direct-mapped. A robot that drives the
+/// grid's moves faces few headings, so its beams point in few directions
+/// (85 % of the lookups in the 3 × 10 ablation are hits); a hit returns
+/// exactly what `libm` would, so results do not depend on the memo.
+#[derive(Clone, Debug)]
+pub(crate) struct Turns {
+    slots: Vec<(u64, f64, f64)>,
+}
+
+impl Turns {
+    const SLOT_BITS: u32 = 10;
+
+    pub(crate) fn cos_sin(&mut self, theta: f64) -> (f64, f64) {
+        let bits = theta.to_bits();
+        let slot = &mut self.slots[slot_of(bits, Self::SLOT_BITS)];
+        if slot.0 != bits {
+            *slot = (bits, libm::cos(theta), libm::sin(theta));
+        }
+        (slot.1, slot.2)
+    }
+}
+
+impl Default for Turns {
+    /// Every slot holds θ = +0, whose cosine and sine are exactly 1 and 0.
+    fn default() -> Self {
+        Self {
+            slots: vec![(0.0f64.to_bits(), 1.0, 0.0); 1 << Self::SLOT_BITS],
+        }
+    }
 }
 
 /// One simulated beam.
@@ -226,7 +271,7 @@ pub fn simulate_scan(
     let mut beams = Vec::with_capacity(sensor.n_beams);
     for k in 0..sensor.n_beams {
         let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
-        let end = beam_end(grid, pose, bearing, sensor.max_range);
+        let end = beam_end_memo(grid, pose, bearing, sensor.max_range, &mut scratch.turns);
         let hit = scratch
             .lines
             .first(origin, end, 1, |(x, y)| world.is_wall(x, y));
@@ -271,7 +316,8 @@ pub fn simulate_scan(
 
 /// Scratch space for [`simulate_scan`] and [`integrate_scan`]: a per-cell
 /// stamp so that each cell is updated at most once per scan, without a hash
-/// set, the scan's painted cells, and the beams' lines, kept from scan to scan.
+/// set, the scan's painted cells, and the beams' lines and directions, kept
+/// from scan to scan.
 #[derive(Clone, Debug, Default)]
 pub struct ScanScratch {
     marks: Marks,
@@ -284,6 +330,7 @@ pub struct ScanScratch {
     dx2: Vec<f64>,
     dy2: Vec<f64>,
     lines: LineTable,
+    turns: Turns,
 }
 
 /// The cells one scan paints, each once.
@@ -370,6 +417,7 @@ fn rasterize(grid: &OccGrid, scan: &Scan, scratch: &mut ScanScratch) {
         dx2,
         dy2,
         lines,
+        ..
     } = scratch;
     marks.begin(grid.len());
     walked.clear();
@@ -508,6 +556,37 @@ mod tests {
             assert!(same.clone().all(|(a, b)| a.to_bits() == b.to_bits()));
             assert!(!same.clone().any(|(a, _)| a.is_nan()));
             assert!(same.clone().any(|(&a, _)| a.abs() == grid.clamp()));
+        }
+    }
+
+    /// The memo of directions returns libm's cosine and sine bit for bit:
+    /// for the angles it starts with (+0), for −0, for NaN, for angles that
+    /// share a slot and evict one another, and for repeats.
+    #[test]
+    fn remembered_directions_are_libms() {
+        let mut turns = Turns::default();
+        let mut rng = SeededRng::new(11);
+        let mut angles = vec![0.0, -0.0, f64::NAN, 1e300, -7.5];
+        angles.extend((0..3000).map(|_| rng.range(-10.0, 10.0)));
+        // A few dozen headings' worth of repeats, as a robot on the grid sees.
+        angles.extend((0..3000).map(|k| (k % 40) as f64 * 0.25 - 5.0));
+        for &theta in angles.iter().chain(angles.iter().rev()) {
+            let (c, s) = turns.cos_sin(theta);
+            assert_eq!(c.to_bits(), libm::cos(theta).to_bits(), "cos {theta}");
+            assert_eq!(s.to_bits(), libm::sin(theta).to_bits(), "sin {theta}");
+        }
+        let pose = Pose {
+            x: 1.3,
+            y: 2.1,
+            heading: 0.7,
+        };
+        let grid = World::apartment().blank_grid();
+        for k in 0..61 {
+            let b = beam_bearing(k, 61, 4.0);
+            assert_eq!(
+                beam_end_memo(&grid, &pose, b, 4.5, &mut turns),
+                beam_end(&grid, &pose, b, 4.5)
+            );
         }
     }
 
