@@ -2,13 +2,13 @@
 // three policies over seeds 1–10 at the w_C and robustness settings (windows, inflation,
 // blacklist, d_min, hysteresis, splitting) of the element named by `for` (normally the
 // <frontier-chaser>), recomputed in Web Workers (one policy each, see worker-pool.js)
-// ~300 ms after that element's settings settle. The numbers come from
+// while that element's settings move: each batch starts from the newest settings and is
+// shown when it lands, so a drag is followed table by table. The numbers come from
 // ch24_explore::ablation, the same code that prints the native `autonomous_explore` table.
 import { ChapterWidget, h } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, parseAttributes, robustnessOf } from './attributes.js';
 
-const SETTLE_MS = 300;
 const FOLLOWED = ['w-c', ...ROBUSTNESS_NAMES];
 
 /** The settings that differ from the chapter's run, for the caption. */
@@ -87,7 +87,7 @@ export class AblationTable extends ChapterWidget {
 
   attributesChanged() {
     this.follow(this.getAttribute('for'));
-    this.schedule(0);
+    this.schedule();
   }
 
   // Moved in the page (disconnected, then connected again): follow the `for` element again
@@ -112,7 +112,7 @@ export class AblationTable extends ChapterWidget {
       return;
     }
     this.sourceNote.textContent = '';
-    this.observer = new MutationObserver(() => this.schedule(SETTLE_MS));
+    this.observer = new MutationObserver(() => this.schedule());
     this.observer.observe(this.source, { attributes: true, attributeFilter: FOLLOWED });
   }
 
@@ -128,10 +128,10 @@ export class AblationTable extends ChapterWidget {
     return { w_c: values['w-c'], options: robustnessOf(values), notes: [...errors, ...notes].map((t) => t + where) };
   }
 
-  /** Recompute once the slider has been still for `delay` ms; a newer move restarts the wait. */
-  schedule(delay) {
+  /** Recompute for the settings as they are once this task ends (moves within it count once). */
+  schedule() {
     clearTimeout(this.timer);
-    this.timer = setTimeout(() => this.request(), delay);
+    this.timer = setTimeout(() => this.request());
   }
 
   request() {
@@ -143,8 +143,9 @@ export class AblationTable extends ChapterWidget {
   }
 
   /**
-   * One batch at a time in the shared worker; settings asked for meanwhile replace any
-   * earlier waiting ones, so a fast slider costs at most one stale batch.
+   * One batch at a time in the workers; settings asked for meanwhile replace any earlier
+   * waiting ones. Every batch is shown when it lands (its caption names its w_C), so the
+   * table follows a moving slider, and the next batch starts from the newest settings.
    */
   async drain() {
     this.running = true;
@@ -154,13 +155,13 @@ export class AblationTable extends ChapterWidget {
       const started = performance.now();
       try {
         const parts = await Promise.all(this.policies.map((p) => runInPool('ablationRow', p, w_c, this.values.seeds, options)));
-        if (this.pending !== null) continue; // superseded while it ran
         // Each row is complete in its part (the core aggregates per policy): lay them side by side.
         const table = {
           w_c, options, seeds: this.values.seeds,
           rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs),
         };
         this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started);
+        if (this.pending !== null) this.setBusy(this.pending.w_c); // the slider moved on meanwhile
       } catch (err) {
         this.running = false;
         this.fail(err);
@@ -193,7 +194,8 @@ export class AblationTable extends ChapterWidget {
     const workers = Math.min(poolSize(), table.rows.length);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
-    this.announce(`Table updated for w_C = ${table.w_c}${settings ? `, ${settings}` : ''}.`, true);
+    // Announced once the table has caught up with the slider, not at every step of a drag.
+    if (this.pending === null) this.announce(`Table updated for w_C = ${table.w_c}${settings ? `, ${settings}` : ''}.`, true);
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, options: table.options, ms, wallMs, table } }));
   }
 

@@ -199,7 +199,7 @@ test.describe('live ablation table', () => {
     console.log(`live table median wall time ${walls[Math.floor(walls.length / 2)].toFixed(0)} ms`);
   });
 
-  test('a fast slider costs one refresh: the newest w_C wins', async ({ page }) => {
+  test('a moving slider is followed: each batch starts from the newest w_C, and the last is the slider\'s', async ({ page }) => {
     await page.goto('/');
     await page.evaluate(() => document.querySelector('ablation-table').whenReady());
     const got = await page.evaluate(async () => {
@@ -209,16 +209,63 @@ test.describe('live ablation table', () => {
       table.addEventListener('computed', (e) => seen.push(e.detail.w_c));
       await table.nextTable(); // the first table at page load
       seen.length = 0;
-      for (const v of ['0.5', '0.8', '1.1', '1.4']) {
-        chaser.setAttribute('w-c', v);
-        await new Promise((r) => setTimeout(r, 40)); // faster than the 300 ms settle
+      const started = [];
+      table.addEventListener('computing', (e) => started.push(e.detail.w_c));
+      const values = [0.5, 0.8, 1.1, 1.4];
+      for (const v of values) {
+        chaser.setAttribute('w-c', String(v));
+        await new Promise((r) => setTimeout(r, 40)); // a drag: far quicker than a batch
       }
-      const last = await table.nextTable();
+      const last = await table.nextTable(1.4);
       await new Promise((r) => setTimeout(r, 500));
-      return { seen, last: last.w_c, status: table.shadowRoot.querySelector('.at-status').textContent };
+      return { seen, started, last: last.w_c, busy: table.classList.contains('computing') };
     });
+    // The first move starts a batch at once (no wait for the slider to settle), and that
+    // table is shown although the slider has moved on.
+    expect(got.started[0]).toBe(0.5);
+    expect(got.seen[0]).toBe(0.5);
+    // Later batches start from the newest value: each table is for a value the slider
+    // passed, in the slider's order, none twice, and the last is where it stopped.
+    expect(got.seen.at(-1)).toBe(1.4);
+    expect(got.seen.every((v, i) => [0.5, 0.8, 1.1, 1.4].includes(v) && (i === 0 || v > got.seen[i - 1]))).toBe(true);
     expect(got.last).toBe(1.4);
-    expect(got.seen).toEqual([1.4]);
+    expect(got.busy).toBe(false);
+  });
+
+  test('dragging the chaser\'s w_C slider: tables land while it moves, and the last is where it stopped', async ({ page }) => {
+    await page.goto('/');
+    await page.evaluate(() => document.querySelector('ablation-table').whenReady());
+    await page.evaluate(async () => {
+      const table = document.querySelector('ablation-table');
+      if (!table.table) await table.nextTable(); // the first table at page load
+      window.__tables = [];
+      window.__released = false;
+      table.addEventListener('computed', (e) => window.__tables.push({ w_c: e.detail.w_c, during: !window.__released }));
+    });
+    const slider = page.locator('frontier-chaser input[name="w-c"]');
+    await slider.scrollIntoViewIfNeeded();
+    const box = await slider.boundingBox();
+    const y = box.y + box.height / 2;
+    // A drag from the left end to three quarters, longer than a batch takes.
+    await page.mouse.move(box.x + 4, y);
+    await page.mouse.down();
+    const passed = new Set();
+    for (let k = 0; k <= 30; k++) {
+      await page.mouse.move(box.x + 4 + (k / 30) * 0.75 * (box.width - 8), y);
+      await page.waitForTimeout(60);
+      passed.add(Number(await slider.inputValue()));
+    }
+    await page.evaluate(() => { window.__released = true; });
+    await page.mouse.up();
+    const final = Number(await slider.inputValue());
+    const last = await page.evaluate((v) => document.querySelector('ablation-table').nextTable(v), final);
+    const tables = await page.evaluate(() => window.__tables);
+    // The table followed the drag: at least one table landed before the release, each for
+    // a value the slider passed, in the drag's order, and the last one is the slider's.
+    expect(tables.filter((t) => t.during).length).toBeGreaterThan(0);
+    expect(tables.every((t, i) => passed.has(t.w_c) && (i === 0 || t.w_c > tables[i - 1].w_c))).toBe(true);
+    expect(last.w_c).toBe(final);
+    await expect(page.locator('ablation-table tbody th').last()).toContainText(`= ${final})`);
   });
 
   test('a table moved in the page before its first batch still fills, and follows the chaser', async ({ page }) => {
