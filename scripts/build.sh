@@ -2,7 +2,7 @@
 # Builds the wasm module and assembles the chapter page into dist/:
 #   dist/index.html, dist/*.css      the host page (from web/)
 #   dist/widgets/                    the custom elements (from widgets/, whole-line comments removed)
-#   dist/pkg/                        ch24_wasm compiled by wasm-pack (--target web)
+#   dist/pkg/                        ch24_wasm compiled by wasm-pack (--target web), then wasm-opt -O3
 # dist/ is self-contained: any static file server can serve it, offline.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +11,9 @@ wasm-pack build crates/ch24_wasm --release --target web --mode no-install \
   --out-dir ../../dist/pkg --out-name ch24_wasm --no-pack >/dev/null 2>dist.build.log || {
   cat dist.build.log >&2; exit 1; }
 rm -f dist.build.log dist/pkg/.gitignore
+# Binaryen's optimizer, from npm (package.json pins it), where wasm-pack would download it:
+# a tenth smaller a module, as fast (README, Budgets), every digest the same (the e2e tests).
+node_modules/.bin/wasm-opt -O3 dist/pkg/ch24_wasm_bg.wasm -o dist/pkg/ch24_wasm_bg.wasm
 mkdir -p dist/widgets
 cp -r web/. dist/
 cp -r widgets/. dist/widgets/
