@@ -1,15 +1,22 @@
 // <ablation-table for="chaser">: the chapter's "Putting it together" table, live. The
 // three policies over seeds 1–10 at the w_C and robustness settings (windows, inflation,
 // blacklist, d_min, hysteresis, splitting) of the element named by `for` (normally the
-// <frontier-chaser>), recomputed in Web Workers (one policy each, see worker-pool.js)
-// while that element's settings move: each batch starts from the newest settings and is
-// shown when it lands, so a drag is followed table by table. The numbers come from
-// ch24_explore::ablation, the same code that prints the native `autonomous_explore` table.
+// <frontier-chaser>), recomputed in Web Workers (each policy's seeds shared among them,
+// see worker-pool.js) while that element's settings move: each batch starts from the
+// newest settings and is shown when it lands, so a drag is followed table by table. The
+// numbers come from ch24_explore::ablation, the same code that prints the native
+// `autonomous_explore` table.
 import { ChapterWidget, h } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, parseAttributes, robustnessOf } from './attributes.js';
 
 const FOLLOWED = ['w-c', ...ROBUSTNESS_NAMES];
+
+/** Seeds `1..n` as `parts` runs of consecutive seeds, as even as they go: `[first, last]` each. */
+function seedShares(n, parts) {
+  const k = Math.min(n, parts);
+  return Array.from({ length: k }, (_, i) => [Math.floor((i * n) / k) + 1, Math.floor(((i + 1) * n) / k)]);
+}
 
 /** The settings that differ from the chapter's run, for the caption. */
 function settingsText(o, defaults) {
@@ -154,12 +161,12 @@ export class AblationTable extends ChapterWidget {
       this.pending = null;
       const started = performance.now();
       try {
-        const parts = await Promise.all(this.policies.map((p) => runInPool('ablationRow', p, w_c, this.values.seeds, options)));
-        // Each row is complete in its part (the core aggregates per policy): lay them side by side.
-        const table = {
-          w_c, options, seeds: this.values.seeds,
-          rows: parts.flatMap((p) => p.result.rows), runs: parts.flatMap((p) => p.result.runs),
-        };
+        // Each policy's seeds in one share per worker, so the workers finish together.
+        const shares = seedShares(this.values.seeds, poolSize());
+        const jobs = this.policies.flatMap((p) => shares.map(([first, last]) => runInPool('ablationRuns', p, w_c, first, last, options)));
+        const parts = await Promise.all(jobs);
+        // The core puts the shares back together into the rows.
+        const table = { ...this.core.ablationTableOf(parts.flatMap((p) => p.result)), options };
         this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started);
         if (this.pending !== null) this.setBusy(this.pending.w_c); // the slider moved on meanwhile
       } catch (err) {
@@ -191,7 +198,7 @@ export class AblationTable extends ChapterWidget {
       h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`, settings ? `, ${settings}` : '');
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing');
-    const workers = Math.min(poolSize(), table.rows.length);
+    const workers = Math.min(poolSize(), table.seeds);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
     // Announced once the table has caught up with the slider, not at every step of a drag.

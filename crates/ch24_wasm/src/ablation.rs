@@ -5,7 +5,7 @@
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, ablation_under};
+use ch24_explore::explore::{ablation, ablation_under, runs_under, table_of, AblationRun};
 use ch24_explore::explore::{stopping_chart, StoppingCurve};
 use wasm_bindgen::prelude::*;
 
@@ -48,6 +48,35 @@ pub fn ablation_row(
     let robustness = robustness_from_js(options)?;
     let table = ablation_under(&robustness, &[policy], w_c, seeds).map_err(to_js_error)?;
     to_js(&table)
+}
+
+/// One policy's runs over seeds `first..=last` (a share of a table, in the
+/// shape of a table's `runs`): the page's workers split each policy's seeds
+/// among them, and `ablationTableOf` puts the shares back together. `options`
+/// as for `ablationRow`.
+#[wasm_bindgen(js_name = ablationRuns)]
+pub fn ablation_runs(
+    policy: &str,
+    w_c: f64,
+    first: f64,
+    last: f64,
+    options: JsValue,
+) -> Result<JsValue, JsError> {
+    let (first, last) = (seeds_from_js(first)?, seeds_from_js(last)?);
+    let policy = Policy::parse(policy).map_err(to_js_error)?;
+    let robustness = robustness_from_js(options)?;
+    let runs = runs_under(&robustness, policy, w_c, first..=last).map_err(to_js_error)?;
+    to_js(&runs)
+}
+
+/// The table, in the shape of `ablationTable`, from `ablationRuns` shares laid
+/// end to end: each policy's seeds `1..=N` in order, policy after policy, at
+/// one w_C. Anything else is refused with the core's message.
+#[wasm_bindgen(js_name = ablationTableOf)]
+pub fn ablation_table_of(runs: JsValue) -> Result<JsValue, JsError> {
+    let runs: Vec<AblationRun> = serde_wasm_bindgen::from_value(runs)
+        .map_err(|e| JsError::new(&format!("not a list of the table's runs: {e}")))?;
+    to_js(&table_of(runs).map_err(to_js_error)?)
 }
 
 /// One full run (floor off) as the stopping figure draws it: the curve

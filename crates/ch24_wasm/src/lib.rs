@@ -25,7 +25,9 @@ pub use detour::{detour_flip_noise, detour_start_candidates, detour_trials, Deto
 pub use explorer::ExplorationRun;
 pub use limits::widget_limits;
 
-pub use ablation::{ablation_row, ablation_table, stop_at, stopping_curve};
+pub use ablation::{
+    ablation_row, ablation_runs, ablation_table, ablation_table_of, stop_at, stopping_curve,
+};
 pub use panic::take_panic_message;
 
 /// Installs the panic hook; the widgets call it once when the module loads.

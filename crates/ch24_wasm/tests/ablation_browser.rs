@@ -79,6 +79,77 @@ fn one_policy_row_is_the_same_row_and_runs_as_the_whole_table() {
 }
 
 #[wasm_bindgen_test]
+fn shares_of_the_seeds_through_javascript_are_the_whole_table() {
+    let whole = ch24_wasm::ablation_table(0.35, 3.0).unwrap();
+    // The page's way: each policy's seeds in two shares, laid end to end as JS values.
+    let shares = Array::new();
+    for policy in ["lawnmower", "nearest", "utility"] {
+        for (first, last) in [(1.0, 2.0), (3.0, 3.0)] {
+            let part = ch24_wasm::ablation_runs(policy, 0.35, first, last, JsValue::UNDEFINED);
+            for run in Array::from(&part.unwrap()).iter() {
+                shares.push(&run);
+            }
+        }
+    }
+    let table = ch24_wasm::ablation_table_of(shares.into()).expect("the shares make a table");
+    let (rows, want_rows) = (items(&table, "rows"), items(&whole, "rows"));
+    assert_eq!(rows.len(), 3);
+    for (row, want) in rows.iter().zip(&want_rows) {
+        for key in [
+            "policy",
+            "reached",
+            "median_distance_to_target_m",
+            "mean_total_distance_m",
+            "mean_final_entropy_bits",
+            "mean_cells_resolved",
+            "mean_bits_per_metre",
+            "steps",
+        ] {
+            let (a, b) = (get(row, key), get(want, key));
+            assert!(
+                a == b || a.as_f64() == b.as_f64(),
+                "{key}: {a:?} against {b:?}"
+            );
+        }
+    }
+    let digests = |t: &JsValue| {
+        items(t, "runs")
+            .iter()
+            .map(|r| text(r, "digest"))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(digests(&table), digests(&whole));
+    // Not a table: no runs, not a list of runs, seed 2 missing; and shares out of range.
+    assert!(ch24_wasm::ablation_table_of(Array::new().into()).is_err());
+    assert!(ch24_wasm::ablation_table_of(JsValue::from_str("runs")).is_err());
+    let gap: Array = items(&whole, "runs")
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != 1)
+        .map(|(_, r)| r.clone())
+        .collect();
+    let refused = ch24_wasm::ablation_table_of(gap.into())
+        .map(|_| ())
+        .unwrap_err();
+    assert!(JsValue::from(refused)
+        .as_string()
+        .is_none_or(|m| !m.is_empty()));
+
+    for (first, last) in [
+        (0.0, 1.0),
+        (2.0, 1.0),
+        (1.0, 1.5),
+        (1.0, 1e9),
+        (f64::NAN, 1.0),
+    ] {
+        assert!(
+            ch24_wasm::ablation_runs("nearest", 0.35, first, last, JsValue::UNDEFINED).is_err(),
+            "{first} to {last}"
+        );
+    }
+}
+
+#[wasm_bindgen_test]
 fn ablation_refuses_bad_input() {
     for (w_c, seeds) in [
         (0.35, 0.0),

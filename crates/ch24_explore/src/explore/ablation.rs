@@ -12,7 +12,9 @@
 //! * median distance to 90 % and 99 % of cells resolved (over the runs that
 //!   got there), and the steps spent rescanning in place.
 
-use serde::Serialize;
+use core::ops::RangeInclusive;
+
+use serde::{Deserialize, Serialize};
 
 use crate::explore::Policy;
 use crate::explore::Robustness;
@@ -20,8 +22,9 @@ use crate::explore::World;
 use crate::explore::{Config, Explorer, Summary};
 
 /// One run of the ablation: its summary (the `--json` line) and the two
-/// step counts the table's stall column needs.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// step counts the table's stall column needs. It reads back from its JSON
+/// (the page's workers send their shares of a table's runs to [`table_of`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AblationRun {
     #[serde(flatten)]
     pub summary: Summary,
@@ -152,6 +155,69 @@ pub fn ablation_configured(
     })
 }
 
+/// The runs of [`ablation_under`] for one policy and only the seeds in `seeds`
+/// (within `1..=MAX_SEEDS`), in seed order: a share of a table, so that the
+/// page's workers can split a policy's seeds among them. [`table_of`] puts the
+/// shares back together.
+pub fn runs_under(
+    robustness: &Robustness,
+    policy: Policy,
+    w_c: f64,
+    seeds: RangeInclusive<u64>,
+) -> Result<Vec<AblationRun>, String> {
+    let (first, last) = (*seeds.start(), *seeds.end());
+    if first == 0 || first > last || last > MAX_SEEDS {
+        return Err(format!(
+            "a share of the seeds runs from one seed to a later one, within 1 to {MAX_SEEDS} (got {first} to {last})"
+        ));
+    }
+    robustness.validate()?;
+    let config = robustness.configure(Config::new(policy).with_w_c(w_c));
+    config.validate()?;
+    let world = robustness.world();
+    seeds
+        .map(|seed| run_configured(&world, config.clone(), seed))
+        .collect()
+}
+
+/// The table whose runs are `runs`: the policies one after another, each
+/// with the same seeds `1..=N` in order and all at one `w_C` — which is what
+/// [`runs_under`]'s shares give, laid end to end. Rows follow the policies'
+/// order. Anything else is refused: a row of unrelated runs would mean nothing.
+pub fn table_of(runs: Vec<AblationRun>) -> Result<Ablation, String> {
+    let Some(first) = runs.first() else {
+        return Err("a table needs at least one run".into());
+    };
+    let (policy, w_c) = (first.summary.policy, first.summary.w_c);
+    let seeds = runs
+        .iter()
+        .take_while(|r| r.summary.policy == policy)
+        .count();
+    let mut rows: Vec<AblationRow> = Vec::new();
+    for share in runs.chunks(seeds) {
+        let policy = share[0].summary.policy;
+        let in_order = share.len() == seeds
+            && share.iter().zip(1..).all(|(r, seed)| {
+                r.summary.policy == policy
+                    && r.summary.seed == seed
+                    && r.summary.w_c.to_bits() == w_c.to_bits()
+            });
+        if !in_order || rows.iter().any(|row| row.policy == policy) {
+            return Err(format!(
+                "a table's runs are each policy's seeds 1 to N in order, policy after policy, at one w_C (the {} runs at {policy:?} are not)",
+                share.len()
+            ));
+        }
+        rows.push(aggregate(policy, share));
+    }
+    Ok(Ablation {
+        w_c,
+        seeds: seeds as u64,
+        rows,
+        runs,
+    })
+}
+
 /// A policy's row from its runs (at least one).
 pub fn aggregate(policy: Policy, runs: &[AblationRun]) -> AblationRow {
     let reached: Vec<f64> = runs
@@ -249,6 +315,77 @@ mod tests {
         let part = ablation_of(&world, &[Policy::Utility], 0.6, 2).unwrap();
         assert_eq!(part.rows, whole.rows[2..]);
         assert_eq!(part.runs, whole.runs[4..]);
+    }
+
+    #[test]
+    fn shares_of_the_seeds_put_back_together_are_the_whole_table() {
+        let r = Robustness::default();
+        let whole = ablation_under(&r, &Policy::ALL, 0.6, 3).unwrap();
+        let shares: Vec<AblationRun> = Policy::ALL
+            .iter()
+            .flat_map(|&p| [1..=2, 3..=3].map(|s| runs_under(&r, p, 0.6, s).unwrap()))
+            .flatten()
+            .collect();
+        assert_eq!(table_of(shares).unwrap(), whole);
+        // One policy alone, and the policies in another order.
+        let one = ablation_under(&r, &[Policy::Nearest], 0.6, 3).unwrap();
+        assert_eq!(table_of(one.runs.clone()).unwrap(), one);
+        let mut swapped = whole.runs[3..6].to_vec();
+        swapped.extend_from_slice(&whole.runs[..3]);
+        let t = table_of(swapped).unwrap();
+        assert_eq!(t.rows[0], whole.rows[1]);
+        assert_eq!(t.rows[1], whole.rows[0]);
+    }
+
+    #[test]
+    fn runs_that_are_not_a_table_are_refused() {
+        let r = Robustness::default();
+        let whole = ablation_under(&r, &Policy::ALL, 0.6, 2).unwrap();
+        let refused = |runs: Vec<AblationRun>| table_of(runs).unwrap_err();
+        assert!(refused(Vec::new()).contains("at least one run"));
+        // A seed missing, seeds out of order, a policy twice, a policy short of seeds.
+        let mut v = whole.runs.clone();
+        v.remove(3);
+        assert!(refused(v).contains("seeds 1 to N"));
+        let mut v = whole.runs.clone();
+        v.swap(0, 1);
+        assert!(refused(v).contains("seeds 1 to N"));
+        let mut v = whole.runs.clone();
+        v.extend_from_slice(&whole.runs[..2]);
+        assert!(refused(v).contains("seeds 1 to N"));
+        // Two w_C in one table.
+        let other = ablation_under(&r, &[Policy::Utility], 0.7, 2).unwrap();
+        let mut v = whole.runs[..4].to_vec();
+        v.extend(other.runs);
+        assert!(refused(v).contains("one w_C"));
+        // Shares out of range.
+        for s in [0..=2, RangeInclusive::new(3, 2), 1..=MAX_SEEDS + 1] {
+            let e = runs_under(&r, Policy::Nearest, 0.6, s).unwrap_err();
+            assert!(e.contains("within 1 to"), "{e}");
+        }
+        assert!(runs_under(&r, Policy::Nearest, f64::NAN, 1..=1)
+            .unwrap_err()
+            .contains("w_C"));
+    }
+
+    /// As the page's values carry it: numbers as numbers (parsing JSON text
+    /// would be another matter, and is not what the workers do).
+    #[test]
+    fn a_run_reads_back_from_its_json() {
+        let world = World::apartment();
+        let run = run_one(&world, Policy::Utility, 2, 0.35).unwrap();
+        let json = serde_json::to_value(&run).unwrap();
+        assert_eq!(serde_json::from_value::<AblationRun>(json).unwrap(), run);
+        let slam = Robustness {
+            localization: crate::explore::Localization::Slam,
+            ..Robustness::default()
+        };
+        let run = runs_under(&slam, Policy::Utility, 0.35, 1..=1)
+            .unwrap()
+            .remove(0);
+        assert!(run.summary.slam.is_some());
+        let json = serde_json::to_value(&run).unwrap();
+        assert_eq!(serde_json::from_value::<AblationRun>(json).unwrap(), run);
     }
 
     #[test]

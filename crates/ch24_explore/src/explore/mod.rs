@@ -26,7 +26,7 @@ mod world;
 
 pub use self::ablation::{
     ablation, ablation_configured, ablation_of, ablation_under, aggregate, median, run_configured,
-    run_one, Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
+    run_one, runs_under, table_of, Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
 };
 pub use self::blacklist::{apply_min_distance, Blacklist, BlacklistRule, Listed};
 pub use self::config::{

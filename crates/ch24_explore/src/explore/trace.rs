@@ -1,7 +1,7 @@
 //! What a run records: one trace point per step, the decisions, why it
 //! stopped, and its summary.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::digest::Digest;
 use crate::explore::{detect_frontiers, map_error_cells, Candidate, Explorer, Policy};
@@ -10,7 +10,7 @@ use crate::explore::{detect_frontiers, map_error_cells, Candidate, Explorer, Pol
 /// three more that a bounded, steppable run needs (`StepCap`, `Stalled`,
 /// `SweepDone`, the lawnmower's end), and two that say why frontiers are
 /// still drawn (`Unreachable`, `AllBlacklisted`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub enum StopReason {
@@ -108,7 +108,7 @@ pub struct Decision {
 }
 
 /// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Summary {
     pub policy: Policy,
@@ -140,7 +140,7 @@ pub struct Summary {
 }
 
 /// What a `slam` run adds to its summary.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct SlamSummary {
     pub w_g: f64,
