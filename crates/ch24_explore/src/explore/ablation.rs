@@ -204,8 +204,9 @@ pub fn table_of(runs: Vec<AblationRun>) -> Result<Ablation, String> {
             });
         if !in_order || rows.iter().any(|row| row.policy == policy) {
             return Err(format!(
-                "a table's runs are each policy's seeds 1 to N in order, policy after policy, at one w_C (the {} runs at {policy:?} are not)",
-                share.len()
+                "a table's runs are each policy's seeds 1 to N in order, policy after policy, at one w_C (these {} {} runs are not)",
+                share.len(),
+                policy.as_str()
             ));
         }
         rows.push(aggregate(policy, share));
