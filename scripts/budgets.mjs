@@ -74,17 +74,18 @@ try {
     const core = await import('./widgets/core.js').then((m) => m.loadCore());
     const run = new core.ExplorationRun(1, 'utility', 0.35);
     run.stepMany(150);
-    // performance.now() is coarsened in the browser, so time rounds of 10 decisions.
+    // performance.now() is coarsened in the browser (0.1 ms steps), so time rounds of 100
+    // decisions: a round's median is then good to 1 µs a decision.
     const times = [];
-    for (let i = 0; i < repeats / 10; i++) {
+    for (let i = 0; i < repeats / 100; i++) {
       const started = performance.now();
-      for (let k = 0; k < 10; k++) run.decideCount();
-      times.push((performance.now() - started) / 10);
+      for (let k = 0; k < 100; k++) run.decideCount();
+      times.push((performance.now() - started) / 100);
     }
     run.free();
     times.sort((a, b) => a - b);
     return times[Math.floor(times.length / 2)];
-  }, 200);
+  }, 2000);
   const native = Number(execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore', '--example',
     'decision_timing', '--', '200'], { encoding: 'utf8' }).trim());
   budget('one decision, native', native, 0.060, 'ms');

@@ -82,7 +82,7 @@ const OFF = { type: 'bool', default: false };
 
 // The Frontier Chaser's failure modes and remedies, and its localization: attribute → [its spec in
 // widgetLimits().chaser.robustness, the field of the core's `Robustness`, which is what
-// ExplorationRun and ablationRow take as `options`].
+// ExplorationRun, ablationRow and ablationRuns take as `options`].
 const ROBUSTNESS_ATTRIBUTES = {
   windows: ['windows', 'windows'],
   inflation: ['inflation', 'inflation'],

@@ -216,7 +216,7 @@ test.describe('live ablation table', () => {
         chaser.setAttribute('w-c', String(v));
         await new Promise((r) => setTimeout(r, 40)); // a drag: far quicker than a batch
       }
-      const last = await table.nextTable(1.4);
+      const last = table.table?.w_c === 1.4 ? table.table : await table.nextTable(1.4);
       await new Promise((r) => setTimeout(r, 500));
       return { seen, started, last: last.w_c, busy: table.classList.contains('computing') };
     });
@@ -250,15 +250,20 @@ test.describe('live ablation table', () => {
     await page.mouse.move(box.x + 4, y);
     await page.mouse.down();
     const passed = new Set();
-    for (let k = 0; k <= 30; k++) {
-      await page.mouse.move(box.x + 4 + (k / 30) * 0.75 * (box.width - 8), y);
-      await page.waitForTimeout(60);
+    // About 3.5 s: several batches even on a loaded machine.
+    for (let k = 0; k <= 40; k++) {
+      await page.mouse.move(box.x + 4 + (k / 40) * 0.75 * (box.width - 8), y);
+      await page.waitForTimeout(80);
       passed.add(Number(await slider.inputValue()));
     }
     await page.evaluate(() => { window.__released = true; });
     await page.mouse.up();
     const final = Number(await slider.inputValue());
-    const last = await page.evaluate((v) => document.querySelector('ablation-table').nextTable(v), final);
+    // The table for where it stopped (already shown, on a machine quicker than the drag).
+    const last = await page.evaluate((v) => {
+      const table = document.querySelector('ablation-table');
+      return table.table?.w_c === v ? table.table : table.nextTable(v);
+    }, final);
     const tables = await page.evaluate(() => window.__tables);
     // The table followed the drag: at least one table landed before the release, each for
     // a value the slider passed, in the drag's order, and the last one is the slider's.
