@@ -73,7 +73,9 @@ export class AblationTable extends ChapterWidget {
     this.generation = 0;
     this.caption = h('caption', {});
     this.rows = h('tbody', {});
-    this.status = h('p', { class: 'at-status', role: 'status' });
+    // Not a live region: it changes at every step of a drag. `announce` speaks for the table
+    // once it has caught up with the slider.
+    this.status = h('p', { class: 'at-status' });
     this.sourceNote = h('p', { class: 'at-note' });
     // Each heading has a long form and a short one for phone widths (ablation-table.css picks).
     const hm = () => ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'];
@@ -160,6 +162,7 @@ export class AblationTable extends ChapterWidget {
       const { w_c, options } = this.pending;
       this.pending = null;
       const started = performance.now();
+      this.dispatchEvent(new CustomEvent('computing', { detail: { w_c } }));
       try {
         // Each policy's seeds in one share per worker, so the workers finish together.
         const shares = seedShares(this.values.seeds, poolSize());
@@ -167,7 +170,8 @@ export class AblationTable extends ChapterWidget {
         const parts = await Promise.all(jobs);
         // The core puts the shares back together into the rows.
         const table = { ...this.core.ablationTableOf(parts.flatMap((p) => p.result)), options };
-        this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started);
+        const workers = Math.min(poolSize(), jobs.length);
+        this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started, workers);
         if (this.pending !== null) this.setBusy(this.pending.w_c); // the slider moved on meanwhile
       } catch (err) {
         this.running = false;
@@ -182,10 +186,9 @@ export class AblationTable extends ChapterWidget {
     this.tableEl.setAttribute('aria-busy', 'true');
     this.classList.add('computing');
     this.status.textContent = `computing… (w_C = ${w_c})`; // plain text: it changes often
-    this.dispatchEvent(new CustomEvent('computing', { detail: { w_c } }));
   }
 
-  show(table, ms, wallMs) {
+  show(table, ms, wallMs, workers) {
     this.table = table;
     this.ms = ms;
     this.wallMs = wallMs;
@@ -198,7 +201,6 @@ export class AblationTable extends ChapterWidget {
       h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`, settings ? `, ${settings}` : '');
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing');
-    const workers = Math.min(poolSize(), table.seeds);
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
     // Announced once the table has caught up with the slider, not at every step of a drag.

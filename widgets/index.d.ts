@@ -118,7 +118,7 @@ export declare class AblationTable extends ChapterWidget {
   nextTable(w_c?: number, options?: Partial<Robustness>): Promise<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
   /** The last table: rows per policy and runs (each an ExplorationSummary with more fields). */
   readonly table: { rows: unknown[]; runs: unknown[] } | null;
-  /** Time the last table took in the workers, in milliseconds. */
+  /** The longest time one share of the last table's runs took in its worker, in milliseconds. */
   readonly ms: number | null;
 }
 

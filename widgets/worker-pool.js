@@ -1,8 +1,8 @@
 // A few Web Workers, each with its own wasm core (widgets/core-worker.js), for batches
-// that split into independent parts: the live ablation table runs one policy per
-// worker, so on a multi-core machine it takes the time of its slowest policy rather
-// than of all three. The pool is created on first use and sized by the machine (at most
-// `MAX_WORKERS`). Every batch of the widgets goes through it.
+// that split into independent parts: the live ablation table gives each worker a share of
+// every policy's seeds, so on a multi-core machine the workers finish together. The pool
+// is created on first use and sized by the machine (at most `MAX_WORKERS`). Every batch of
+// the widgets goes through it.
 const MAX_WORKERS = 3;
 const workers = [];
 const pending = new Map();

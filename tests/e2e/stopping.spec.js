@@ -144,7 +144,7 @@ test.describe('live ablation table', () => {
       expect(native).toHaveLength(30);
       const live = await followWc(page, wC);
       expect(live.w_c).toBe(wC);
-      console.log(`live table at w_C = ${wC}: ${live.wallMs.toFixed(0)} ms wall, slowest worker ${live.ms.toFixed(0)} ms`);
+      console.log(`live table at w_C = ${wC}: ${live.wallMs.toFixed(0)} ms wall, longest share ${live.ms.toFixed(0)} ms`);
       expect(live.runs).toHaveLength(30);
       for (const [i, row] of native.entries()) {
         const got = Object.fromEntries(FIELDS.map((f) => [f, live.runs[i][f] ?? null]));
@@ -184,7 +184,7 @@ test.describe('live ablation table', () => {
     const runs = [];
     for (const wC of [0.6, 1.2, 0.0, 2.0, 0.35]) runs.push(await measure(wC));
     for (const r of runs) {
-      console.log(`live table at w_C = ${r.wC}: ${r.wallMs.toFixed(0)} ms wall (slowest worker ${r.ms.toFixed(0)} ms), `
+      console.log(`live table at w_C = ${r.wC}: ${r.wallMs.toFixed(0)} ms wall (longest share ${r.ms.toFixed(0)} ms), `
         + `${r.ticks} timer ticks, longest main-thread gap ${r.maxGap.toFixed(0)} ms`);
       expect(r.maxGap).toBeLessThan(200); // the page never froze
       expect(r.ticks).toBeGreaterThan(r.wallMs / 16 / 3);
@@ -207,7 +207,7 @@ test.describe('live ablation table', () => {
       const chaser = document.getElementById('chaser');
       const seen = [];
       table.addEventListener('computed', (e) => seen.push(e.detail.w_c));
-      await table.nextTable(); // the first table at page load
+      if (!table.table) await table.nextTable(); // the first table at page load
       seen.length = 0;
       const started = [];
       table.addEventListener('computing', (e) => started.push(e.detail.w_c));
@@ -224,6 +224,8 @@ test.describe('live ablation table', () => {
     // table is shown although the slider has moved on.
     expect(got.started[0]).toBe(0.5);
     expect(got.seen[0]).toBe(0.5);
+    // Every batch that started was shown, none dropped.
+    expect(got.started).toEqual(got.seen);
     // Later batches start from the newest value: each table is for a value the slider
     // passed, in the slider's order, none twice, and the last is where it stopped.
     expect(got.seen.at(-1)).toBe(1.4);
@@ -294,6 +296,11 @@ test.describe('live ablation table', () => {
     const got = await page.evaluate(async () => {
       const table = document.querySelector('ablation-table');
       await table.whenReady();
+      if (!table.table) await table.nextTable(); // the first table at page load (0.35)
+      // Away from the default first, so that the default's table is the malformed value's.
+      const away = table.nextTable(1.2);
+      document.getElementById('chaser').setAttribute('w-c', '1.2');
+      await away;
       const next = table.nextTable();
       document.getElementById('chaser').setAttribute('w-c', 'abc');
       const { w_c } = await next;

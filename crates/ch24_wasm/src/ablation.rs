@@ -33,7 +33,7 @@ pub fn ablation_table(w_c: f64, seeds: f64) -> Result<JsValue, JsError> {
 }
 
 /// The table's row for one policy (`lawnmower`, `nearest` or `utility`), in the
-/// same shape as `ablationTable`; the page runs the three in parallel workers.
+/// same shape as `ablationTable`.
 /// `options` are the chaser's robustness settings (as for `ExplorationRun`;
 /// omitted, the chapter's run).
 #[wasm_bindgen(js_name = ablationRow)]

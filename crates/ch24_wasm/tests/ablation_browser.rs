@@ -27,6 +27,11 @@ fn number(v: &JsValue, key: &str) -> f64 {
         .unwrap_or_else(|| panic!("{key} is not a number"))
 }
 
+fn message(err: wasm_bindgen::JsError) -> String {
+    let value: JsValue = err.into();
+    js_sys::Error::from(value).message().into()
+}
+
 fn items(v: &JsValue, key: &str) -> Vec<JsValue> {
     Array::from(&get(v, key)).iter().collect()
 }
@@ -106,10 +111,8 @@ fn shares_of_the_seeds_through_javascript_are_the_whole_table() {
             "steps",
         ] {
             let (a, b) = (get(row, key), get(want, key));
-            assert!(
-                a == b || a.as_f64() == b.as_f64(),
-                "{key}: {a:?} against {b:?}"
-            );
+            // `==` on JS values is `===`: the same number, string or absence.
+            assert!(a == b, "{key}: {a:?} against {b:?}");
         }
     }
     let digests = |t: &JsValue| {
@@ -131,9 +134,7 @@ fn shares_of_the_seeds_through_javascript_are_the_whole_table() {
     let refused = ch24_wasm::ablation_table_of(gap.into())
         .map(|_| ())
         .unwrap_err();
-    assert!(JsValue::from(refused)
-        .as_string()
-        .is_none_or(|m| !m.is_empty()));
+    assert!(message(refused).contains("lawnmower run 2 is lawnmower seed 3"));
 
     for (first, last) in [
         (0.0, 1.0),
@@ -146,6 +147,28 @@ fn shares_of_the_seeds_through_javascript_are_the_whole_table() {
             ch24_wasm::ablation_runs("nearest", 0.35, first, last, JsValue::UNDEFINED).is_err(),
             "{first} to {last}"
         );
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_slam_share_keeps_its_readouts_through_javascript() {
+    let options = js_sys::JSON::parse(r#"{"localization": "slam"}"#).unwrap();
+    let share = ch24_wasm::ablation_runs("utility", 0.35, 1.0, 2.0, options.clone()).unwrap();
+    let table = ch24_wasm::ablation_table_of(share.clone()).expect("a table of one policy");
+    let row = ch24_wasm::ablation_row("utility", 0.35, 2.0, options).unwrap();
+    for (got, want) in items(&table, "runs").iter().zip(items(&row, "runs").iter()) {
+        for key in [
+            "digest",
+            "trajectory_error_m",
+            "map_error_cells",
+            "ln_d_opt",
+            "loop_closures",
+            "w_g",
+        ] {
+            let (a, b) = (get(got, key), get(want, key));
+            assert!(!a.is_undefined(), "{key} read back");
+            assert!(a == b, "{key}: {a:?} against {b:?}");
+        }
     }
 }
 

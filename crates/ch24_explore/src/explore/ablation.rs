@@ -58,8 +58,8 @@ pub struct AblationRow {
     pub steps: usize,
 }
 
-/// The whole table: rows in [`Policy::ALL`] order, and every run, policy by
-/// policy, seed by seed.
+/// The whole table: rows in the order of its policies ([`Policy::ALL`] for
+/// [`ablation`]), and every run, policy by policy, seed by seed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Ablation {
     pub w_c: f64,
@@ -93,8 +93,7 @@ pub fn ablation(world: &World, w_c: f64, seeds: u64) -> Result<Ablation, String>
 }
 
 /// [`ablation`] for some of the policies, in the order given. A row depends
-/// only on its own policy's runs, so the page computes one policy per worker
-/// and lists the rows side by side.
+/// only on its own policy's runs.
 pub fn ablation_of(
     world: &World,
     policies: &[Policy],
@@ -193,20 +192,44 @@ pub fn table_of(runs: Vec<AblationRun>) -> Result<Ablation, String> {
         .iter()
         .take_while(|r| r.summary.policy == policy)
         .count();
+    if seeds as u64 > MAX_SEEDS {
+        return Err(format!(
+            "a table has at most {MAX_SEEDS} seeds per policy (got {seeds})"
+        ));
+    }
     let mut rows: Vec<AblationRow> = Vec::new();
     for share in runs.chunks(seeds) {
         let policy = share[0].summary.policy;
-        let in_order = share.len() == seeds
-            && share.iter().zip(1..).all(|(r, seed)| {
-                r.summary.policy == policy
-                    && r.summary.seed == seed
-                    && r.summary.w_c.to_bits() == w_c.to_bits()
-            });
-        if !in_order || rows.iter().any(|row| row.policy == policy) {
+        if rows.iter().any(|row| row.policy == policy) {
             return Err(format!(
-                "a table's runs are each policy's seeds 1 to N in order, policy after policy, at one w_C (these {} {} runs are not)",
-                share.len(),
+                "a table lists each policy's runs once, together ({} comes again)",
                 policy.as_str()
+            ));
+        }
+        for (k, r) in share.iter().enumerate() {
+            let (p, seed) = (r.summary.policy, r.summary.seed);
+            if p != policy || seed != k as u64 + 1 {
+                return Err(format!(
+                    "a table's runs are each policy's seeds 1 to {seeds} in order: {} run {} is {} seed {seed}",
+                    policy.as_str(),
+                    k + 1,
+                    p.as_str()
+                ));
+            }
+            if r.summary.w_c.to_bits() != w_c.to_bits() {
+                return Err(format!(
+                    "a table is at one w_C: {} seed {seed} is at {}, the first run at {w_c}",
+                    p.as_str(),
+                    r.summary.w_c
+                ));
+            }
+        }
+        if share.len() != seeds {
+            return Err(format!(
+                "a table has as many seeds for each policy: {} has {}, {} has {seeds}",
+                policy.as_str(),
+                share.len(),
+                first.summary.policy.as_str()
             ));
         }
         rows.push(aggregate(policy, share));
@@ -347,18 +370,21 @@ mod tests {
         // A seed missing, seeds out of order, a policy twice, a policy short of seeds.
         let mut v = whole.runs.clone();
         v.remove(3);
-        assert!(refused(v).contains("seeds 1 to N"));
+        assert!(refused(v).contains("nearest run 2 is utility seed 1"));
         let mut v = whole.runs.clone();
         v.swap(0, 1);
-        assert!(refused(v).contains("seeds 1 to N"));
+        assert!(refused(v).contains("lawnmower run 1 is lawnmower seed 2"));
         let mut v = whole.runs.clone();
         v.extend_from_slice(&whole.runs[..2]);
-        assert!(refused(v).contains("seeds 1 to N"));
+        assert!(refused(v).contains("lawnmower comes again"));
+        let mut v = whole.runs.clone();
+        v.pop();
+        assert!(refused(v).contains("utility has 1, lawnmower has 2"));
         // Two w_C in one table.
         let other = ablation_under(&r, &[Policy::Utility], 0.7, 2).unwrap();
         let mut v = whole.runs[..4].to_vec();
         v.extend(other.runs);
-        assert!(refused(v).contains("one w_C"));
+        assert!(refused(v).contains("utility seed 1 is at 0.7, the first run at 0.6"));
         // Shares out of range.
         for s in [0..=2, RangeInclusive::new(3, 2), 1..=MAX_SEEDS + 1] {
             let e = runs_under(&r, Policy::Nearest, 0.6, s).unwrap_err();
