@@ -172,7 +172,12 @@ export class AblationTable extends ChapterWidget {
         const table = { ...this.core.ablationTableOf(parts.flatMap((p) => p.result)), options };
         const workers = Math.min(poolSize(), jobs.length);
         this.show(table, Math.max(...parts.map((p) => p.ms)), performance.now() - started, workers);
-        if (this.pending !== null) this.setBusy(this.pending.w_c); // the slider moved on meanwhile
+        if (this.pending !== null) {
+          // The slider moved on meanwhile: the table is following it, so what just landed
+          // stays legible (not dimmed) while the next batch computes.
+          this.classList.add('following');
+          this.setBusy(this.pending.w_c);
+        }
       } catch (err) {
         this.running = false;
         this.fail(err);
@@ -200,7 +205,7 @@ export class AblationTable extends ChapterWidget {
     this.caption.replaceChildren(`${table.runs.length / table.rows.length} seeds per policy at `,
       h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`, settings ? `, ${settings}` : '');
     this.tableEl.removeAttribute('aria-busy');
-    this.classList.remove('computing');
+    this.classList.remove('computing', 'following');
     this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
       + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
     // Announced once the table has caught up with the slider, not at every step of a drag.

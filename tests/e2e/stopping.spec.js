@@ -242,7 +242,15 @@ test.describe('live ablation table', () => {
       if (!table.table) await table.nextTable(); // the first table at page load
       window.__tables = [];
       window.__released = false;
-      table.addEventListener('computed', (e) => window.__tables.push({ w_c: e.detail.w_c, during: !window.__released }));
+      table.addEventListener('computed', (e) => {
+        const entry = { w_c: e.detail.w_c, during: !window.__released };
+        window.__tables.push(entry);
+        // Once the widget has gone on to the next batch: is the table that landed legible?
+        queueMicrotask(() => {
+          entry.next = table.classList.contains('computing');
+          entry.dimmed = table.matches('.computing:not(.following)');
+        });
+      });
     });
     const slider = page.locator('frontier-chaser input[name="w-c"]');
     await slider.scrollIntoViewIfNeeded();
@@ -270,6 +278,9 @@ test.describe('live ablation table', () => {
     // The table followed the drag: at least one table landed before the release, each for
     // a value the slider passed, in the drag's order, and the last one is the slider's.
     expect(tables.filter((t) => t.during).length).toBeGreaterThan(0);
+    // A table that lands while the next batch computes is not dimmed: it is the one to read.
+    for (const t of tables.filter((x) => x.next)) expect(t.dimmed).toBe(false);
+    expect(tables.some((t) => t.next)).toBe(true);
     expect(tables.every((t, i) => passed.has(t.w_c) && (i === 0 || t.w_c > tables[i - 1].w_c))).toBe(true);
     expect(last.w_c).toBe(final);
     await expect(page.locator('ablation-table tbody th').last()).toContainText(`= ${final})`);
