@@ -47,6 +47,25 @@ fn steps(pw: usize) -> [isize; 8] {
     MOVES.map(|(q, ..)| (q / 3) as isize * pw - pw + (q % 3) as isize - 1)
 }
 
+/// The 3 × 3 block of `v` whose rows start at `rows`, read entry by entry: a
+/// slice copy would be a `memory.copy` call per row where the wasm is not
+/// optimised (the tests' builds), and those calls are the search's hot loop.
+#[inline(always)]
+fn block<T: Copy>(v: &[T], rows: [usize; 3]) -> [T; 9] {
+    let [a, b, c] = rows;
+    [
+        v[a],
+        v[a + 1],
+        v[a + 2],
+        v[b],
+        v[b + 1],
+        v[b + 2],
+        v[c],
+        v[c + 1],
+        v[c + 2],
+    ]
+}
+
 /// Dijkstra costs and parents from one source cell.
 ///
 /// Both are kept on the padded copy the search ran on (one ring of cells
@@ -150,13 +169,9 @@ impl NavField {
                 continue;
             }
             state[i] |= DONE;
-            // The 3 × 3 block round the cell, read row by row.
-            let (mut near, mut costs) = ([0u8; 9], [0.0f64; 9]);
-            for r in 0..3 {
-                let start = i + r * pw - pw - 1;
-                near[3 * r..3 * r + 3].copy_from_slice(&state[start..start + 3]);
-                costs[3 * r..3 * r + 3].copy_from_slice(&pcost[start..start + 3]);
-            }
+            // The 3 × 3 block round the cell.
+            let rows = [i - pw - 1, i - 1, i + pw - 1];
+            let (near, costs) = (block(&state, rows), block(&pcost, rows));
             let c = costs[4];
             let mut sides = near;
             sides[4] = FREE;
