@@ -103,7 +103,10 @@ impl Explorer {
     /// first scan (facing +x).
     pub fn new(world: World, config: Config, seed: u64) -> Result<Self, String> {
         config.validate()?;
-        let grid = world.blank_grid().with_clamp(config.clamp);
+        let grid = world
+            .blank_grid()
+            .with_clamp(config.clamp)
+            .counting(config.thresholds);
         let (sx, sy) = world.start();
         let cell = grid.index(sx, sy);
         let lawnmower = Lawnmower::new(&world, &config);

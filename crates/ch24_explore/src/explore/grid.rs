@@ -116,6 +116,10 @@ pub struct OccGrid {
     /// almost every update is a memo hit. A hit returns exactly what the
     /// computation would, so results do not depend on the memo.
     memo: Vec<(u64, f64, f64)>,
+    /// The cells classified free or occupied under `counted`, kept as cells
+    /// change, so that a run's trace need not count all of them every step.
+    counted: ClassThresholds,
+    resolved: usize,
 }
 
 const MEMO_BITS: u32 = 9;
@@ -153,7 +157,18 @@ impl OccGrid {
             prob: vec![0.5; n],
             entropy: vec![1.0; n],
             memo: vec![(MEMO_EMPTY, 0.0, 0.0); MEMO_SIZE],
+            counted: ClassThresholds::default(),
+            resolved: 0,
         }
+        .counting(ClassThresholds::default())
+    }
+
+    /// Keeps the count of resolved cells under `th` from now on (a grid keeps
+    /// it under the chapter's thresholds until told otherwise).
+    pub fn counting(mut self, th: ClassThresholds) -> Self {
+        self.counted = th;
+        self.resolved = self.count_resolved(&th);
+        self
     }
 
     pub fn with_origin(mut self, origin: [f64; 2]) -> Self {
@@ -272,6 +287,9 @@ impl OccGrid {
             self.memo[slot] = (bits, p, h);
             (p, h)
         };
+        let th = &self.counted;
+        let resolved = |p: f64| usize::from((p < th.free_below) | (p > th.occupied_above));
+        self.resolved = self.resolved + resolved(p) - resolved(self.prob[i]);
         self.prob[i] = p;
         self.entropy[i] = h;
         true
@@ -301,8 +319,17 @@ impl OccGrid {
         ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
     }
 
-    /// Number of cells classified free or occupied.
+    /// Number of cells classified free or occupied: kept under the thresholds
+    /// the grid counts with ([`OccGrid::counting`]), counted under others.
     pub fn resolved_count(&self, th: &ClassThresholds) -> usize {
+        if *th == self.counted {
+            self.resolved
+        } else {
+            self.count_resolved(th)
+        }
+    }
+
+    fn count_resolved(&self, th: &ClassThresholds) -> usize {
         // `|`, not `||`: both tests on every cell, and no branch, so the
         // loop runs over several cells at a time.
         self.prob
@@ -546,6 +573,44 @@ mod tests {
         let g = OccGrid::new(80, 60, RESOLUTION);
         assert_eq!(g.entropy_bits(), 4800.0);
         assert_eq!(g.resolved_count(&ClassThresholds::default()), 0);
+    }
+
+    /// The count a grid keeps as its cells change is the count of its cells,
+    /// under its own thresholds; under others the grid counts them afresh.
+    #[test]
+    fn the_kept_count_of_resolved_cells_is_the_count_of_the_cells() {
+        let own = ClassThresholds {
+            free_below: 0.55,
+            occupied_above: 0.8,
+        };
+        let count = |g: &OccGrid, th: &ClassThresholds| {
+            (0..g.len())
+                .filter(|&i| g.classify(i, th) != CellClass::Unknown)
+                .count()
+        };
+        let mut rng = crate::rng::SeededRng::new(17);
+        for th in [ClassThresholds::default(), own] {
+            // p = ½ is free under `own`: the count starts at every cell.
+            let mut g = OccGrid::new(12, 9, RESOLUTION).counting(th);
+            assert_eq!(g.resolved_count(&th), count(&g, &th));
+            for step in 0..4000 {
+                let i = rng.below(g.len() as u64) as usize;
+                let delta = [0.85, -0.4, 2.0, -2.0, f64::NAN][rng.below(5) as usize];
+                if step % 500 == 0 {
+                    g.set_log_odds(i, 0.0);
+                } else {
+                    g.update(i, delta);
+                }
+                assert_eq!(g.resolved_count(&th), count(&g, &th), "step {step}");
+            }
+            let other = if th == own {
+                ClassThresholds::default()
+            } else {
+                own
+            };
+            assert_eq!(g.resolved_count(&other), count(&g, &other));
+            assert!(count(&g, &th) > 0 && count(&g, &th) < g.len());
+        }
     }
 
     /// Every value the chapter's inverse model can give a cell (sums of its
