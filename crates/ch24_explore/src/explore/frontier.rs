@@ -51,12 +51,10 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     let probs = grid.probabilities();
     for y in 0..h {
         let row = &mut class[(y + 1) * pw + 1..][..w];
+        // The class without a branch: neither free nor occupied is unknown.
         for (c, &p) in row.iter_mut().zip(&probs[y * w..][..w]) {
-            *c = match th.classify(p) {
-                CellClass::Free => FREE,
-                CellClass::Unknown => UNKNOWN,
-                CellClass::Occupied => 0,
-            };
+            let (free, occupied) = (th.free(p), th.occupied(p));
+            *c = (u8::from(free) * FREE) | (u8::from(!free & !occupied) * UNKNOWN);
         }
     }
     let mut mark = vec![0u8; class.len()];

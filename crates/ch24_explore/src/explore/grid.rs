@@ -71,13 +71,25 @@ impl ClassThresholds {
     }
 
     pub fn classify(&self, p: f64) -> CellClass {
-        if p < self.free_below {
+        if self.free(p) {
             CellClass::Free
-        } else if p > self.occupied_above {
+        } else if self.occupied(p) {
             CellClass::Occupied
         } else {
             CellClass::Unknown
         }
+    }
+
+    /// Whether p is classified free. A cell is never both free and occupied
+    /// (the thresholds are ordered), and NaN is neither: the two tests give
+    /// the class without a branch where a loop classifies every cell.
+    pub fn free(&self, p: f64) -> bool {
+        p < self.free_below
+    }
+
+    /// Whether p is classified occupied (see [`ClassThresholds::free`]).
+    pub fn occupied(&self, p: f64) -> bool {
+        p > self.occupied_above
     }
 }
 
@@ -288,7 +300,7 @@ impl OccGrid {
             (p, h)
         };
         let th = &self.counted;
-        let resolved = |p: f64| usize::from((p < th.free_below) | (p > th.occupied_above));
+        let resolved = |p: f64| usize::from(th.free(p) | th.occupied(p));
         self.resolved = self.resolved + resolved(p) - resolved(self.prob[i]);
         self.prob[i] = p;
         self.entropy[i] = h;
@@ -334,7 +346,7 @@ impl OccGrid {
         // loop runs over several cells at a time.
         self.prob
             .iter()
-            .map(|&p| usize::from((p < th.free_below) | (p > th.occupied_above)))
+            .map(|&p| usize::from(th.free(p) | th.occupied(p)))
             .sum()
     }
 

@@ -17,7 +17,7 @@
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
-use crate::explore::{CellClass, ClassThresholds, OccGrid};
+use crate::explore::{ClassThresholds, OccGrid};
 
 /// The padded copy's state bits: classified free; may be entered (free, and
 /// not inflated unless near the source); taken from the queue.
@@ -100,7 +100,7 @@ impl NavField {
         for y in 0..h {
             let row = &mut state[(y + 1) * pw + 1..][..w];
             for (s, &p) in row.iter_mut().zip(&probs[y * w..][..w]) {
-                *s = u8::from(th.classify(p) == CellClass::Free) * (FREE | ENTER);
+                *s = u8::from(th.free(p)) * (FREE | ENTER);
             }
         }
         // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
@@ -109,7 +109,7 @@ impl NavField {
             let r = inflate.min(w.max(h));
             for (y, row) in (1..=h).zip(probs.chunks_exact(w)) {
                 for (x, &p) in (1..=w).zip(row) {
-                    if th.classify(p) != CellClass::Occupied {
+                    if !th.occupied(p) {
                         continue;
                     }
                     let cols = x.saturating_sub(r).max(1)..=(x + r).min(w);
@@ -169,26 +169,33 @@ impl NavField {
                 continue;
             }
             state[i] |= DONE;
-            // The 3 × 3 block round the cell.
+            // The 3 × 3 block round the cell, and the moves open from it (bit
+            // k for move k): into a cell that may be entered and is not done,
+            // without cutting a corner, and cheaper than the cell's cost so
+            // far. Every test is made without a branch; the loop then visits
+            // only the open moves, in order.
             let rows = [i - pw - 1, i - 1, i + pw - 1];
             let (near, costs) = (block(&state, rows), block(&pcost, rows));
             let c = costs[4];
+            let (axis, diagonal) = (c + res, c + diag);
             let mut sides = near;
             sides[4] = FREE;
-            // The tests of a move are combined into one branch (which way it
-            // goes is unpredictable; four branches cost four mispredictions).
-            for (k, &(q, diagonal, sa, sb)) in MOVES.iter().enumerate() {
-                let next = c + if diagonal { diag } else { res };
-                let open = (near[q] & (ENTER | DONE) == ENTER)
-                    & (sides[sa] & sides[sb] & FREE != 0)
-                    & (next < costs[q]);
-                if open {
-                    let j = i.wrapping_add_signed(step_of[k]);
-                    pcost[j] = next;
-                    pmove[j] = k as u8;
-                    ring[bucket_of(next) % 3].push(j as u32);
-                    pending += 1;
-                }
+            let mut open = 0u8;
+            for (k, &(q, is_diagonal, sa, sb)) in MOVES.iter().enumerate() {
+                let next = if is_diagonal { diagonal } else { axis };
+                let enter = u8::from(near[q] & (ENTER | DONE) == ENTER);
+                let squeeze = sides[sa] & sides[sb] & FREE;
+                open |= (enter & squeeze & u8::from(next < costs[q])) << k;
+            }
+            while open != 0 {
+                let k = open.trailing_zeros() as usize;
+                open &= open - 1;
+                let next = if MOVES[k].1 { diagonal } else { axis };
+                let j = i.wrapping_add_signed(step_of[k]);
+                pcost[j] = next;
+                pmove[j] = k as u8;
+                ring[bucket_of(next) % 3].push(j as u32);
+                pending += 1;
             }
         }
         Self {
