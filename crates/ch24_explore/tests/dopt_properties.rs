@@ -245,7 +245,7 @@ proptest! {
             let j = i + 2 + rng.below((steps - 1 - i) as u64) as usize;
             let z = g.relative_pose(i, j);
             let mut info = random_information(&mut rng);
-            info[(0, 1)] = 0.1 * libm::sqrt(info[(0, 0)] * info[(1, 1)]);
+            info[(0, 1)] = 0.1 * f64::sqrt(info[(0, 0)] * info[(1, 1)]);
             info[(1, 0)] = info[(0, 1)];
             g.add_factor(i, j, z, info, FactorKind::LoopClosure).unwrap();
         }

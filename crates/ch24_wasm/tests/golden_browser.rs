@@ -24,6 +24,42 @@ fn field<'a>(name: &'a str, key: &str) -> &'a str {
         .unwrap_or_else(|| panic!("{name} has no {key}="))
 }
 
+/// The core takes square roots, `floor` and `round` from std: in wasm32 each is one
+/// instruction, where `libm`'s are software. IEEE 754 allows a square root one
+/// result and the others are exact, so the two agree bit for bit; here they are
+/// compared in the browser's engine, over every magnitude, on seeded values.
+#[wasm_bindgen_test]
+fn the_square_root_instruction_is_libms_bit_for_bit() {
+    let mut rng = ch24_explore::rng::SeededRng::new(24);
+    for k in 0..200_000 {
+        let u = rng.uniform();
+        // Box–Muller's argument, then mantissas across the exponent range.
+        let x = if k % 2 == 0 {
+            -2.0 * libm::log(u.max(f64::MIN_POSITIVE))
+        } else {
+            libm::ldexp(1.0 + u, (k % 2046) - 1023)
+        };
+        assert_eq!(
+            f64::sqrt(x).to_bits(),
+            libm::sqrt(x).to_bits(),
+            "sqrt({x:e})"
+        );
+        let y = (u - 0.5) * libm::ldexp(1.0, k % 60);
+        for v in [y, y.trunc() + 0.5, -(y.trunc() + 0.5)] {
+            assert_eq!(
+                f64::floor(v).to_bits(),
+                libm::floor(v).to_bits(),
+                "floor({v})"
+            );
+            assert_eq!(
+                f64::round(v).to_bits(),
+                libm::round(v).to_bits(),
+                "round({v})"
+            );
+        }
+    }
+}
+
 #[wasm_bindgen_test]
 fn reference_walk_digests_match_native() {
     for (name, expected) in golden(include_str!("../../../tests/golden/foundation.txt")) {

@@ -286,7 +286,7 @@ impl Corridor {
 
 fn whole_cells(x: f64, cell_m: f64, what: &str) -> Result<usize, String> {
     let cells = x / cell_m;
-    let rounded = libm::round(cells);
+    let rounded = f64::round(cells);
     if !(x.is_finite() && x >= 0.0) || (cells - rounded).abs() > 1e-9 {
         return Err(format!(
             "{what} ({x} m) must be a non-negative whole number of {cell_m} m cells"
@@ -297,7 +297,7 @@ fn whole_cells(x: f64, cell_m: f64, what: &str) -> Result<usize, String> {
 
 /// Cells on each side of a feature's centre cell, for a feature `width_m` wide.
 fn half_width_cells(width_m: f64, cell_m: f64) -> usize {
-    let cells = libm::round(width_m.max(cell_m) / cell_m) as usize;
+    let cells = f64::round(width_m.max(cell_m) / cell_m) as usize;
     cells.saturating_sub(1) / 2
 }
 

@@ -293,7 +293,7 @@ impl Tree<'_> {
         for a in MacroAction::ALL {
             let e = node.edges[a.index()].expect("every action was tried");
             let n = e.visits as f64;
-            let ucb = e.value_sum / n + self.params.exploration * libm::sqrt(log_n / n);
+            let ucb = e.value_sum / n + self.params.exploration * f64::sqrt(log_n / n);
             if ucb > best.1 {
                 best = (a, ucb);
             }

@@ -417,7 +417,7 @@ fn steps_for(path: &[(f64, f64)]) -> usize {
         .windows(2)
         .map(|w| libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1))
         .sum();
-    (libm::round(length / STEP_M) as usize).max(1)
+    (f64::round(length / STEP_M) as usize).max(1)
 }
 
 /// `steps + 1` poses at equal arc length along a polyline, each heading along

@@ -164,7 +164,7 @@ pub fn rms_position_error(estimates: &[Pose2], truth: &[Pose2]) -> Result<f64, G
             dx * dx + dy * dy
         })
         .sum();
-    Ok(libm::sqrt(sum / truth.len() as f64))
+    Ok(f64::sqrt(sum / truth.len() as f64))
 }
 
 #[cfg(test)]

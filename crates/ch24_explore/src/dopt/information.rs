@@ -139,7 +139,7 @@ impl Envelope {
             if !(d.is_finite() && d > original.abs() * 1e-13 && d > 0.0) {
                 return Err(i);
             }
-            row_i[i - fi] = libm::sqrt(d);
+            row_i[i - fi] = f64::sqrt(d);
         }
         Ok(EnvelopeFactor { l: self })
     }

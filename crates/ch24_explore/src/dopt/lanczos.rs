@@ -60,7 +60,7 @@ pub fn smallest_eigenvalue(n: usize, mut solve: impl FnMut(&mut [f64])) -> Small
     let mut v: Vec<f64> = (0..n)
         .map(|i| libm::sin((i * 7919 + 1) as f64) + 1e-3)
         .collect();
-    let norm = libm::sqrt(dot(&v, &v));
+    let norm = f64::sqrt(dot(&v, &v));
     v.iter_mut().for_each(|x| *x /= norm);
     let mut basis: Vec<Vec<f64>> = Vec::new();
     let (mut alpha, mut beta) = (Vec::new(), Vec::new());
@@ -80,7 +80,7 @@ pub fn smallest_eigenvalue(n: usize, mut solve: impl FnMut(&mut [f64])) -> Small
                 w.iter_mut().zip(q).for_each(|(x, y)| *x -= c * y);
             }
         }
-        let b = libm::sqrt(dot(&w, &w));
+        let b = f64::sqrt(dot(&w, &w));
         let (t, s_last) = largest_ritz(&alpha, &beta);
         theta = t;
         let residual = b * s_last.abs();

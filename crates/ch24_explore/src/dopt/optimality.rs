@@ -154,7 +154,7 @@ fn orthonormal(mut x: DMatrix<f64>) -> DMatrix<f64> {
             let ck = x.column(k).clone_owned();
             x.column_mut(j).axpy(-d, &ck, 1.0);
         }
-        let norm = libm::sqrt(x.column(j).dot(&x.column(j)));
+        let norm = f64::sqrt(x.column(j).dot(&x.column(j)));
         if norm > 0.0 {
             x.column_mut(j).scale_mut(1.0 / norm);
         }
@@ -298,8 +298,8 @@ pub fn ellipse_from_covariance(x: f64, y: f64, cov: &Matrix2<f64>) -> Covariance
     CovarianceEllipse {
         x,
         y,
-        semi_major: libm::sqrt(major),
-        semi_minor: libm::sqrt(minor),
+        semi_major: f64::sqrt(major),
+        semi_minor: f64::sqrt(minor),
         angle: 0.5 * libm::atan2(2.0 * b, a - c),
     }
 }

@@ -256,7 +256,7 @@ fn cholesky3(d: &Matrix3<f64>, original: &Matrix3<f64>) -> Result<Matrix3<f64>, 
         if !(p.is_finite() && p > o.abs() * 1e-13 && p > 0.0) {
             return Err(i);
         }
-        l[(i, i)] = libm::sqrt(p);
+        l[(i, i)] = f64::sqrt(p);
     }
     Ok(l)
 }

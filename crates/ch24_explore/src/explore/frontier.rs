@@ -260,7 +260,7 @@ mod tests {
         }
         let ring = f.iter().max_by_key(|r| r.size).unwrap();
         let c = ring.centroid;
-        let inside = g.index(libm::round(c[0]) as usize, libm::round(c[1]) as usize);
+        let inside = g.index(f64::round(c[0]) as usize, f64::round(c[1]) as usize);
         assert_ne!(
             g.classify(inside, &ClassThresholds::default()),
             CellClass::Free

@@ -129,7 +129,7 @@ impl GraphGainModel {
     /// one per `keyframe_m`, and one at the end if a third of that is left over.
     pub fn new_nodes(&self, path_m: f64) -> usize {
         let total = self.since_m + path_m;
-        let whole = libm::floor(total / self.keyframe_m);
+        let whole = f64::floor(total / self.keyframe_m);
         let tail = total - whole * self.keyframe_m;
         let arrival = path_m > 0.0 && tail >= self.keyframe_m / 3.0;
         whole as usize + usize::from(arrival)

@@ -259,8 +259,8 @@ impl OccGrid {
     /// Signed cell coordinates of a world point (may lie outside the grid).
     pub fn world_to_cell(&self, p: [f64; 2]) -> (i64, i64) {
         (
-            libm::floor((p[0] - self.origin[0]) / self.resolution) as i64,
-            libm::floor((p[1] - self.origin[1]) / self.resolution) as i64,
+            f64::floor((p[0] - self.origin[0]) / self.resolution) as i64,
+            f64::floor((p[1] - self.origin[1]) / self.resolution) as i64,
         )
     }
 

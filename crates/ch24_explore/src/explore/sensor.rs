@@ -285,7 +285,7 @@ pub fn simulate_scan(
                     grid.origin()[1] + (hy as f64 + 0.5) * grid.resolution(),
                 ];
                 let (dx, dy) = (centre[0] - pose.x, centre[1] - pose.y);
-                let truth = libm::sqrt(dx * dx + dy * dy);
+                let truth = f64::sqrt(dx * dx + dy * dy);
                 let noisy = if sensor.noise_sigma > 0.0 {
                     truth + rng.normal(sensor.noise_sigma)
                 } else {

@@ -198,7 +198,7 @@ impl Slam {
         }
         let [vx, vy, vt] = self.since.variance;
         let omega =
-            crate::dopt::information_from_sigmas(libm::sqrt(vx), libm::sqrt(vy), libm::sqrt(vt))
+            crate::dopt::information_from_sigmas(f64::sqrt(vx), f64::sqrt(vy), f64::sqrt(vt))
                 .ok()?;
         let last = self.graph.node_count() - 1;
         let node = self.graph.add_node(self.estimate);

@@ -62,7 +62,7 @@ pub fn cheapest_share(model: &Model, w_c: f64, seeds: u64) -> Result<f64, String
 /// The first `w_C` of the grid `0, step, 2·step, …, 2` at which the share of
 /// cheapest choices reaches ½ (`None`: not below 2).
 pub fn crossover(model: &Model, seeds: u64, step: f64) -> Result<Option<f64>, String> {
-    let n = libm::round(2.0 / step) as usize;
+    let n = f64::round(2.0 / step) as usize;
     for k in 0..=n {
         let w_c = k as f64 * step;
         if cheapest_share(model, w_c, seeds)? >= 0.5 {
