@@ -106,7 +106,7 @@ impl Explorer {
         let grid = world
             .blank_grid()
             .with_clamp(config.clamp)
-            .counting(config.thresholds);
+            .with_thresholds(config.thresholds);
         let (sx, sy) = world.start();
         let cell = grid.index(sx, sy);
         let lawnmower = Lawnmower::new(&world, &config);

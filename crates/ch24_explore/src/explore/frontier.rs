@@ -43,18 +43,18 @@ pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
 /// in-grid neighbours): entry `(y + 1)·(w + 2) + x + 1` is 1 for a frontier
 /// cell, else 0. Both passes are branch-free over whole rows.
 fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
-    const FREE: u8 = 1;
-    const UNKNOWN: u8 = 2;
+    const FREE: u8 = CellClass::Free as u8;
+    const UNKNOWN: u8 = CellClass::Unknown as u8;
     let (w, h) = (grid.width(), grid.height());
     let pw = w + 2;
-    let mut class = vec![0u8; pw * (h + 2)];
-    let probs = grid.probabilities();
+    // The classes as bytes (occupied 0, free 1, unknown 2), padded with
+    // occupied cells.
+    let mut class = vec![CellClass::Occupied as u8; pw * (h + 2)];
+    let classes = grid.classes(th);
     for y in 0..h {
         let row = &mut class[(y + 1) * pw + 1..][..w];
-        // The class without a branch: neither free nor occupied is unknown.
-        for (c, &p) in row.iter_mut().zip(&probs[y * w..][..w]) {
-            let (free, occupied) = (th.free(p), th.occupied(p));
-            *c = (u8::from(free) * FREE) | (u8::from(!free & !occupied) * UNKNOWN);
+        for (c, &k) in row.iter_mut().zip(&classes[y * w..][..w]) {
+            *c = k as u8;
         }
     }
     let mut mark = vec![0u8; class.len()];

@@ -17,6 +17,8 @@
 //! scanning a saturated region costs no transcendental calls, and `H(m)` is a
 //! plain sum over a vector.
 
+use std::borrow::Cow;
+
 use serde::Serialize;
 
 /// Cell edge length of the chapter's apartment, metres.
@@ -25,13 +27,15 @@ pub const RESOLUTION: f64 = 0.15;
 /// Default log-odds clamp: |ℓ| ≤ 6.9 keeps every probability in [0.001, 0.999].
 pub const LOG_ODDS_CLAMP: f64 = 6.9;
 
-/// How a cell reads under the two thresholds.
+/// How a cell reads under the two thresholds. As a byte, a class is 0 for
+/// occupied, 1 for free and 2 for unknown (the frontier pass's codes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
+#[repr(u8)]
 pub enum CellClass {
-    Free,
-    Occupied,
-    Unknown,
+    Free = 1,
+    Occupied = 0,
+    Unknown = 2,
 }
 
 /// Two thresholds rather than one: probabilities strictly between them are
@@ -77,6 +81,17 @@ impl ClassThresholds {
             CellClass::Occupied
         } else {
             CellClass::Unknown
+        }
+    }
+
+    /// [`ClassThresholds::classify`] with two tests and no branch, for loops
+    /// over every cell.
+    fn classify_flat(&self, p: f64) -> CellClass {
+        let (free, occupied) = (self.free(p), self.occupied(p));
+        match u8::from(free) | (u8::from(!free & !occupied) << 1) {
+            1 => CellClass::Free,
+            0 => CellClass::Occupied,
+            _ => CellClass::Unknown,
         }
     }
 
@@ -128,9 +143,11 @@ pub struct OccGrid {
     /// almost every update is a memo hit. A hit returns exactly what the
     /// computation would, so results do not depend on the memo.
     memo: Vec<(u64, f64, f64)>,
-    /// The cells classified free or occupied under `counted`, kept as cells
-    /// change, so that a run's trace need not count all of them every step.
-    counted: ClassThresholds,
+    /// Each cell's class under `thresholds`, and how many are free or
+    /// occupied, kept as cells change: a decision reads the classes of every
+    /// cell, and a run's trace counts the resolved ones every step.
+    thresholds: ClassThresholds,
+    class: Vec<CellClass>,
     resolved: usize,
 }
 
@@ -169,18 +186,31 @@ impl OccGrid {
             prob: vec![0.5; n],
             entropy: vec![1.0; n],
             memo: vec![(MEMO_EMPTY, 0.0, 0.0); MEMO_SIZE],
-            counted: ClassThresholds::default(),
+            thresholds: ClassThresholds::default(),
+            class: Vec::new(),
             resolved: 0,
         }
-        .counting(ClassThresholds::default())
+        .with_thresholds(ClassThresholds::default())
     }
 
-    /// Keeps the count of resolved cells under `th` from now on (a grid keeps
-    /// it under the chapter's thresholds until told otherwise).
-    pub fn counting(mut self, th: ClassThresholds) -> Self {
-        self.counted = th;
+    /// Keeps the cells' classes, and the count of resolved ones, under `th`
+    /// from now on (a grid keeps them under the chapter's thresholds until
+    /// told otherwise).
+    pub fn with_thresholds(mut self, th: ClassThresholds) -> Self {
+        self.thresholds = th;
+        self.class = self.prob.iter().map(|&p| th.classify_flat(p)).collect();
         self.resolved = self.count_resolved(&th);
         self
+    }
+
+    /// Every cell's class under `th`, in index order: the kept classes under
+    /// the grid's own thresholds, classified afresh under others.
+    pub fn classes(&self, th: &ClassThresholds) -> Cow<'_, [CellClass]> {
+        if *th == self.thresholds {
+            Cow::Borrowed(&self.class)
+        } else {
+            Cow::Owned(self.prob.iter().map(|&p| th.classify_flat(p)).collect())
+        }
     }
 
     pub fn with_origin(mut self, origin: [f64; 2]) -> Self {
@@ -299,9 +329,10 @@ impl OccGrid {
             self.memo[slot] = (bits, p, h);
             (p, h)
         };
-        let th = &self.counted;
-        let resolved = |p: f64| usize::from(th.free(p) | th.occupied(p));
-        self.resolved = self.resolved + resolved(p) - resolved(self.prob[i]);
+        let class = self.thresholds.classify_flat(p);
+        let resolved = |c: CellClass| usize::from(c != CellClass::Unknown);
+        self.resolved = self.resolved + resolved(class) - resolved(self.class[i]);
+        self.class[i] = class;
         self.prob[i] = p;
         self.entropy[i] = h;
         true
@@ -332,9 +363,10 @@ impl OccGrid {
     }
 
     /// Number of cells classified free or occupied: kept under the thresholds
-    /// the grid counts with ([`OccGrid::counting`]), counted under others.
+    /// the grid keeps classes under ([`OccGrid::with_thresholds`]), counted
+    /// under others.
     pub fn resolved_count(&self, th: &ClassThresholds) -> usize {
-        if *th == self.counted {
+        if *th == self.thresholds {
             self.resolved
         } else {
             self.count_resolved(th)
@@ -587,10 +619,11 @@ mod tests {
         assert_eq!(g.resolved_count(&ClassThresholds::default()), 0);
     }
 
-    /// The count a grid keeps as its cells change is the count of its cells,
-    /// under its own thresholds; under others the grid counts them afresh.
+    /// The classes and the count a grid keeps as its cells change are those of
+    /// its cells, under its own thresholds; under others the grid classifies
+    /// and counts them afresh.
     #[test]
-    fn the_kept_count_of_resolved_cells_is_the_count_of_the_cells() {
+    fn the_kept_classes_and_count_of_resolved_cells_are_the_cells() {
         let own = ClassThresholds {
             free_below: 0.55,
             occupied_above: 0.8,
@@ -600,10 +633,13 @@ mod tests {
                 .filter(|&i| g.classify(i, th) != CellClass::Unknown)
                 .count()
         };
+        let classes = |g: &OccGrid, th: &ClassThresholds| -> Vec<CellClass> {
+            (0..g.len()).map(|i| g.classify(i, th)).collect()
+        };
         let mut rng = crate::rng::SeededRng::new(17);
         for th in [ClassThresholds::default(), own] {
             // p = ½ is free under `own`: the count starts at every cell.
-            let mut g = OccGrid::new(12, 9, RESOLUTION).counting(th);
+            let mut g = OccGrid::new(12, 9, RESOLUTION).with_thresholds(th);
             assert_eq!(g.resolved_count(&th), count(&g, &th));
             for step in 0..4000 {
                 let i = rng.below(g.len() as u64) as usize;
@@ -614,6 +650,7 @@ mod tests {
                     g.update(i, delta);
                 }
                 assert_eq!(g.resolved_count(&th), count(&g, &th), "step {step}");
+                assert_eq!(g.classes(&th)[..], classes(&g, &th)[..], "step {step}");
             }
             let other = if th == own {
                 ClassThresholds::default()
@@ -621,7 +658,9 @@ mod tests {
                 own
             };
             assert_eq!(g.resolved_count(&other), count(&g, &other));
+            assert_eq!(g.classes(&other)[..], classes(&g, &other)[..]);
             assert!(count(&g, &th) > 0 && count(&g, &th) < g.len());
+            assert!(classes(&g, &th).contains(&CellClass::Occupied));
         }
     }
 

@@ -17,7 +17,7 @@
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
-use crate::explore::{ClassThresholds, OccGrid};
+use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// The padded copy's state bits: classified free; may be entered (free, and
 /// not inflated unless near the source); taken from the queue.
@@ -96,20 +96,20 @@ impl NavField {
             usize::MAX
         };
         let mut state = vec![0u8; pn];
-        let probs = grid.probabilities();
+        let classes = grid.classes(th);
         for y in 0..h {
             let row = &mut state[(y + 1) * pw + 1..][..w];
-            for (s, &p) in row.iter_mut().zip(&probs[y * w..][..w]) {
-                *s = u8::from(th.free(p)) * (FREE | ENTER);
+            for (s, &c) in row.iter_mut().zip(&classes[y * w..][..w]) {
+                *s = u8::from(c == CellClass::Free) * (FREE | ENTER);
             }
         }
         // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
         // may be entered.
         if inflate > 0 && w > 0 {
             let r = inflate.min(w.max(h));
-            for (y, row) in (1..=h).zip(probs.chunks_exact(w)) {
-                for (x, &p) in (1..=w).zip(row) {
-                    if !th.occupied(p) {
+            for (y, row) in (1..=h).zip(classes.chunks_exact(w)) {
+                for (x, &c) in (1..=w).zip(row) {
+                    if c != CellClass::Occupied {
                         continue;
                     }
                     let cols = x.saturating_sub(r).max(1)..=(x + r).min(w);
@@ -238,35 +238,41 @@ impl NavField {
         self.cost(i).is_finite()
     }
 
-    /// Every reachable cell within `radius` cells (Euclidean, in cells) of `goal`,
-    /// as `(cell, path cost, squared distance to goal)`, in index order.
-    fn reachable_within(
+    /// The best reachable cell within `radius` cells (Euclidean, in cells) of
+    /// `goal` by `order` over `(cell, path cost, squared distance to goal)`, a
+    /// total order (the cell breaks ties). Returns the cell and its path cost.
+    fn best_within(
         &self,
         goal: (usize, usize),
         radius: usize,
-    ) -> impl Iterator<Item = (usize, f64, i64)> + '_ {
+        order: impl Fn(&(usize, f64, i64), &(usize, f64, i64)) -> core::cmp::Ordering,
+    ) -> Option<(usize, f64)> {
         let r = radius as i64;
         let (gx, gy) = (goal.0 as i64, goal.1 as i64);
-        let rows = (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1);
-        rows.flat_map(move |y| {
-            let cols = (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1);
-            cols.map(move |x| (x, y))
-        })
-        .filter_map(move |(x, y)| {
-            let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
-            let i = y as usize * self.width + x as usize;
-            let c = self.cost[self.padded(x as usize, y as usize)];
-            (d2 <= r * r && c.is_finite()).then_some((i, c, d2))
-        })
+        let mut best: Option<(usize, f64, i64)> = None;
+        for y in (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1) {
+            for x in (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1) {
+                let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
+                let c = self.cost[self.padded(x as usize, y as usize)];
+                if d2 > r * r || !c.is_finite() {
+                    continue;
+                }
+                let here = (y as usize * self.width + x as usize, c, d2);
+                if best.is_none_or(|b| order(&here, &b).is_lt()) {
+                    best = Some(here);
+                }
+            }
+        }
+        best.map(|(i, c, _)| (i, c))
     }
 
     /// The reachable cell nearest to `goal` (squared cell distance), within
     /// `radius` cells of it; ties go to the cheaper cell, then the lower index.
     /// Returns the cell and its path cost.
     pub fn nearest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        self.reachable_within(goal, radius)
-            .min_by(|a, b| a.2.cmp(&b.2).then(a.1.total_cmp(&b.1)).then(a.0.cmp(&b.0)))
-            .map(|(i, c, _)| (i, c))
+        self.best_within(goal, radius, |a, b| {
+            a.2.cmp(&b.2).then(a.1.total_cmp(&b.1)).then(a.0.cmp(&b.0))
+        })
     }
 
     /// The cheapest reachable cell (path cost from the source) within `radius`
@@ -277,9 +283,9 @@ impl NavField {
     /// within `radius` of a frontier's representative, the target is the
     /// robot's own cell and its cost is 0.
     pub fn cheapest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        self.reachable_within(goal, radius)
-            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)).then(a.0.cmp(&b.0)))
-            .map(|(i, c, _)| (i, c))
+        self.best_within(goal, radius, |a, b| {
+            a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)).then(a.0.cmp(&b.0))
+        })
     }
 
     /// Cells from the source to `goal`, both included; empty when unreachable.
