@@ -65,9 +65,14 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
             &class[r..r + pw],
             &class[r + pw..r + 2 * pw],
         );
-        for (x, m) in mark[r..r + pw].iter_mut().enumerate().take(w + 1).skip(1) {
-            let near = mid[x - 1] | mid[x + 1] | up[x] | down[x];
-            *m = mid[x] & FREE & (near / UNKNOWN);
+        // Cell x of the padded row sees mid[x - 1..=x + 1], up[x] and down[x].
+        let cells = mark[r + 1..r + pw - 1]
+            .iter_mut()
+            .zip(mid.windows(3))
+            .zip(up[1..].iter().zip(&down[1..]));
+        for ((m, row), (&u, &d)) in cells {
+            let near = row[0] | row[2] | u | d;
+            *m = row[1] & FREE & (near / UNKNOWN);
         }
     }
     mark

@@ -47,23 +47,15 @@ fn steps(pw: usize) -> [isize; 8] {
     MOVES.map(|(q, ..)| (q / 3) as isize * pw - pw + (q % 3) as isize - 1)
 }
 
-/// The 3 × 3 block of `v` whose rows start at `rows`, read entry by entry: a
-/// slice copy would be a `memory.copy` call per row where the wasm is not
-/// optimised (the tests' builds), and those calls are the search's hot loop.
+/// The 3 × 3 block of `v` whose rows start at `rows`, read entry by entry
+/// after one bounds test per row: a slice copy would be a `memory.copy` call
+/// per row where the wasm is not optimised (the tests' builds), and those
+/// calls are the search's hot loop.
 #[inline(always)]
 fn block<T: Copy>(v: &[T], rows: [usize; 3]) -> [T; 9] {
-    let [a, b, c] = rows;
-    [
-        v[a],
-        v[a + 1],
-        v[a + 2],
-        v[b],
-        v[b + 1],
-        v[b + 2],
-        v[c],
-        v[c + 1],
-        v[c + 2],
-    ]
+    let row = |r: usize| -> &[T; 3] { v[r..r + 3].try_into().expect("three entries") };
+    let [a, b, c] = rows.map(row);
+    [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
 }
 
 /// Dijkstra costs and parents from one source cell.
