@@ -6,8 +6,8 @@
 //   widget JavaScript, gzip    ≤ 40 KB   (all of dist/widgets/**/*.js, each gzipped)
 //   first widget frame         ≤ 300 ms after the page's load event, on localhost
 //   one decision, native       ≤ 60 µs (seed 1, utility, mid-run: examples/decision_timing.rs)
-//   one decision in wasm       ≤ 1.25 × native (same machine, same run of this script: five
-//                              pairs timed in turns, the median of their ratios)
+//   one decision in wasm       ≤ 1.25 × native (same machine, same run of this script: native
+//                              timed just before and just after wasm, and averaged)
 //   live ablation table        ≤ 250 ms (3 policies × 10 seeds in Web Workers, warm), so
 //                              that it can follow the w_C slider while it moves
 import { readFileSync, readdirSync } from 'node:fs';
@@ -71,38 +71,34 @@ try {
   budget('live ablation table (median of 5)', tableMs, 250, 'ms');
 
   // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps.
-  // This machine's speed drifts from minute to minute, so wasm and native are timed in turns,
-  // back to back, and the ratio is the median of the pairs' ratios.
-  await page.evaluate(async () => {
+  // This machine's speed drifts from minute to minute, so the native decision is timed just
+  // before and just after the wasm one, and the ratio is taken to the mean of the two.
+  execFileSync('cargo', ['build', '-q', '--release', '-p', 'ch24_explore', '--example', 'decision_timing']);
+  const timing = join(process.env.CARGO_TARGET_DIR ?? 'target', 'release', 'examples', 'decision_timing');
+  const nativeRound = () => Number(execFileSync(timing, ['200'], { encoding: 'utf8' }).trim());
+  const before = nativeRound();
+  const wasmDecision = await page.evaluate(async (repeats) => {
     const core = await import('./widgets/core.js').then((m) => m.loadCore());
-    window.__decisionRun = new core.ExplorationRun(1, 'utility', 0.35);
-    window.__decisionRun.stepMany(150);
-  });
-  const wasmRound = () => page.evaluate((repeats) => {
+    const run = new core.ExplorationRun(1, 'utility', 0.35);
+    run.stepMany(150);
     // performance.now() is coarsened in the browser (0.1 ms steps), so time rounds of 100
     // decisions: a round's median is then good to 1 µs a decision.
     const times = [];
     for (let i = 0; i < repeats / 100; i++) {
       const started = performance.now();
-      for (let k = 0; k < 100; k++) window.__decisionRun.decideCount();
+      for (let k = 0; k < 100; k++) run.decideCount();
       times.push((performance.now() - started) / 100);
     }
+    run.free();
     times.sort((a, b) => a - b);
     return times[Math.floor(times.length / 2)];
-  }, 600);
-  execFileSync('cargo', ['build', '-q', '--release', '-p', 'ch24_explore', '--example', 'decision_timing']);
-  const nativeRound = () => Number(execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore',
-    '--example', 'decision_timing', '--', '200'], { encoding: 'utf8' }).trim());
-  const pairs = [];
-  for (let i = 0; i < 5; i++) pairs.push({ native: nativeRound(), wasm: await wasmRound() });
-  await page.evaluate(() => window.__decisionRun.free());
-  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-  const native = median(pairs.map((p) => p.native));
-  const wasmDecision = median(pairs.map((p) => p.wasm));
+  }, 2000);
+  const after = nativeRound();
+  const native = (before + after) / 2;
   budget('one decision, native', native, 0.060, 'ms');
-  budget('one decision, wasm ÷ native', median(pairs.map((p) => p.wasm / p.native)), 1.25, '×');
-  results.at(-1).detail = `median of 5 pairs timed in turns; ${wasmDecision.toFixed(3)} ms in wasm, `
-    + `${native.toFixed(3)} ms native`;
+  budget('one decision, wasm ÷ native', wasmDecision / native, 1.25, '×');
+  results.at(-1).detail = `median ${wasmDecision.toFixed(3)} ms in wasm, ${native.toFixed(3)} ms native `
+    + `(${before.toFixed(3)} just before, ${after.toFixed(3)} just after)`;
 } finally {
   await browser.close();
   server.kill();

@@ -7,8 +7,8 @@
 //! Determinism rules that every module follows:
 //! * transcendental math goes through [`libm`] (std's rounds differently per target);
 //!   square roots, `floor` and `round` are std's, exact on every target (IEEE 754
-//!   rounds a square root correctly; the others are exact), and in wasm a single
-//!   instruction where `libm`'s are software;
+//!   rounds a square root correctly; the others are exact), and a square root or
+//!   `floor` is one wasm instruction where `libm`'s are software;
 //! * randomness comes from [`rng::SeededRng`], a ChaCha stream from a `u64` seed;
 //! * nalgebra is built without `matrixmultiply` and with `libm-force`;
 //! * no hash-map iteration order reaches a result;

@@ -24,28 +24,37 @@ fn field<'a>(name: &'a str, key: &str) -> &'a str {
         .unwrap_or_else(|| panic!("{name} has no {key}="))
 }
 
-/// The core takes square roots, `floor` and `round` from std: in wasm32 each is one
-/// instruction, where `libm`'s are software. IEEE 754 allows a square root one
-/// result and the others are exact, so the two agree bit for bit; here they are
-/// compared in the browser's engine, over every magnitude, on seeded values.
+/// The core takes square roots, `floor` and `round` from std. In wasm32 a square
+/// root or `floor` is one instruction, where `libm`'s are software (std's `round`
+/// is a software routine of its own). IEEE 754 allows a square root one result and
+/// the others are exact, so the two agree bit for bit; here they are compared in
+/// the browser's engine on seeded values: every exponent, odd and even,
+/// subnormals, zeros of both signs and Box–Muller's arguments.
 #[wasm_bindgen_test]
 fn the_square_root_instruction_is_libms_bit_for_bit() {
     let mut rng = ch24_explore::rng::SeededRng::new(24);
-    for k in 0..200_000 {
-        let u = rng.uniform();
-        // Box–Muller's argument, then mantissas across the exponent range.
-        let x = if k % 2 == 0 {
-            -2.0 * libm::log(u.max(f64::MIN_POSITIVE))
-        } else {
-            libm::ldexp(1.0 + u, (k % 2046) - 1023)
-        };
+    let same = |x: f64| {
         assert_eq!(
             f64::sqrt(x).to_bits(),
             libm::sqrt(x).to_bits(),
             "sqrt({x:e})"
         );
+    };
+    for x in [0.0, -0.0, f64::MIN_POSITIVE, f64::MAX, f64::INFINITY] {
+        same(x);
+    }
+    for k in 0..200_000 {
+        let u = rng.uniform();
+        match k % 3 {
+            // Box–Muller's argument.
+            0 => same(-2.0 * libm::log(u.max(f64::MIN_POSITIVE))),
+            // A mantissa at each normal exponent in turn, odd ones included.
+            1 => same(libm::ldexp(1.0 + u, (k / 3) % 2046 - 1022)),
+            // A subnormal: a random mantissa below 2^-1022.
+            _ => same(u * f64::MIN_POSITIVE),
+        }
         let y = (u - 0.5) * libm::ldexp(1.0, k % 60);
-        for v in [y, y.trunc() + 0.5, -(y.trunc() + 0.5)] {
+        for v in [y, y.trunc() + 0.5, -(y.trunc() + 0.5), -0.0] {
             assert_eq!(
                 f64::floor(v).to_bits(),
                 libm::floor(v).to_bits(),

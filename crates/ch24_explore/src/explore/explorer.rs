@@ -690,6 +690,31 @@ mod tests {
         }
     }
 
+    /// The grid keeps its classes under the run's own thresholds: were they
+    /// to differ, every decision would classify the whole map afresh.
+    #[test]
+    fn the_grid_keeps_its_classes_under_the_runs_thresholds() {
+        use crate::explore::{CellClass, ClassThresholds};
+        let other = ClassThresholds {
+            free_below: 0.2,
+            occupied_above: 0.8,
+        };
+        for th in [ClassThresholds::default(), other] {
+            let mut cfg = Config::new(Policy::Utility);
+            cfg.thresholds = th;
+            let mut e = Explorer::new(World::apartment(), cfg, 1).unwrap();
+            for _ in 0..40 {
+                e.step();
+            }
+            assert_eq!(e.grid().thresholds(), &th);
+            let resolved = (0..e.grid().len())
+                .filter(|&i| e.grid().classify(i, &th) != CellClass::Unknown)
+                .count();
+            assert_eq!(e.grid().resolved_count(&th), resolved);
+            assert!(resolved > 100, "{resolved}");
+        }
+    }
+
     #[test]
     fn a_graph_weight_is_refused_without_a_pose_graph_and_no_candidate_has_a_graph_gain() {
         for w_g in [0.5, -1.0, f64::NAN] {

@@ -45,6 +45,11 @@ pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
 fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     const FREE: u8 = CellClass::Free as u8;
     const UNKNOWN: u8 = CellClass::Unknown as u8;
+    // The arithmetic below (`& FREE`, `/ UNKNOWN`) needs these codes exactly.
+    const _: () = assert!(
+        CellClass::Occupied as u8 == 0 && FREE == 1 && UNKNOWN == 2,
+        "CellClass's bytes are the frontier pass's codes"
+    );
     let (w, h) = (grid.width(), grid.height());
     let pw = w + 2;
     // The classes as bytes (occupied 0, free 1, unknown 2), padded with

@@ -12,10 +12,11 @@
 //! ever becomes certain, which is also why re-scanning mapped space keeps a
 //! small positive expected gain.
 //!
-//! Besides the log odds the grid caches each cell's probability and binary
-//! entropy. They are refreshed only when a cell's log odds actually change, so
-//! scanning a saturated region costs no transcendental calls, and `H(m)` is a
-//! plain sum over a vector.
+//! Besides the log odds the grid caches each cell's probability, binary
+//! entropy and class (under the thresholds it was given, with the count of
+//! resolved cells). They are refreshed only when a cell's log odds actually
+//! change, so scanning a saturated region costs no transcendental calls, `H(m)`
+//! is a plain sum over a vector, and a decision reads the classes it needs.
 
 use std::borrow::Cow;
 
@@ -95,9 +96,10 @@ impl ClassThresholds {
         }
     }
 
-    /// Whether p is classified free. A cell is never both free and occupied
-    /// (the thresholds are ordered), and NaN is neither: the two tests give
-    /// the class without a branch where a loop classifies every cell.
+    /// Whether p is classified free. Free is tested first, so a cell that
+    /// passes both tests (only under thresholds that fail `validate`) is free,
+    /// and NaN passes neither: the two tests give the class without a branch
+    /// where a loop classifies every cell.
     pub fn free(&self, p: f64) -> bool {
         p < self.free_below
     }
@@ -203,6 +205,11 @@ impl OccGrid {
         self
     }
 
+    /// The thresholds the grid keeps its cells' classes under.
+    pub fn thresholds(&self) -> &ClassThresholds {
+        &self.thresholds
+    }
+
     /// Every cell's class under `th`, in index order: the kept classes under
     /// the grid's own thresholds, classified afresh under others.
     pub fn classes(&self, th: &ClassThresholds) -> Cow<'_, [CellClass]> {
@@ -302,7 +309,6 @@ impl OccGrid {
         th.classify(self.prob[i])
     }
 
-    /// Sets one cell's log odds (clamped). Returns whether the value changed.
     /// The value the grid stores for log odds `l`: clamped at its clamp, and
     /// NaN (evidence from a model that was never validated) as 0.
     pub fn clamped(&self, l: f64) -> f64 {
@@ -313,6 +319,7 @@ impl OccGrid {
         }
     }
 
+    /// Sets one cell's log odds (clamped). Returns whether the value changed.
     pub fn set_log_odds(&mut self, i: usize, l: f64) -> bool {
         let l = self.clamped(l);
         if l.to_bits() == self.log_odds[i].to_bits() {
