@@ -75,19 +75,9 @@ impl ClassThresholds {
         }
     }
 
+    /// Free, else occupied, else unknown: two tests and no branch, for the
+    /// loops that classify every cell.
     pub fn classify(&self, p: f64) -> CellClass {
-        if self.free(p) {
-            CellClass::Free
-        } else if self.occupied(p) {
-            CellClass::Occupied
-        } else {
-            CellClass::Unknown
-        }
-    }
-
-    /// [`ClassThresholds::classify`] with two tests and no branch, for loops
-    /// over every cell.
-    fn classify_flat(&self, p: f64) -> CellClass {
         let (free, occupied) = (self.free(p), self.occupied(p));
         match u8::from(free) | (u8::from(!free & !occupied) << 1) {
             1 => CellClass::Free,
@@ -200,9 +190,17 @@ impl OccGrid {
     /// told otherwise).
     pub fn with_thresholds(mut self, th: ClassThresholds) -> Self {
         self.thresholds = th;
-        self.class = self.prob.iter().map(|&p| th.classify_flat(p)).collect();
-        self.resolved = self.count_resolved(&th);
+        self.class = self.classify_all(&th);
+        self.resolved = self
+            .class
+            .iter()
+            .filter(|&&c| c != CellClass::Unknown)
+            .count();
         self
+    }
+
+    fn classify_all(&self, th: &ClassThresholds) -> Vec<CellClass> {
+        self.prob.iter().map(|&p| th.classify(p)).collect()
     }
 
     /// The thresholds the grid keeps its cells' classes under.
@@ -216,7 +214,7 @@ impl OccGrid {
         if *th == self.thresholds {
             Cow::Borrowed(&self.class)
         } else {
-            Cow::Owned(self.prob.iter().map(|&p| th.classify_flat(p)).collect())
+            Cow::Owned(self.classify_all(th))
         }
     }
 
@@ -336,7 +334,7 @@ impl OccGrid {
             self.memo[slot] = (bits, p, h);
             (p, h)
         };
-        let class = self.thresholds.classify_flat(p);
+        let class = self.thresholds.classify(p);
         let resolved = |c: CellClass| usize::from(c != CellClass::Unknown);
         self.resolved = self.resolved + resolved(class) - resolved(self.class[i]);
         self.class[i] = class;
