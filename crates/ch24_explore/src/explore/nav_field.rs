@@ -19,10 +19,12 @@
 
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
-/// The padded copy's state bits: classified free; may be entered (free, and
-/// not inflated unless near the source); taken from the queue.
-const FREE: u8 = 1;
-const ENTER: u8 = 2;
+/// The padded copy's state bits: open (may be entered, because free and not
+/// inflated unless near the source, and not yet taken from the queue);
+/// classified free; taken from the queue. A cell taken loses `OPEN`, so a
+/// move's test of its target is one bit.
+const OPEN: u8 = 1;
+const FREE: u8 = 2;
 const DONE: u8 = 4;
 
 /// The moves, in the order they are tried (which fixes the ties): the four
@@ -58,6 +60,42 @@ fn block<T: Copy>(v: &[T], rows: [usize; 3]) -> [T; 9] {
     [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
 }
 
+/// Whether each cell of a `w`-wide grid of `classes` lies within `r` cells
+/// (Chebyshev) of an occupied one (1) or not (0). A square's reach is a row's
+/// reach then a column's, each an OR of the grid with itself shifted by up to
+/// `r` cells: whole rows at a time, which the compiler vectorizes.
+fn inflated(classes: &[CellClass], w: usize, r: usize) -> Vec<u8> {
+    let occupied: Vec<u8> = classes
+        .iter()
+        .map(|&c| u8::from(c == CellClass::Occupied))
+        .collect();
+    if w == 0 || r == 0 {
+        return occupied;
+    }
+    let h = classes.len() / w;
+    let mut along = occupied.clone();
+    for (near, row) in along.chunks_exact_mut(w).zip(occupied.chunks_exact(w)) {
+        for d in 1..=r.min(w - 1) {
+            or_into(&mut near[..w - d], &row[d..]);
+            or_into(&mut near[d..], &row[..w - d]);
+        }
+    }
+    let mut near = along.clone();
+    for d in 1..=r.min(h.saturating_sub(1)) {
+        let rows = (h - d) * w;
+        or_into(&mut near[..rows], &along[d * w..]);
+        or_into(&mut near[d * w..], &along[..rows]);
+    }
+    near
+}
+
+/// `a |= b`, entry by entry.
+fn or_into(a: &mut [u8], b: &[u8]) {
+    for (a, &b) in a.iter_mut().zip(b) {
+        *a |= b;
+    }
+}
+
 /// Dijkstra costs and parents from one source cell.
 ///
 /// Both are kept on the padded copy the search ran on (one ring of cells
@@ -89,29 +127,15 @@ impl NavField {
         };
         let mut state = vec![0u8; pn];
         let classes = grid.classes(th);
-        for y in 0..h {
-            let row = &mut state[(y + 1) * pw + 1..][..w];
-            for (s, &c) in row.iter_mut().zip(&classes[y * w..][..w]) {
-                *s = u8::from(c == CellClass::Free) * (FREE | ENTER);
-            }
-        }
         // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
         // may be entered.
-        if inflate > 0 && w > 0 {
-            let r = inflate.min(w.max(h));
-            for (y, row) in (1..=h).zip(classes.chunks_exact(w)) {
-                for (x, &c) in (1..=w).zip(row) {
-                    if c != CellClass::Occupied {
-                        continue;
-                    }
-                    let cols = x.saturating_sub(r).max(1)..=(x + r).min(w);
-                    for yy in y.saturating_sub(r).max(1)..=(y + r).min(h) {
-                        let (a, b) = (yy * pw + cols.start(), yy * pw + cols.end());
-                        for s in &mut state[a..=b] {
-                            *s &= !ENTER;
-                        }
-                    }
-                }
+        let inflated = inflated(&classes, w, inflate);
+        for y in 0..h {
+            let row = &mut state[(y + 1) * pw + 1..][..w];
+            let (classes, inflated) = (&classes[y * w..][..w], &inflated[y * w..][..w]);
+            for ((s, &c), &near_wall) in row.iter_mut().zip(classes).zip(inflated) {
+                let free = u8::from(c == CellClass::Free);
+                *s = (free * FREE) | (free & !near_wall & OPEN);
             }
         }
         // An inflated cell may be entered only near the source: the way out.
@@ -120,7 +144,7 @@ impl NavField {
             for y in sy.saturating_sub(inflate).max(1)..=sy.saturating_add(inflate).min(h) {
                 for x in sx.saturating_sub(inflate).max(1)..=sx.saturating_add(inflate).min(w) {
                     let s = &mut state[y * pw + x];
-                    *s |= (*s & FREE) * ENTER;
+                    *s |= (*s & FREE) / FREE * OPEN;
                 }
             }
         }
@@ -160,12 +184,11 @@ impl NavField {
             if state[i] & DONE != 0 {
                 continue;
             }
-            state[i] |= DONE;
+            state[i] = (state[i] & !OPEN) | DONE;
             // The 3 × 3 block round the cell, and the moves open from it (bit
-            // k for move k): into a cell that may be entered and is not done,
-            // without cutting a corner, and cheaper than the cell's cost so
-            // far. Every test is made without a branch; the loop then visits
-            // only the open moves, in order.
+            // k for move k): into an open cell, without cutting a corner, and
+            // cheaper than the cell's cost so far. Every test is made without
+            // a branch; the loop then visits only the open moves, in order.
             let rows = [i - pw - 1, i - 1, i + pw - 1];
             let (near, costs) = (block(&state, rows), block(&pcost, rows));
             let c = costs[4];
@@ -175,9 +198,8 @@ impl NavField {
             let mut open = 0u8;
             for (k, &(q, is_diagonal, sa, sb)) in MOVES.iter().enumerate() {
                 let next = if is_diagonal { diagonal } else { axis };
-                let enter = u8::from(near[q] & (ENTER | DONE) == ENTER);
-                let squeeze = sides[sa] & sides[sb] & FREE;
-                open |= (enter & squeeze & u8::from(next < costs[q])) << k;
+                let squeeze = (sides[sa] & sides[sb]) / FREE;
+                open |= (near[q] & squeeze & OPEN & u8::from(next < costs[q])) << k;
             }
             while open != 0 {
                 let k = open.trailing_zeros() as usize;
@@ -395,5 +417,34 @@ mod tests {
         let g = grid_from(&["f#", "#f"]);
         let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
         assert!(!nav.is_reachable(3));
+    }
+
+    #[test]
+    fn the_inflated_band_is_every_cell_within_reach_of_an_occupied_one() {
+        // Against the definition, cell by cell, on seeded random grids of
+        // every shape from one cell up, for reaches from none to past the map.
+        let mut rng = crate::rng::SeededRng::new(24);
+        for _ in 0..300 {
+            let (w, h) = (1 + rng.below(12) as usize, 1 + rng.below(12) as usize);
+            let classes: Vec<CellClass> = (0..w * h)
+                .map(|_| match rng.below(5) {
+                    0 => CellClass::Occupied,
+                    1 => CellClass::Unknown,
+                    _ => CellClass::Free,
+                })
+                .collect();
+            for r in [0, 1, 2, 3, 5, 13, usize::MAX] {
+                let band = inflated(&classes, w, r);
+                for (i, &b) in band.iter().enumerate() {
+                    let (x, y) = (i % w, i / w);
+                    let near = (0..w * h).any(|j| {
+                        classes[j] == CellClass::Occupied
+                            && (j % w).abs_diff(x) <= r
+                            && (j / w).abs_diff(y) <= r
+                    });
+                    assert_eq!(b, u8::from(near), "{w}x{h}, r {r}, cell ({x}, {y})");
+                }
+            }
+        }
     }
 }
