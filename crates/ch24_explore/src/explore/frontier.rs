@@ -62,23 +62,23 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
             *c = k as u8;
         }
     }
+    // Cell i sees class[i ± 1] and class[i ± pw]. The padding is occupied,
+    // so the rule holds on the padded rows end to end, the padding itself
+    // included (never free, never marked): the flat array is worked eight
+    // cells to a 64-bit word (wasm32 has no SIMD here), then cell by cell.
     let mut mark = vec![0u8; class.len()];
-    for y in 1..=h {
-        let r = y * pw;
-        let (up, mid, down) = (
-            &class[r - pw..r],
-            &class[r..r + pw],
-            &class[r + pw..r + 2 * pw],
-        );
-        // Cell x of the padded row sees mid[x - 1..=x + 1], up[x] and down[x].
-        let cells = mark[r + 1..r + pw - 1]
-            .iter_mut()
-            .zip(mid.windows(3))
-            .zip(up[1..].iter().zip(&down[1..]));
-        for ((m, row), (&u, &d)) in cells {
-            let near = row[0] | row[2] | u | d;
-            *m = row[1] & FREE & (near / UNKNOWN);
-        }
+    let rule = |mid: u64, near: u64| mid & 0x0101_0101_0101_0101 & (near >> 1);
+    let word = |at: usize| u64::from_le_bytes(class[at..at + 8].try_into().expect("eight bytes"));
+    let (first, last) = (pw, class.len() - pw);
+    let mut i = first;
+    while i + 8 <= last {
+        let near = word(i - 1) | word(i + 1) | word(i - pw) | word(i + pw);
+        mark[i..i + 8].copy_from_slice(&rule(word(i), near).to_le_bytes());
+        i += 8;
+    }
+    for i in i..last {
+        let near = class[i - 1] | class[i + 1] | class[i - pw] | class[i + pw];
+        mark[i] = (rule(u64::from(class[i]), u64::from(near))) as u8;
     }
     mark
 }
@@ -94,7 +94,18 @@ pub fn detect_frontiers(belief: &OccGrid, th: &ClassThresholds, min_size: usize)
     let mut out = Vec::new();
     let mut stack: Vec<usize> = Vec::new();
     let mut members: Vec<usize> = Vec::new();
-    for s in 0..open.len() {
+    let mut next = 0;
+    while next < open.len() {
+        let s = next;
+        // Most cells are no frontier: pass eight at a time while none is.
+        let eight = open
+            .get(s..s + 8)
+            .map(|c| u64::from_le_bytes(c.try_into().expect("eight")));
+        if eight == Some(0) {
+            next += 8;
+            continue;
+        }
+        next += 1;
         if open[s] == 0 {
             continue;
         }
@@ -242,6 +253,36 @@ mod tests {
         let f = detect_frontiers(&g, &ClassThresholds::default(), 1);
         assert_eq!(f.len(), 1);
         assert_eq!(f[0].cells, vec![[2, 0], [3, 0], [1, 1]]);
+    }
+
+    #[test]
+    fn the_mask_is_the_rule_on_every_cell_of_random_grids() {
+        // Against the definition, cell by cell, on seeded random grids of
+        // every shape from one cell up: the word-wide pass, its cell-by-cell
+        // tail and the grid's edges all meet the rule.
+        let mut rng = crate::rng::SeededRng::new(6);
+        let th = ClassThresholds::default();
+        for _ in 0..400 {
+            let (w, h) = (1 + rng.below(21) as usize, 1 + rng.below(9) as usize);
+            let rows: Vec<String> = (0..h)
+                .map(|_| {
+                    (0..w)
+                        .map(|_| ['f', 'f', '?', '#'][rng.below(4) as usize])
+                        .collect()
+                })
+                .collect();
+            let g = grid_from(&rows.iter().map(String::as_str).collect::<Vec<_>>());
+            let class = |x: i64, y: i64| g.index_checked(x, y).map(|i| g.classify(i, &th));
+            let mask = frontier_mask(&g, &th);
+            for (i, &m) in mask.iter().enumerate() {
+                let (x, y) = (g.xy(i).0 as i64, g.xy(i).1 as i64);
+                let unknown_beside = [(1, 0), (-1, 0), (0, 1), (0, -1)]
+                    .iter()
+                    .any(|&(dx, dy)| class(x + dx, y + dy) == Some(CellClass::Unknown));
+                let rule = class(x, y) == Some(CellClass::Free) && unknown_beside;
+                assert_eq!(m, rule, "{rows:?}, cell ({x}, {y})");
+            }
+        }
     }
 
     #[test]

@@ -89,9 +89,15 @@ fn inflated(classes: &[CellClass], w: usize, r: usize) -> Vec<u8> {
     near
 }
 
-/// `a |= b`, entry by entry.
+/// `a |= b`, entry by entry, eight entries to a 64-bit word (wasm32 has no
+/// SIMD here, and a word at a time is eight times fewer operations).
 fn or_into(a: &mut [u8], b: &[u8]) {
-    for (a, &b) in a.iter_mut().zip(b) {
+    let (mut wa, mut wb) = (a.chunks_exact_mut(8), b.chunks_exact(8));
+    for (a, b) in (&mut wa).zip(&mut wb) {
+        let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
+        a.copy_from_slice(&(word(a) | word(b)).to_le_bytes());
+    }
+    for (a, &b) in wa.into_remainder().iter_mut().zip(wb.remainder()) {
         *a |= b;
     }
 }
