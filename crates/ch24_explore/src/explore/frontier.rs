@@ -55,12 +55,9 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     // The classes as bytes (occupied 0, free 1, unknown 2), padded with
     // occupied cells.
     let mut class = vec![CellClass::Occupied as u8; pw * (h + 2)];
-    let classes = grid.classes(th);
+    let classes = grid.class_bytes(th);
     for y in 0..h {
-        let row = &mut class[(y + 1) * pw + 1..][..w];
-        for (c, &k) in row.iter_mut().zip(&classes[y * w..][..w]) {
-            *c = k as u8;
-        }
+        class[(y + 1) * pw + 1..][..w].copy_from_slice(&classes[y * w..][..w]);
     }
     // Cell i sees class[i ± 1] and class[i ± pw]. The padding is occupied,
     // so the rule holds on the padded rows end to end, the padding itself

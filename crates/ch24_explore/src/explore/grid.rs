@@ -135,11 +135,12 @@ pub struct OccGrid {
     /// almost every update is a memo hit. A hit returns exactly what the
     /// computation would, so results do not depend on the memo.
     memo: Vec<(u64, f64, f64)>,
-    /// Each cell's class under `thresholds`, and how many are free or
-    /// occupied, kept as cells change: a decision reads the classes of every
-    /// cell, and a run's trace counts the resolved ones every step.
+    /// Each cell's class under `thresholds`, as its byte (`CellClass as u8`),
+    /// and how many are free or occupied, kept as cells change: a decision
+    /// reads the classes of every cell, eight to a word, and a run's trace
+    /// counts the resolved ones every step.
     thresholds: ClassThresholds,
-    class: Vec<CellClass>,
+    class: Vec<u8>,
     resolved: usize,
 }
 
@@ -194,13 +195,13 @@ impl OccGrid {
         self.resolved = self
             .class
             .iter()
-            .filter(|&&c| c != CellClass::Unknown)
+            .filter(|&&c| c != CellClass::Unknown as u8)
             .count();
         self
     }
 
-    fn classify_all(&self, th: &ClassThresholds) -> Vec<CellClass> {
-        self.prob.iter().map(|&p| th.classify(p)).collect()
+    fn classify_all(&self, th: &ClassThresholds) -> Vec<u8> {
+        self.prob.iter().map(|&p| th.classify(p) as u8).collect()
     }
 
     /// The thresholds the grid keeps its cells' classes under.
@@ -208,9 +209,10 @@ impl OccGrid {
         &self.thresholds
     }
 
-    /// Every cell's class under `th`, in index order: the kept classes under
-    /// the grid's own thresholds, classified afresh under others.
-    pub fn classes(&self, th: &ClassThresholds) -> Cow<'_, [CellClass]> {
+    /// Every cell's class under `th` as its byte (`CellClass as u8`: occupied
+    /// 0, free 1, unknown 2), in index order: the kept classes under the
+    /// grid's own thresholds, classified afresh under others.
+    pub fn class_bytes(&self, th: &ClassThresholds) -> Cow<'_, [u8]> {
         if *th == self.thresholds {
             Cow::Borrowed(&self.class)
         } else {
@@ -334,8 +336,8 @@ impl OccGrid {
             self.memo[slot] = (bits, p, h);
             (p, h)
         };
-        let class = self.thresholds.classify(p);
-        let resolved = |c: CellClass| usize::from(c != CellClass::Unknown);
+        let class = self.thresholds.classify(p) as u8;
+        let resolved = |c: u8| usize::from(c != CellClass::Unknown as u8);
         self.resolved = self.resolved + resolved(class) - resolved(self.class[i]);
         self.class[i] = class;
         self.prob[i] = p;
@@ -638,8 +640,8 @@ mod tests {
                 .filter(|&i| g.classify(i, th) != CellClass::Unknown)
                 .count()
         };
-        let classes = |g: &OccGrid, th: &ClassThresholds| -> Vec<CellClass> {
-            (0..g.len()).map(|i| g.classify(i, th)).collect()
+        let classes = |g: &OccGrid, th: &ClassThresholds| -> Vec<u8> {
+            (0..g.len()).map(|i| g.classify(i, th) as u8).collect()
         };
         let mut rng = crate::rng::SeededRng::new(17);
         for th in [ClassThresholds::default(), own] {
@@ -655,7 +657,7 @@ mod tests {
                     g.update(i, delta);
                 }
                 assert_eq!(g.resolved_count(&th), count(&g, &th), "step {step}");
-                assert_eq!(g.classes(&th)[..], classes(&g, &th)[..], "step {step}");
+                assert_eq!(g.class_bytes(&th)[..], classes(&g, &th)[..], "step {step}");
             }
             let other = if th == own {
                 ClassThresholds::default()
@@ -663,9 +665,9 @@ mod tests {
                 own
             };
             assert_eq!(g.resolved_count(&other), count(&g, &other));
-            assert_eq!(g.classes(&other)[..], classes(&g, &other)[..]);
+            assert_eq!(g.class_bytes(&other)[..], classes(&g, &other)[..]);
             assert!(count(&g, &th) > 0 && count(&g, &th) < g.len());
-            assert!(classes(&g, &th).contains(&CellClass::Occupied));
+            assert!(classes(&g, &th).contains(&(CellClass::Occupied as u8)));
         }
     }
 

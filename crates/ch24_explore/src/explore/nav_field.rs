@@ -60,46 +60,86 @@ fn block<T: Copy>(v: &[T], rows: [usize; 3]) -> [T; 9] {
     [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
 }
 
-/// Whether each cell of a `w`-wide grid of `classes` lies within `r` cells
-/// (Chebyshev) of an occupied one (1) or not (0). A square's reach is a row's
-/// reach then a column's, each an OR of the grid with itself shifted by up to
-/// `r` cells: whole rows at a time, which the compiler vectorizes.
-fn inflated(classes: &[CellClass], w: usize, r: usize) -> Vec<u8> {
-    let occupied: Vec<u8> = classes
-        .iter()
-        .map(|&c| u8::from(c == CellClass::Occupied))
-        .collect();
+/// The lowest bit of every byte of a word.
+const LOW_BITS: u64 = 0x0101_0101_0101_0101;
+
+/// `out[k] = f(out[k], other[k])` for a byte-wise `f` (no bit of one byte
+/// reaches another's low bit), eight entries to a 64-bit word, then one by
+/// one: wasm32 has no SIMD here, and a word at a time is eight times fewer
+/// operations.
+fn bytewise(out: &mut [u8], other: &[u8], f: impl Fn(u64, u64) -> u64) {
+    let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
+    let (mut wo, mut wt) = (out.chunks_exact_mut(8), other.chunks_exact(8));
+    for (o, t) in (&mut wo).zip(&mut wt) {
+        o.copy_from_slice(&f(word(o), word(t)).to_le_bytes());
+    }
+    for (o, &t) in wo.into_remainder().iter_mut().zip(wt.remainder()) {
+        *o = f(u64::from(*o), u64::from(t)) as u8;
+    }
+}
+
+/// Whether each cell of a `w`-wide grid of class bytes (`CellClass as u8`)
+/// lies within `r` cells (Chebyshev) of an occupied one (1) or not (0). A
+/// square's reach is a row's reach then a column's, each an OR of the grid
+/// with itself shifted by up to `r` cells, whole rows at a time.
+fn inflated(classes: &[u8], w: usize, r: usize) -> Vec<u8> {
+    // Occupied is the one class with neither of the two low bits set.
+    let mut occupied = vec![0u8; classes.len()];
+    bytewise(&mut occupied, classes, |_, c| !(c | c >> 1) & LOW_BITS);
     if w == 0 || r == 0 {
         return occupied;
     }
     let h = classes.len() / w;
+    let or = |a: u64, b: u64| a | b;
     let mut along = occupied.clone();
     for (near, row) in along.chunks_exact_mut(w).zip(occupied.chunks_exact(w)) {
         for d in 1..=r.min(w - 1) {
-            or_into(&mut near[..w - d], &row[d..]);
-            or_into(&mut near[d..], &row[..w - d]);
+            bytewise(&mut near[..w - d], &row[d..], or);
+            bytewise(&mut near[d..], &row[..w - d], or);
         }
     }
     let mut near = along.clone();
     for d in 1..=r.min(h.saturating_sub(1)) {
         let rows = (h - d) * w;
-        or_into(&mut near[..rows], &along[d * w..]);
-        or_into(&mut near[d * w..], &along[..rows]);
+        bytewise(&mut near[..rows], &along[d * w..], or);
+        bytewise(&mut near[d * w..], &along[..rows], or);
     }
     near
 }
 
-/// `a |= b`, entry by entry, eight entries to a 64-bit word (wasm32 has no
-/// SIMD here, and a word at a time is eight times fewer operations).
-fn or_into(a: &mut [u8], b: &[u8]) {
-    let (mut wa, mut wb) = (a.chunks_exact_mut(8), b.chunks_exact(8));
-    for (a, b) in (&mut wa).zip(&mut wb) {
-        let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
-        a.copy_from_slice(&(word(a) | word(b)).to_le_bytes());
+/// The state bits of every cell of `grid` on a copy padded with one ring of
+/// closed cells: `FREE` for a free cell, `OPEN` too unless it is inflated and
+/// farther than `inflate` cells (Chebyshev) from `source` (a flat index).
+fn states(grid: &OccGrid, th: &ClassThresholds, source: usize, inflate: usize) -> Vec<u8> {
+    const { assert!(CellClass::Free as u8 == 1 && OPEN == 1 && FREE == 2) };
+    let (w, h) = (grid.width(), grid.height());
+    let pw = w + 2;
+    let mut state = vec![0u8; pw * (h + 2)];
+    let classes = grid.class_bytes(th);
+    // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
+    // may be entered.
+    let inflated = inflated(&classes, w, inflate);
+    for y in 0..h {
+        let row = &mut state[(y + 1) * pw + 1..][..w];
+        row.copy_from_slice(&classes[y * w..][..w]);
+        // Free is the class byte 1 (the low bit alone): FREE, and OPEN unless
+        // inflated.
+        bytewise(row, &inflated[y * w..][..w], |c, near_wall| {
+            let free = c & LOW_BITS;
+            (free * FREE as u64) | (free & !near_wall & LOW_BITS)
+        });
     }
-    for (a, &b) in wa.into_remainder().iter_mut().zip(wb.remainder()) {
-        *a |= b;
+    // An inflated cell may be entered only near the source: the way out.
+    if source < w * h {
+        let (sx, sy) = (source % w + 1, source / w + 1);
+        for y in sy.saturating_sub(inflate).max(1)..=sy.saturating_add(inflate).min(h) {
+            for x in sx.saturating_sub(inflate).max(1)..=sx.saturating_add(inflate).min(w) {
+                let s = &mut state[y * pw + x];
+                *s |= (*s & FREE) / FREE * OPEN;
+            }
+        }
     }
+    state
 }
 
 /// Dijkstra costs and parents from one source cell.
@@ -131,29 +171,7 @@ impl NavField {
         } else {
             usize::MAX
         };
-        let mut state = vec![0u8; pn];
-        let classes = grid.classes(th);
-        // Inflation: no cell within `inflate` (Chebyshev) of an occupied one
-        // may be entered.
-        let inflated = inflated(&classes, w, inflate);
-        for y in 0..h {
-            let row = &mut state[(y + 1) * pw + 1..][..w];
-            let (classes, inflated) = (&classes[y * w..][..w], &inflated[y * w..][..w]);
-            for ((s, &c), &near_wall) in row.iter_mut().zip(classes).zip(inflated) {
-                let free = u8::from(c == CellClass::Free);
-                *s = (free * FREE) | (free & !near_wall & OPEN);
-            }
-        }
-        // An inflated cell may be entered only near the source: the way out.
-        if source < n {
-            let (sx, sy) = (psource % pw, psource / pw);
-            for y in sy.saturating_sub(inflate).max(1)..=sy.saturating_add(inflate).min(h) {
-                for x in sx.saturating_sub(inflate).max(1)..=sx.saturating_add(inflate).min(w) {
-                    let s = &mut state[y * pw + x];
-                    *s |= (*s & FREE) / FREE * OPEN;
-                }
-            }
-        }
+        let mut state = states(grid, th, source, inflate);
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
         let step_of = steps(pw);
@@ -440,7 +458,8 @@ mod tests {
                 })
                 .collect();
             for r in [0, 1, 2, 3, 5, 13, usize::MAX] {
-                let band = inflated(&classes, w, r);
+                let bytes: Vec<u8> = classes.iter().map(|&c| c as u8).collect();
+                let band = inflated(&bytes, w, r);
                 for (i, &b) in band.iter().enumerate() {
                     let (x, y) = (i % w, i / w);
                     let near = (0..w * h).any(|j| {
