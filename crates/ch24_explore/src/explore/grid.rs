@@ -161,6 +161,16 @@ pub(crate) fn slot_of(bits: u64, slot_bits: u32) -> usize {
     let z = (bits ^ (bits >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
     ((z ^ (z >> 33)) >> (64 - slot_bits)) as usize
 }
+/// `f64::floor(x) as i64`, for every `x` (NaN gives 0; the ends saturate),
+/// without the call: the baseline x86-64 has no rounding instruction, so
+/// `floor` is a library routine there, and a scan finds a cell for each of its
+/// beams. The cast truncates toward zero, which is the floor except for a
+/// negative non-integer, one less.
+pub(crate) fn floor_i64(x: f64) -> i64 {
+    let t = x as i64;
+    t.saturating_sub(i64::from(t as f64 > x))
+}
+
 /// A bit pattern no stored log odds has (a NaN; the grid stores NaN as 0),
 /// marking an empty memo slot.
 pub(crate) const MEMO_EMPTY: u64 = 0x7ff8_0000_dead_0001;
@@ -296,8 +306,8 @@ impl OccGrid {
     /// Signed cell coordinates of a world point (may lie outside the grid).
     pub fn world_to_cell(&self, p: [f64; 2]) -> (i64, i64) {
         (
-            f64::floor((p[0] - self.origin[0]) / self.resolution) as i64,
-            f64::floor((p[1] - self.origin[1]) / self.resolution) as i64,
+            floor_i64((p[0] - self.origin[0]) / self.resolution),
+            floor_i64((p[1] - self.origin[1]) / self.resolution),
         )
     }
 
@@ -786,5 +796,49 @@ mod tests {
             assert!((w[0].0 - w[1].0).abs() <= 1 && (w[0].1 - w[1].1).abs() <= 1);
         }
         assert_eq!(bresenham((2, 2), (2, 2)).count(), 1);
+    }
+
+    #[test]
+    fn floor_i64_is_the_floor_cast_for_every_value() {
+        let mut rng = crate::rng::SeededRng::new(8);
+        let specials = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            -1.5,
+            2.5,
+            1e-300,
+            -1e-300,
+            4503599627370495.5,
+            -4503599627370495.5,
+            9.2e18,
+            -9.2e18,
+            9.3e18,
+            -9.3e18,
+            1e300,
+            -1e300,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            i64::MIN as f64,
+            i64::MAX as f64,
+        ];
+        let draws = (0..200_000).map(|k| {
+            let bits = rng.next_u64();
+            // Every magnitude, then values near the cells the grids use.
+            if k % 2 == 0 {
+                f64::from_bits(bits)
+            } else {
+                rng.range(-1e4, 1e4)
+            }
+        });
+        for x in specials.into_iter().chain(draws) {
+            assert_eq!(floor_i64(x), f64::floor(x) as i64, "{x:e}");
+        }
     }
 }
