@@ -10,6 +10,8 @@
 //                              timed just before and just after wasm, and averaged)
 //   live ablation table        ≤ 250 ms (3 policies × 10 seeds in Web Workers, warm), so
 //                              that it can follow the w_C slider while it moves
+//   main-thread gap            ≤ 50 ms, the longest while those tables fill and the chaser
+//                              replays to its step at each new w_C
 import { readFileSync, readdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { spawn, execFileSync } from 'node:child_process';
@@ -53,7 +55,7 @@ try {
   });
   budget('first widget frame after load', firstFrame, 300, 'ms');
 
-  const tableMs = await page.evaluate(async () => {
+  const { tableMs, maxGap } = await page.evaluate(async () => {
     const table = document.querySelector('ablation-table');
     table.scrollIntoView();
     await table.whenReady();
@@ -63,12 +65,23 @@ try {
       return (await next).wallMs;
     };
     await timeAt(0.5); // warm: the workers have loaded their wasm
+    // A timer every 16 ms while the five tables fill (and the chaser replays to its step at
+    // each new w_C): the longest wait between two of its ticks is the main thread's longest gap.
+    let last = performance.now();
+    let maxGap = 0;
+    const timer = setInterval(() => {
+      const now = performance.now();
+      maxGap = Math.max(maxGap, now - last);
+      last = now;
+    }, 16);
     const walls = [];
     for (const wC of [0.6, 1.2, 0.0, 2.0, 0.35]) walls.push(await timeAt(wC));
+    clearInterval(timer);
     walls.sort((a, b) => a - b);
-    return walls[2];
+    return { tableMs: walls[2], maxGap };
   });
   budget('live ablation table (median of 5)', tableMs, 250, 'ms');
+  budget('longest main-thread gap, table filling', maxGap, 50, 'ms');
 
   // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps.
   // This machine's speed drifts from minute to minute, so the native decision is timed just

@@ -41,7 +41,8 @@ pub fn frontier_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<bool> {
 /// The frontier rule on a copy of the grid padded with one ring of cells that
 /// are neither free nor unknown (so a cell on the grid's edge has only its
 /// in-grid neighbours): entry `(y + 1)·(w + 2) + x + 1` is 1 for a frontier
-/// cell, else 0. Both passes are branch-free over whole rows.
+/// cell, else 0. One branch-free pass over the flat padded array, a word of
+/// eight cells at a time.
 fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     const FREE: u8 = CellClass::Free as u8;
     const UNKNOWN: u8 = CellClass::Unknown as u8;

@@ -111,7 +111,11 @@ fn inflated(classes: &[u8], w: usize, r: usize) -> Vec<u8> {
 /// closed cells: `FREE` for a free cell, `OPEN` too unless it is inflated and
 /// farther than `inflate` cells (Chebyshev) from `source` (a flat index).
 fn states(grid: &OccGrid, th: &ClassThresholds, source: usize, inflate: usize) -> Vec<u8> {
-    const { assert!(CellClass::Free as u8 == 1 && OPEN == 1 && FREE == 2) };
+    // The word-wide arithmetic here and in `inflated` needs these codes exactly.
+    const {
+        assert!(CellClass::Occupied as u8 == 0 && CellClass::Free as u8 == 1);
+        assert!(CellClass::Unknown as u8 == 2 && OPEN == 1 && FREE == 2);
+    };
     let (w, h) = (grid.width(), grid.height());
     let pw = w + 2;
     let mut state = vec![0u8; pw * (h + 2)];
