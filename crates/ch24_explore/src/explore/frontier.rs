@@ -15,6 +15,7 @@
 
 use serde::Serialize;
 
+use crate::explore::grid::LOW_BITS;
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// One frontier region.
@@ -65,7 +66,7 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     // included (never free, never marked): the flat array is worked eight
     // cells to a 64-bit word (wasm32 has no SIMD here), then cell by cell.
     let mut mark = vec![0u8; class.len()];
-    let rule = |mid: u64, near: u64| mid & 0x0101_0101_0101_0101 & (near >> 1);
+    let rule = |mid: u64, near: u64| mid & LOW_BITS & (near >> 1);
     let word = |at: usize| u64::from_le_bytes(class[at..at + 8].try_into().expect("eight bytes"));
     let (first, last) = (pw, class.len() - pw);
     let mut i = first;
@@ -98,7 +99,7 @@ pub fn detect_frontiers(belief: &OccGrid, th: &ClassThresholds, min_size: usize)
         // Most cells are no frontier: pass eight at a time while none is.
         let eight = open
             .get(s..s + 8)
-            .map(|c| u64::from_le_bytes(c.try_into().expect("eight")));
+            .map(|c| u64::from_le_bytes(c.try_into().expect("eight bytes")));
         if eight == Some(0) {
             next += 8;
             continue;

@@ -161,6 +161,12 @@ pub(crate) fn slot_of(bits: u64, slot_bits: u32) -> usize {
     let z = (bits ^ (bits >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
     ((z ^ (z >> 33)) >> (64 - slot_bits)) as usize
 }
+
+/// The lowest bit of every byte of a word: the passes that read class bytes
+/// eight to a word (the frontier rule, the navigation field's states) mask
+/// with it.
+pub(crate) const LOW_BITS: u64 = 0x0101_0101_0101_0101;
+
 /// `f64::floor(x) as i64`, for every `x` (NaN gives 0; the ends saturate),
 /// without the call: the baseline x86-64 has no rounding instruction, so
 /// `floor` is a library routine there, and a scan finds a cell for each of its

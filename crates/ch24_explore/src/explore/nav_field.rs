@@ -17,6 +17,7 @@
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
+use crate::explore::grid::LOW_BITS;
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// The padded copy's state bits: open (may be entered, because free and not
@@ -59,9 +60,6 @@ fn block<T: Copy>(v: &[T], rows: [usize; 3]) -> [T; 9] {
     let [a, b, c] = rows.map(row);
     [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
 }
-
-/// The lowest bit of every byte of a word.
-const LOW_BITS: u64 = 0x0101_0101_0101_0101;
 
 /// `out[k] = f(out[k], other[k])` for a byte-wise `f` (no bit of one byte
 /// reaches another's low bit), eight entries to a 64-bit word, then one by
@@ -461,8 +459,8 @@ mod tests {
                     _ => CellClass::Free,
                 })
                 .collect();
+            let bytes: Vec<u8> = classes.iter().map(|&c| c as u8).collect();
             for r in [0, 1, 2, 3, 5, 13, usize::MAX] {
-                let bytes: Vec<u8> = classes.iter().map(|&c| c as u8).collect();
                 let band = inflated(&bytes, w, r);
                 for (i, &b) in band.iter().enumerate() {
                     let (x, y) = (i % w, i / w);
