@@ -540,27 +540,6 @@ impl LineTable {
         Some(&self.cells[start as usize..(start + len) as usize])
     }
 
-    /// The first cell of Bresenham's line from `from` to `to`, from its
-    /// `skip`-th on, for which `stop` is true, on the grid or off it; `None`
-    /// if there is none. A line in reach is read from the table.
-    pub(crate) fn first(
-        &mut self,
-        from: (i64, i64),
-        to: (i64, i64),
-        skip: usize,
-        mut stop: impl FnMut((i64, i64)) -> bool,
-    ) -> Option<(i64, i64)> {
-        match self.line((to.0 - from.0, to.1 - from.1)) {
-            Some(line) => line
-                .get(skip..)
-                .unwrap_or_default()
-                .iter()
-                .map(|&(dx, dy)| (from.0 + i64::from(dx), from.1 + i64::from(dy)))
-                .find(|&c| stop(c)),
-            None => bresenham(from, to).skip(skip).find(|&c| stop(c)),
-        }
-    }
-
     /// Visits the cells of Bresenham's line from `from` to `to`, from its
     /// `skip`-th on, with their grid indices, until the first cell off the grid
     /// or until `visit` returns `false`. A line in reach is read from the table;
@@ -773,24 +752,6 @@ mod tests {
         assert_eq!(table.line((r, -1)).map(<[_]>::len), Some(r as usize + 1));
         assert!(table.line((r + 1, 0)).is_none());
         assert!(table.line((0, -r - 1)).is_none());
-    }
-
-    #[test]
-    fn the_first_cell_of_a_line_is_the_walks_in_reach_and_beyond() {
-        let mut table = LineTable::default();
-        // A wall every 7th column and every 5th row: most lines meet one,
-        // some first off the grid (negative coordinates), some never.
-        let wall = |(x, y): (i64, i64)| x.rem_euclid(7) == 3 || y.rem_euclid(5) == 4;
-        let r = LineTable::REACH + 6;
-        for dy in (-r..=r).step_by(3) {
-            for dx in -r..=r {
-                let (from, to) = ((2, -1), (2 + dx, -1 + dy));
-                for skip in [0, 1] {
-                    let walked = bresenham(from, to).skip(skip).find(|&c| wall(c));
-                    assert_eq!(table.first(from, to, skip, wall), walked, "({dx}, {dy})");
-                }
-            }
-        }
     }
 
     #[test]

@@ -15,7 +15,7 @@
 
 use serde::Serialize;
 
-use crate::explore::grid::slot_of;
+use crate::explore::grid::{bresenham, slot_of};
 use crate::explore::World;
 use crate::explore::{LineTable, OccGrid};
 use crate::rng::SeededRng;
@@ -272,9 +272,7 @@ pub fn simulate_scan(
     for k in 0..sensor.n_beams {
         let bearing = beam_bearing(k, sensor.n_beams, sensor.fov);
         let end = beam_end_memo(grid, pose, bearing, sensor.max_range, &mut scratch.turns);
-        let hit = scratch
-            .lines
-            .first(origin, end, 1, |(x, y)| world.is_wall(x, y));
+        let hit = first_wall(world, &mut scratch.lines, origin, end);
         if hit.is_some_and(|(x, y)| world.is_glass(x, y)) {
             continue; // no echo: nothing to integrate
         }
@@ -312,6 +310,33 @@ pub fn simulate_scan(
         max_range: sensor.max_range,
         beams,
     }
+}
+
+/// The first wall (or cell off the map) on Bresenham's line from `from` to
+/// `to`, after `from` itself. A line in reach is read from the table and
+/// crossed in strides of the world's clearance: a line moves at most one cell
+/// per axis a step, so from a cell `d` clear of every wall the next `d − 1`
+/// cells of the line are floor, and the first that may not be is `d` on.
+fn first_wall(
+    world: &World,
+    lines: &mut LineTable,
+    from: (i64, i64),
+    to: (i64, i64),
+) -> Option<(i64, i64)> {
+    let Some(line) = lines.line((to.0 - from.0, to.1 - from.1)) else {
+        return bresenham(from, to)
+            .skip(1)
+            .find(|&(x, y)| world.is_wall(x, y));
+    };
+    let mut k = 1;
+    while let Some(&(dx, dy)) = line.get(k) {
+        let c = (from.0 + i64::from(dx), from.1 + i64::from(dy));
+        match world.clearance(c.0, c.1) {
+            0 => return Some(c),
+            d => k += usize::from(d),
+        }
+    }
+    None
 }
 
 /// Scratch space for [`simulate_scan`] and [`integrate_scan`]: a per-cell
@@ -495,6 +520,46 @@ mod tests {
 
     fn corridor() -> World {
         World::from_ascii("##########\n#R.......#\n##########", RESOLUTION).unwrap()
+    }
+
+    #[test]
+    fn the_first_wall_on_a_line_is_the_walks_in_reach_and_beyond() {
+        let mut rng = SeededRng::new(17);
+        let mut lines = LineTable::default();
+        let mut worlds = vec![World::apartment(), World::apartment_with_windows()];
+        for _ in 0..40 {
+            let (w, h) = (1 + rng.below(90) as usize, 1 + rng.below(90) as usize);
+            let density = rng.uniform() * 0.3;
+            let wall = (0..w * h).map(|_| rng.uniform() < density).collect();
+            if let Ok(world) = World::from_cells(w, h, 0.15, wall, (0, 0)) {
+                worlds.push(world);
+            }
+        }
+        let far = LineTable::REACH + 8;
+        for world in &worlds {
+            let (w, h) = (world.width() as i64, world.height() as i64);
+            for _ in 0..2_000 {
+                // Origins on the map and off it, ends in reach and beyond.
+                let from = (
+                    rng.below(w as u64 + 4) as i64 - 2,
+                    rng.below(h as u64 + 4) as i64 - 2,
+                );
+                let reach = if rng.uniform() < 0.8 { 30 } else { far };
+                let d = (
+                    rng.below(2 * reach as u64 + 1) as i64 - reach,
+                    rng.below(2 * reach as u64 + 1) as i64 - reach,
+                );
+                let to = (from.0 + d.0, from.1 + d.1);
+                let walked = bresenham(from, to)
+                    .skip(1)
+                    .find(|&(x, y)| world.is_wall(x, y));
+                assert_eq!(
+                    first_wall(world, &mut lines, from, to),
+                    walked,
+                    "{from:?} to {to:?}"
+                );
+            }
+        }
     }
 
     #[test]

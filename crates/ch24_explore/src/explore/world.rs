@@ -78,6 +78,9 @@ pub struct World {
     wall: Vec<bool>,
     /// Walls that are glass: every one is also in `wall`.
     glass: Vec<bool>,
+    /// Per cell, its Chebyshev distance to the nearest wall or to the outside
+    /// (0 on a wall, at most 255): the cells nearer than that are all floor.
+    clearance: Vec<u8>,
     start: (usize, usize),
 }
 
@@ -125,6 +128,7 @@ impl World {
             height,
             resolution,
             glass: vec![false; wall.len()],
+            clearance: clearance(width, height, &wall),
             wall,
             start: (0, 0),
         };
@@ -269,6 +273,18 @@ impl World {
         self.wall[y as usize * self.width + x as usize]
     }
 
+    /// The Chebyshev distance from cell `(x, y)` to the nearest wall, counting
+    /// everything outside the map as wall: 0 on a wall or off the map, and at
+    /// most 255. Every cell fewer than that many cells away on each axis is
+    /// floor, so a beam that moves at most one cell per axis a step may skip
+    /// that many steps less one.
+    pub fn clearance(&self, x: i64, y: i64) -> u8 {
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
+            return 0;
+        }
+        self.clearance[y as usize * self.width + x as usize]
+    }
+
     /// True for glass: the robot cannot pass it, and a beam that meets it
     /// returns no echo at all. The scanner reports nothing for that beam (a
     /// real driver reports an invalid range, which mappers drop), so nothing
@@ -326,10 +342,108 @@ pub(super) fn check_resolution(resolution: f64) -> Result<(), MapError> {
     }
 }
 
+/// [`World::clearance`] for every cell: the distance to the outside, then the
+/// two passes of a chamfer transform with unit steps to all eight neighbours,
+/// which is exact for the Chebyshev distance.
+fn clearance(width: usize, height: usize, wall: &[bool]) -> Vec<u8> {
+    let mut d: Vec<u8> = (0..width * height)
+        .map(|i| {
+            let (x, y) = (i % width, i / width);
+            let outside = (x + 1).min(y + 1).min(width - x).min(height - y);
+            if wall[i] {
+                0
+            } else {
+                outside.min(255) as u8
+            }
+        })
+        .collect();
+    // Each pass relaxes a cell from the four neighbours it has already visited.
+    let mut relax = |i: usize, j: usize| d[i] = d[i].min(d[j].saturating_add(1));
+    for y in 0..height {
+        for x in 0..width {
+            let i = y * width + x;
+            if x > 0 {
+                relax(i, i - 1);
+            }
+            if y > 0 {
+                let up = i - width;
+                relax(i, up);
+                if x > 0 {
+                    relax(i, up - 1);
+                }
+                if x + 1 < width {
+                    relax(i, up + 1);
+                }
+            }
+        }
+    }
+    for y in (0..height).rev() {
+        for x in (0..width).rev() {
+            let i = y * width + x;
+            if x + 1 < width {
+                relax(i, i + 1);
+            }
+            if y + 1 < height {
+                let down = i + width;
+                relax(i, down);
+                if x + 1 < width {
+                    relax(i, down + 1);
+                }
+                if x > 0 {
+                    relax(i, down - 1);
+                }
+            }
+        }
+    }
+    d
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::explore::belief_from_pgm;
+
+    #[test]
+    fn clearance_is_the_chebyshev_distance_to_the_nearest_wall_or_the_outside() {
+        let mut rng = crate::rng::SeededRng::new(24);
+        let mut worlds = vec![World::apartment()];
+        for _ in 0..200 {
+            let (w, h) = (1 + rng.below(40) as usize, 1 + rng.below(40) as usize);
+            // From no walls at all (distances set by the border alone) to dense.
+            let density = rng.uniform() * 0.5;
+            let mut wall: Vec<bool> = (0..w * h).map(|_| rng.uniform() < density).collect();
+            wall[0] = false;
+            worlds.push(World::from_cells(w, h, 0.15, wall, (0, 0)).unwrap());
+        }
+        // A room wider than 2 × 255 cells, whose middle is as far as a u8 holds.
+        worlds.push(World::from_cells(600, 3, 0.15, vec![false; 1800], (0, 0)).unwrap());
+        worlds.push(World::from_cells(520, 520, 0.15, vec![false; 520 * 520], (0, 0)).unwrap());
+        for world in &worlds {
+            let (w, h) = (world.width() as i64, world.height() as i64);
+            let walls: Vec<(i64, i64)> = (0..h)
+                .flat_map(|y| (0..w).map(move |x| (x, y)))
+                .filter(|&(x, y)| world.is_wall(x, y))
+                .collect();
+            // Too big to check every cell against every wall: a sample.
+            let step = if w * h > 10_000 { 37 } else { 1 };
+            for i in (0..w * h).step_by(step) {
+                let (x, y) = (i % w, i / w);
+                let outside = (x + 1).min(y + 1).min(w - x).min(h - y);
+                let nearest = walls
+                    .iter()
+                    .map(|&(wx, wy)| (wx - x).abs().max((wy - y).abs()))
+                    .fold(outside, i64::min);
+                assert_eq!(
+                    i64::from(world.clearance(x, y)),
+                    nearest.min(255),
+                    "({x}, {y}) of {w} × {h}"
+                );
+            }
+            for (x, y) in [(-1, 0), (0, -1), (w, 0), (0, h), (i64::MIN, i64::MAX)] {
+                assert_eq!(world.clearance(x, y), 0);
+            }
+        }
+    }
 
     #[test]
     fn apartment_is_80_by_60_and_starts_in_the_corridor() {
