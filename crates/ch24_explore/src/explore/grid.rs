@@ -336,11 +336,21 @@ impl OccGrid {
     }
 
     /// Sets one cell's log odds (clamped). Returns whether the value changed.
+    /// Inlined up to that test: most of a scan's updates leave a cell at its
+    /// clamp.
+    #[inline]
     pub fn set_log_odds(&mut self, i: usize, l: f64) -> bool {
         let l = self.clamped(l);
         if l.to_bits() == self.log_odds[i].to_bits() {
             return false;
         }
+        self.store(i, l);
+        true
+    }
+
+    /// [`OccGrid::set_log_odds`] once the value is known to change.
+    #[inline(never)]
+    fn store(&mut self, i: usize, l: f64) {
         self.log_odds[i] = l;
         let bits = l.to_bits();
         let slot = memo_slot(bits);
@@ -358,10 +368,10 @@ impl OccGrid {
         self.class[i] = class;
         self.prob[i] = p;
         self.entropy[i] = h;
-        true
     }
 
     /// Adds evidence to one cell (clamped). Returns whether the value changed.
+    #[inline]
     pub fn update(&mut self, i: usize, delta: f64) -> bool {
         let l = self.log_odds[i] + delta;
         self.set_log_odds(i, l)
