@@ -267,10 +267,13 @@ impl World {
 
     /// True for walls and for everything outside the map.
     pub fn is_wall(&self, x: i64, y: i64) -> bool {
-        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
-            return true;
-        }
-        self.wall[y as usize * self.width + x as usize]
+        self.index(x, y).is_none_or(|i| self.wall[i])
+    }
+
+    /// The flat index of cell `(x, y)`, `None` off the map.
+    fn index(&self, x: i64, y: i64) -> Option<usize> {
+        let inside = x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height;
+        inside.then(|| y as usize * self.width + x as usize)
     }
 
     /// The Chebyshev distance from cell `(x, y)` to the nearest wall, counting
@@ -279,10 +282,7 @@ impl World {
     /// floor, so a beam that moves at most one cell per axis a step may skip
     /// that many steps less one.
     pub fn clearance(&self, x: i64, y: i64) -> u8 {
-        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
-            return 0;
-        }
-        self.clearance[y as usize * self.width + x as usize]
+        self.index(x, y).map_or(0, |i| self.clearance[i])
     }
 
     /// True for glass: the robot cannot pass it, and a beam that meets it
@@ -290,11 +290,7 @@ impl World {
     /// real driver reports an invalid range, which mappers drop), so nothing
     /// is learnt along it: the pane stays unknown, a frontier no scan resolves.
     pub fn is_glass(&self, x: i64, y: i64) -> bool {
-        x >= 0
-            && y >= 0
-            && (x as usize) < self.width
-            && (y as usize) < self.height
-            && self.glass[y as usize * self.width + x as usize]
+        self.index(x, y).is_some_and(|i| self.glass[i])
     }
 
     /// Row-major glass flags (each also a wall).
@@ -342,60 +338,41 @@ pub(super) fn check_resolution(resolution: f64) -> Result<(), MapError> {
     }
 }
 
-/// [`World::clearance`] for every cell: the distance to the outside, then the
-/// two passes of a chamfer transform with unit steps to all eight neighbours,
-/// which is exact for the Chebyshev distance.
+/// [`World::clearance`] for every cell: the two passes of a chamfer transform
+/// with unit steps to all eight neighbours, which is exact for the Chebyshev
+/// distance, on a copy padded with one ring of wall (the outside), so that
+/// every cell of the map has all eight neighbours.
 fn clearance(width: usize, height: usize, wall: &[bool]) -> Vec<u8> {
-    let mut d: Vec<u8> = (0..width * height)
-        .map(|i| {
-            let (x, y) = (i % width, i / width);
-            let outside = (x + 1).min(y + 1).min(width - x).min(height - y);
-            if wall[i] {
-                0
-            } else {
-                outside.min(255) as u8
-            }
-        })
-        .collect();
-    // Each pass relaxes a cell from the four neighbours it has already visited.
-    let mut relax = |i: usize, j: usize| d[i] = d[i].min(d[j].saturating_add(1));
-    for y in 0..height {
-        for x in 0..width {
-            let i = y * width + x;
-            if x > 0 {
-                relax(i, i - 1);
-            }
-            if y > 0 {
-                let up = i - width;
-                relax(i, up);
-                if x > 0 {
-                    relax(i, up - 1);
-                }
-                if x + 1 < width {
-                    relax(i, up + 1);
-                }
-            }
+    let pw = width + 2;
+    let mut d = vec![0u8; pw * (height + 2)];
+    for (row, walls) in d[pw..].chunks_exact_mut(pw).zip(wall.chunks_exact(width)) {
+        for (c, &w) in row[1..=width].iter_mut().zip(walls) {
+            *c = if w { 0 } else { u8::MAX };
         }
     }
-    for y in (0..height).rev() {
-        for x in (0..width).rev() {
-            let i = y * width + x;
-            if x + 1 < width {
-                relax(i, i + 1);
-            }
-            if y + 1 < height {
-                let down = i + width;
-                relax(i, down);
-                if x + 1 < width {
-                    relax(i, down + 1);
-                }
-                if x > 0 {
-                    relax(i, down - 1);
-                }
-            }
+    // The neighbours a pass has already visited: in the forward pass these
+    // offsets back (left, up-right, up, up-left), in the backward pass the
+    // same offsets on (right, down-left, down, down-right).
+    let before = [1, pw - 1, pw, pw + 1];
+    for i in (1..=height).flat_map(|y| (1..=width).map(move |x| y * pw + x)) {
+        for o in before {
+            d[i] = d[i].min(d[i - o].saturating_add(1));
         }
     }
-    d
+    for i in (1..=height)
+        .rev()
+        .flat_map(|y| (1..=width).rev().map(move |x| y * pw + x))
+    {
+        for o in before {
+            d[i] = d[i].min(d[i + o].saturating_add(1));
+        }
+    }
+    d[pw..]
+        .chunks_exact(pw)
+        .take(height)
+        .flat_map(|row| &row[1..=width])
+        .copied()
+        .collect()
 }
 
 #[cfg(test)]
