@@ -515,11 +515,26 @@ impl Iterator for Bresenham {
 /// `b` is the line from the origin to `b − a`, moved by `a` (the algorithm sees
 /// only the differences), so a table of offsets replaces the walk's
 /// data-dependent branches with a read. Longer lines are not kept.
-#[derive(Clone, Debug, Default)]
+#[derive(Debug, Default)]
 pub(crate) struct LineTable {
     /// Per offset, `(start, len)` in `cells`; `len == 0`: not walked yet.
     spans: Vec<(u32, u32)>,
     cells: Vec<(i16, i16)>,
+}
+
+impl Clone for LineTable {
+    /// A copy keeps the original's spare room for lines: a copy cut to its
+    /// length (what a derived clone gives) copies every line again at the
+    /// first one it adds, and the copies a replay or a timing takes of an
+    /// explorer go on adding lines.
+    fn clone(&self) -> Self {
+        let mut cells = Vec::with_capacity(self.cells.capacity());
+        cells.extend_from_slice(&self.cells);
+        Self {
+            spans: self.spans.clone(),
+            cells,
+        }
+    }
 }
 
 impl LineTable {

@@ -21,12 +21,10 @@ use crate::explore::grid::LOW_BITS;
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// The padded copy's state bits: open (may be entered, because free and not
-/// inflated unless near the source, and not yet taken from the queue);
-/// classified free; taken from the queue. A cell taken loses `OPEN`, so a
-/// move's test of its target is one bit.
+/// inflated unless near the source) and classified free (which a diagonal
+/// needs of both cells it squeezes between).
 const OPEN: u8 = 1;
 const FREE: u8 = 2;
-const DONE: u8 = 4;
 
 /// The moves, in the order they are tried (which fixes the ties): the four
 /// axis moves, then the diagonals. Each names its cell in the 3 × 3 block
@@ -50,15 +48,26 @@ fn steps(pw: usize) -> [isize; 8] {
     MOVES.map(|(q, ..)| (q / 3) as isize * pw - pw + (q % 3) as isize - 1)
 }
 
-/// The 3 × 3 block of `v` whose rows start at `rows`, read entry by entry
-/// after one bounds test per row: a slice copy would be a `memory.copy` call
-/// per row where the wasm is not optimised (the tests' builds), and those
-/// calls are the search's hot loop.
+/// The 3 × 3 block of `v` round entry `centre` of a grid `pw` entries wide,
+/// read entry by entry from the three rows split off the slice that starts
+/// at its first entry (a few bounds tests, most the same for every cell): a
+/// slice copy would be a `memory.copy` call per row where the wasm is not
+/// optimised (the tests' builds), and those calls are the search's hot loop.
 #[inline(always)]
-fn block<T: Copy>(v: &[T], rows: [usize; 3]) -> [T; 9] {
-    let row = |r: usize| -> &[T; 3] { v[r..r + 3].try_into().expect("three entries") };
-    let [a, b, c] = rows.map(row);
-    [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
+fn block<T: Copy>(v: &[T], centre: usize, pw: usize) -> [T; 9] {
+    let s = &v[centre - pw - 1..centre + pw + 2];
+    let (b, c) = (pw, 2 * pw);
+    [
+        s[0],
+        s[1],
+        s[2],
+        s[b],
+        s[b + 1],
+        s[b + 2],
+        s[c],
+        s[c + 1],
+        s[c + 2],
+    ]
 }
 
 /// `out[k] = f(out[k], other[k])` for a byte-wise `f` (no bit of one byte
@@ -173,11 +182,20 @@ impl NavField {
         } else {
             usize::MAX
         };
-        let mut state = states(grid, th, source, inflate);
+        let state = states(grid, th, source, inflate);
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
         let step_of = steps(pw);
-        let mut pcost = vec![f64::INFINITY; pn];
+        // The search's costs, signed: +∞ for a cell that may be entered and
+        // is not reached yet, −∞ for one that may never be entered, and a
+        // cell's cost negated once it is taken from the queue (−0 for a
+        // source at cost 0). A move's one test is then `next < cost`: no
+        // cost is below −0, so a closed or finished cell never passes.
+        // (The two infinities differ in the sign bit alone.)
+        let mut pcost: Vec<f64> = state
+            .iter()
+            .map(|&s| f64::from_bits(f64::NEG_INFINITY.to_bits() ^ u64::from(s & OPEN) << 63))
+            .collect();
         // The move that reached each cell (an index into `MOVES`; 8: none).
         let mut pmove = vec![8u8; pn];
         // Dial's bucket queue with buckets one resolution wide. No edge is
@@ -191,52 +209,65 @@ impl NavField {
         // final; any later entry finds the cell done.
         // (Costs stay far below 2³² buckets: a path has fewer steps than the
         // grid has cells, and a side is at most 4096 cells.)
-        let bucket_of = |c: f64| (c / res) as u32 as usize;
-        let mut ring: [Vec<u32>; 3] = [Vec::new(), Vec::new(), Vec::new()];
-        let mut pending = 0usize;
+        let slot_of = |c: f64| (c / res) as u32 as usize % 3;
+        let mut ring: [Vec<u32>; 3] = core::array::from_fn(|_| Vec::with_capacity(2 * pw));
         if source < n {
             pcost[psource] = 0.0;
             ring[0].push(psource as u32);
-            pending = 1;
         }
         let mut b = 0usize;
-        while pending > 0 {
+        loop {
             let Some(i) = ring[b % 3].pop() else {
+                if ring.iter().all(Vec::is_empty) {
+                    break;
+                }
                 b += 1;
                 continue;
             };
             let i = i as usize;
-            pending -= 1;
-            if state[i] & DONE != 0 {
+            let c = pcost[i];
+            if c.is_sign_negative() {
                 continue;
             }
-            state[i] = (state[i] & !OPEN) | DONE;
+            pcost[i] = -c;
             // The 3 × 3 block round the cell, and the moves open from it (bit
-            // k for move k): into an open cell, without cutting a corner, and
-            // cheaper than the cell's cost so far. Every test is made without
-            // a branch; the loop then visits only the open moves, in order.
-            let rows = [i - pw - 1, i - 1, i + pw - 1];
-            let (near, costs) = (block(&state, rows), block(&pcost, rows));
-            let c = costs[4];
+            // k for move k): cheaper than the cell's cost so far (so into an
+            // open cell not yet taken), and for a diagonal between two free
+            // cells. Every test is made without a branch; the loop then
+            // visits only the open moves, in order.
+            let (near, costs) = (block(&state, i, pw), block(&pcost, i, pw));
             let (axis, diagonal) = (c + res, c + diag);
-            let mut sides = near;
-            sides[4] = FREE;
             let mut open = 0u8;
             for (k, &(q, is_diagonal, sa, sb)) in MOVES.iter().enumerate() {
-                let next = if is_diagonal { diagonal } else { axis };
-                let squeeze = (sides[sa] & sides[sb]) / FREE;
-                open |= (near[q] & squeeze & OPEN & u8::from(next < costs[q])) << k;
+                let (next, squeeze) = if is_diagonal {
+                    (diagonal, (near[sa] & near[sb]) / FREE)
+                } else {
+                    (axis, 1)
+                };
+                open |= (squeeze & u8::from(next < costs[q])) << k;
             }
-            while open != 0 {
-                let k = open.trailing_zeros() as usize;
-                open &= open - 1;
-                let next = if MOVES[k].1 { diagonal } else { axis };
-                let j = i.wrapping_add_signed(step_of[k]);
-                pcost[j] = next;
-                pmove[j] = k as u8;
-                ring[bucket_of(next) % 3].push(j as u32);
-                pending += 1;
+            // The axis moves (bits 0–3) all land in one bucket, the diagonals
+            // (bits 4–7) in one.
+            for (moves, next, first) in [(open & 0x0f, axis, 0), (open >> 4, diagonal, 4)] {
+                if moves == 0 {
+                    continue;
+                }
+                let bucket = &mut ring[slot_of(next)];
+                let mut moves = moves;
+                while moves != 0 {
+                    let k = first + moves.trailing_zeros() as usize;
+                    moves &= moves - 1;
+                    let j = i.wrapping_add_signed(step_of[k]);
+                    pcost[j] = next;
+                    pmove[j] = k as u8;
+                    bucket.push(j as u32);
+                }
             }
+        }
+        // Every cell queued was taken, so every finite cost is negated; a
+        // closed cell's −∞ reads as unreachable.
+        for c in &mut pcost {
+            *c = c.abs();
         }
         Self {
             width: w,
@@ -443,6 +474,106 @@ mod tests {
         let g = grid_from(&["f#", "#f"]);
         let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
         assert!(!nav.is_reachable(3));
+    }
+
+    /// Every cell's cost by relaxing every move again and again until none
+    /// lowers a cost (Bellman–Ford, with the same sums as the search): the
+    /// field's definition, with no queue and no order.
+    fn relaxed_costs(g: &OccGrid, source: usize, th: &ClassThresholds, r: usize) -> Vec<f64> {
+        let (w, h) = (g.width() as i64, g.height() as i64);
+        let class = |x: i64, y: i64| {
+            (x >= 0 && y >= 0 && x < w && y < h)
+                .then(|| g.classify(g.index(x as usize, y as usize), th))
+        };
+        let free = |x: i64, y: i64| class(x, y) == Some(CellClass::Free);
+        let (sx, sy) = (source as i64 % w, source as i64 / w);
+        let near = |x: i64, y: i64, cx: i64, cy: i64| {
+            let r = r.min(1 << 20) as i64;
+            (x - cx).abs() <= r && (y - cy).abs() <= r
+        };
+        let inflated = |x: i64, y: i64| {
+            (0..h).any(|oy| {
+                (0..w).any(|ox| class(ox, oy) == Some(CellClass::Occupied) && near(x, y, ox, oy))
+            })
+        };
+        let enterable: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, i / w);
+                free(x, y) && (!inflated(x, y) || near(x, y, sx, sy))
+            })
+            .collect();
+        let mut cost = vec![f64::INFINITY; (w * h) as usize];
+        cost[source] = 0.0;
+        let res = g.resolution();
+        let diag = res * core::f64::consts::SQRT_2;
+        loop {
+            let mut lowered = false;
+            for i in 0..w * h {
+                let (x, y) = (i % w, i / w);
+                for (dx, dy) in crate::explore::NEIGHBOURS8 {
+                    let (nx, ny) = (x + dx, y + dy);
+                    let diagonal = dx != 0 && dy != 0;
+                    if class(nx, ny).is_none()
+                        || !enterable[(ny * w + nx) as usize]
+                        || (diagonal && !(free(nx, y) && free(x, ny)))
+                    {
+                        continue;
+                    }
+                    let next = cost[i as usize] + if diagonal { diag } else { res };
+                    let j = (ny * w + nx) as usize;
+                    if next < cost[j] {
+                        cost[j] = next;
+                        lowered = true;
+                    }
+                }
+            }
+            if !lowered {
+                return cost;
+            }
+        }
+    }
+
+    #[test]
+    fn the_costs_are_the_least_sums_over_every_path() {
+        // Seeded random grids, sources on every kind of cell, inflation from
+        // none to past the map: the queue's costs equal the relaxed ones bit
+        // for bit, are never negative (the search marks a cell it has taken
+        // by negating its cost), and every path adds up to its cell's cost.
+        let mut rng = crate::rng::SeededRng::new(7);
+        let th = ClassThresholds::default();
+        for _ in 0..150 {
+            let (w, h) = (1 + rng.below(14) as usize, 1 + rng.below(14) as usize);
+            let rows: Vec<String> = (0..h)
+                .map(|_| {
+                    (0..w)
+                        .map(|_| match rng.below(6) {
+                            0 => '#',
+                            1 => '?',
+                            _ => 'f',
+                        })
+                        .collect()
+                })
+                .collect();
+            let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+            let g = grid_from(&rows);
+            let source = rng.below((w * h) as u64) as usize;
+            for r in [0, 1, 2, usize::MAX] {
+                let nav = NavField::new(&g, source, &th, r);
+                let expected = relaxed_costs(&g, source, &th, r);
+                for (i, (c, e)) in nav.costs().zip(&expected).enumerate() {
+                    assert_eq!(
+                        c.to_bits(),
+                        e.to_bits(),
+                        "{rows:?}, source {source}, r {r}, cell {i}"
+                    );
+                    let path = nav.path_to(i);
+                    assert_eq!(path.is_empty(), c.is_infinite());
+                    if let Some(&first) = path.first() {
+                        assert_eq!((first, path.last()), (source, Some(&i)));
+                    }
+                }
+            }
+        }
     }
 
     #[test]
