@@ -13,8 +13,9 @@ use std::hint::black_box;
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
+use ch24_explore::explore::{runs_under, table_of, AblationRun};
 use ch24_explore::explore::{ClassThresholds, OccGrid, ScanScratch};
-use ch24_explore::explore::{Config, Explorer};
+use ch24_explore::explore::{Config, Explorer, Robustness, W_C_DEFAULT};
 use ch24_explore::rng::SeededRng;
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -63,6 +64,42 @@ fn ablation(c: &mut Criterion) {
             black_box(total)
         })
     });
+    // The same runs as the page's two workers take them: each policy's seeds
+    // in two shares (1–5, 6–10), six jobs handed out in order to whichever
+    // thread is free, put back together by `table_of`.
+    let jobs: Vec<(Policy, u64, u64)> = Policy::ALL
+        .iter()
+        .flat_map(|&p| [(p, 1, 5), (p, 6, 10)])
+        .collect();
+    let two_threads = || {
+        let next = std::sync::atomic::AtomicUsize::new(0);
+        let mut shares: Vec<(usize, Vec<AblationRun>)> = std::thread::scope(|s| {
+            let worker = || {
+                let mut done = Vec::new();
+                loop {
+                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(&(p, first, last)) = jobs.get(k) else {
+                        return done;
+                    };
+                    let runs = runs_under(&Robustness::default(), p, W_C_DEFAULT, first..=last);
+                    done.push((k, runs.expect("valid settings")));
+                }
+            };
+            let (a, b) = (s.spawn(worker), s.spawn(worker));
+            [a, b]
+                .into_iter()
+                .flat_map(|t| t.join().expect("no panic"))
+                .collect()
+        });
+        shares.sort_by_key(|(k, _)| *k);
+        table_of(shares.into_iter().flat_map(|(_, r)| r).collect()).expect("a whole table")
+    };
+    let one_thread = ch24_explore::explore::ablation(&World::apartment(), W_C_DEFAULT, 10).unwrap();
+    assert_eq!(two_threads(), one_thread, "the shares make the same table");
+    g.bench_function(
+        "3 policies x 10 seeds, two threads as the page's workers",
+        |b| b.iter(|| black_box(two_threads().rows.len())),
+    );
     g.finish();
 }
 

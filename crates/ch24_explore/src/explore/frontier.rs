@@ -224,7 +224,7 @@ pub(super) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &ClassThres
 mod tests {
     use super::*;
 
-    use crate::explore::grid::sketch as grid_from;
+    use crate::explore::grid::{random_sketch, sketch as grid_from};
 
     #[test]
     fn a_long_region_is_split_across_its_principal_axis() {
@@ -263,14 +263,7 @@ mod tests {
         let th = ClassThresholds::default();
         for _ in 0..400 {
             let (w, h) = (1 + rng.below(21) as usize, 1 + rng.below(9) as usize);
-            let rows: Vec<String> = (0..h)
-                .map(|_| {
-                    (0..w)
-                        .map(|_| ['f', 'f', '?', '#'][rng.below(4) as usize])
-                        .collect()
-                })
-                .collect();
-            let g = grid_from(&rows.iter().map(String::as_str).collect::<Vec<_>>());
+            let (rows, g) = random_sketch(&mut rng, w, h, &['f', 'f', '?', '#']);
             let class = |x: i64, y: i64| g.index_checked(x, y).map(|i| g.classify(i, &th));
             let mask = frontier_mask(&g, &th);
             for (i, &m) in mask.iter().enumerate() {

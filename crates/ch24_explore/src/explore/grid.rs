@@ -635,6 +635,27 @@ pub(crate) fn sketch(rows: &[&str]) -> OccGrid {
     g
 }
 
+/// A seeded random [`sketch`] of `h` rows of `w` cells, each drawn uniformly
+/// from `palette` (repeat a character to weight it): its rows (for a failing
+/// test's message) and its grid.
+#[cfg(test)]
+pub(crate) fn random_sketch(
+    rng: &mut crate::rng::SeededRng,
+    w: usize,
+    h: usize,
+    palette: &[char],
+) -> (Vec<String>, OccGrid) {
+    let rows: Vec<String> = (0..h)
+        .map(|_| {
+            (0..w)
+                .map(|_| palette[rng.below(palette.len() as u64) as usize])
+                .collect()
+        })
+        .collect();
+    let grid = sketch(&rows.iter().map(String::as_str).collect::<Vec<_>>());
+    (rows, grid)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -318,19 +318,34 @@ impl NavField {
         radius: usize,
         order: impl Fn(&(usize, f64, i64), &(usize, f64, i64)) -> core::cmp::Ordering,
     ) -> Option<(usize, f64)> {
-        let r = radius as i64;
+        // (Past w + h cells the disc covers the grid from any goal on it.)
+        let r = radius.min(self.width + self.height) as i64;
         let (gx, gy) = (goal.0 as i64, goal.1 as i64);
         let mut best: Option<(usize, f64, i64)> = None;
-        for y in (gy - r).max(0)..=(gy + r).min(self.height as i64 - 1) {
-            for x in (gx - r).max(0)..=(gx + r).min(self.width as i64 - 1) {
-                let d2 = (x - gx) * (x - gx) + (y - gy) * (y - gy);
-                let c = self.cost[self.padded(x as usize, y as usize)];
-                if d2 > r * r || !c.is_finite() {
+        // Row by row, the disc's span: the widest `dx` with dx² + dy² ≤ r²,
+        // found by narrowing the previous row's (rows move away from the
+        // centre, so spans only narrow).
+        let mut half = r;
+        for dy in 0..=r {
+            while half * half + dy * dy > r * r {
+                half -= 1;
+            }
+            for y in [gy - dy, gy + dy] {
+                if y < 0 || y >= self.height as i64 || (dy == 0 && y != gy - dy) {
                     continue;
                 }
-                let here = (y as usize * self.width + x as usize, c, d2);
-                if best.is_none_or(|b| order(&here, &b).is_lt()) {
-                    best = Some(here);
+                let (x0, x1) = ((gx - half).max(0), (gx + half).min(self.width as i64 - 1));
+                let row = self.padded(0, y as usize);
+                for x in x0..=x1 {
+                    let c = self.cost[row + x as usize];
+                    if !c.is_finite() {
+                        continue;
+                    }
+                    let d2 = (x - gx) * (x - gx) + dy * dy;
+                    let here = (y as usize * self.width + x as usize, c, d2);
+                    if best.is_none_or(|b| order(&here, &b).is_lt()) {
+                        best = Some(here);
+                    }
                 }
             }
         }
@@ -386,7 +401,7 @@ impl NavField {
 mod tests {
     use super::*;
 
-    use crate::explore::grid::sketch as grid_from;
+    use crate::explore::grid::{random_sketch, sketch as grid_from};
 
     #[test]
     fn cost_goes_round_the_wall_not_through_it() {
@@ -543,19 +558,7 @@ mod tests {
         let th = ClassThresholds::default();
         for _ in 0..150 {
             let (w, h) = (1 + rng.below(14) as usize, 1 + rng.below(14) as usize);
-            let rows: Vec<String> = (0..h)
-                .map(|_| {
-                    (0..w)
-                        .map(|_| match rng.below(6) {
-                            0 => '#',
-                            1 => '?',
-                            _ => 'f',
-                        })
-                        .collect()
-                })
-                .collect();
-            let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
-            let g = grid_from(&rows);
+            let (rows, g) = random_sketch(&mut rng, w, h, &['#', '?', 'f', 'f', 'f', 'f']);
             let source = rng.below((w * h) as u64) as usize;
             for r in [0, 1, 2, usize::MAX] {
                 let nav = NavField::new(&g, source, &th, r);
@@ -572,6 +575,48 @@ mod tests {
                         assert_eq!((first, path.last()), (source, Some(&i)));
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_best_cell_within_a_radius_is_the_best_of_every_cell_in_the_disc() {
+        // Against every cell of the grid, tested for the disc one by one, on
+        // seeded random grids, goals anywhere on them, radii from none to
+        // past the grid's far corner.
+        let mut rng = crate::rng::SeededRng::new(11);
+        let th = ClassThresholds::default();
+        for _ in 0..200 {
+            let (w, h) = (1 + rng.below(12) as usize, 1 + rng.below(12) as usize);
+            let (rows, g) = random_sketch(&mut rng, w, h, &['#', '?', 'f', 'f']);
+            let nav = NavField::new(&g, rng.below((w * h) as u64) as usize, &th, 0);
+            let goal = (rng.below(w as u64) as usize, rng.below(h as u64) as usize);
+            for radius in [0, 1, 2, 3, 4, 7, 30, usize::MAX] {
+                let disc: Vec<(usize, f64, i64)> = (0..w * h)
+                    .filter_map(|i| {
+                        let (dx, dy) = ((i % w).abs_diff(goal.0), (i / w).abs_diff(goal.1));
+                        let d2 = (dx * dx + dy * dy) as u128;
+                        let inside = d2 <= (radius as u128) * (radius as u128);
+                        (inside && nav.is_reachable(i)).then(|| (i, nav.cost(i), d2 as i64))
+                    })
+                    .collect();
+                let cheapest = disc
+                    .iter()
+                    .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)).then(a.0.cmp(&b.0)));
+                let nearest = disc
+                    .iter()
+                    .min_by(|a, b| a.2.cmp(&b.2).then(a.1.total_cmp(&b.1)).then(a.0.cmp(&b.0)));
+                let found = |b: Option<&(usize, f64, i64)>| b.map(|&(i, c, _)| (i, c));
+                assert_eq!(
+                    nav.cheapest_reachable(goal, radius),
+                    found(cheapest),
+                    "{rows:?} {goal:?} {radius}"
+                );
+                assert_eq!(
+                    nav.nearest_reachable(goal, radius),
+                    found(nearest),
+                    "{rows:?} {goal:?} {radius}"
+                );
             }
         }
     }
