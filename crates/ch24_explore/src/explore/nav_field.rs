@@ -209,7 +209,10 @@ impl NavField {
         // final; any later entry finds the cell done.
         // (Costs stay far below 2³² buckets: a path has fewer steps than the
         // grid has cells, and a side is at most 4096 cells.)
-        let slot_of = |c: f64| (c / res) as u32 as usize % 3;
+        // `ring[0]` is the lowest bucket, `b`; the ring turns when it empties.
+        // A cost pushed from bucket b is at least the cell's, and less than
+        // b + 3 buckets: it goes `bucket_of(next) − b` (0, 1 or 2) along.
+        let bucket_of = |c: f64| (c / res) as u32 as usize;
         let mut ring: [Vec<u32>; 3] = core::array::from_fn(|_| Vec::with_capacity(2 * pw));
         if source < n {
             pcost[psource] = 0.0;
@@ -217,10 +220,11 @@ impl NavField {
         }
         let mut b = 0usize;
         loop {
-            let Some(i) = ring[b % 3].pop() else {
+            let Some(i) = ring[0].pop() else {
                 if ring.iter().all(Vec::is_empty) {
                     break;
                 }
+                ring.rotate_left(1);
                 b += 1;
                 continue;
             };
@@ -252,7 +256,7 @@ impl NavField {
                 if moves == 0 {
                     continue;
                 }
-                let bucket = &mut ring[slot_of(next)];
+                let bucket = &mut ring[bucket_of(next) - b];
                 let mut moves = moves;
                 while moves != 0 {
                     let k = first + moves.trailing_zeros() as usize;
