@@ -13,7 +13,7 @@ use std::hint::black_box;
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{runs_under, table_of, AblationRun};
+use ch24_explore::explore::{ablation as ablation_table, runs_under, table_of, AblationRun};
 use ch24_explore::explore::{ClassThresholds, OccGrid, ScanScratch};
 use ch24_explore::explore::{Config, Explorer, Robustness, W_C_DEFAULT};
 use ch24_explore::rng::SeededRng;
@@ -52,17 +52,11 @@ fn slam_decision(c: &mut Criterion) {
 fn ablation(c: &mut Criterion) {
     let mut g = c.benchmark_group("ablation");
     g.sample_size(10);
+    // The chapter's table as the native example computes it, in one thread:
+    // the world built once, a copy for each run.
+    let world = World::apartment();
     g.bench_function("3 policies x 10 seeds", |b| {
-        b.iter(|| {
-            let mut total = 0.0;
-            for p in Policy::ALL {
-                for seed in 1..=10 {
-                    let mut e = Explorer::new(World::apartment(), Config::new(p), seed).unwrap();
-                    total += e.run_to_end().total_distance_m;
-                }
-            }
-            black_box(total)
-        })
+        b.iter(|| black_box(ablation_table(&world, W_C_DEFAULT, 10).unwrap().rows.len()))
     });
     // The same runs as the page's two workers take them: each policy's seeds
     // in two shares (1–5, 6–10), six jobs handed out in order to whichever
@@ -94,7 +88,7 @@ fn ablation(c: &mut Criterion) {
         shares.sort_by_key(|(k, _)| *k);
         table_of(shares.into_iter().flat_map(|(_, r)| r).collect()).expect("a whole table")
     };
-    let one_thread = ch24_explore::explore::ablation(&World::apartment(), W_C_DEFAULT, 10).unwrap();
+    let one_thread = ablation_table(&world, W_C_DEFAULT, 10).unwrap();
     assert_eq!(two_threads(), one_thread, "the shares make the same table");
     g.bench_function(
         "3 policies x 10 seeds, two threads as the page's workers",
