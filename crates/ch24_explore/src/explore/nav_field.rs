@@ -49,10 +49,11 @@ fn steps(pw: usize) -> [isize; 8] {
 }
 
 /// The 3 × 3 block of `v` round entry `centre` of a grid `pw` entries wide,
-/// read entry by entry from the three rows split off the slice that starts
-/// at its first entry (a few bounds tests, most the same for every cell): a
-/// slice copy would be a `memory.copy` call per row where the wasm is not
-/// optimised (the tests' builds), and those calls are the search's hot loop.
+/// read entry by entry from the one slice that spans it (its bounds tested
+/// once; the entries' tests against its length the compiler can mostly
+/// drop): a slice copy per row would be a `memory.copy` call where the wasm
+/// is not optimised (the tests' builds), and those calls are the search's hot
+/// loop.
 #[inline(always)]
 fn block<T: Copy>(v: &[T], centre: usize, pw: usize) -> [T; 9] {
     let s = &v[centre - pw - 1..centre + pw + 2];
