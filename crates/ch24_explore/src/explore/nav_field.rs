@@ -335,8 +335,12 @@ impl NavField {
             while half * half + dy * dy > r * r {
                 half -= 1;
             }
-            for y in [gy - dy, gy + dy] {
-                if y < 0 || y >= self.height as i64 || (dy == 0 && y != gy - dy) {
+            // The row dy above the goal, and the one below unless it is the same.
+            for y in [gy - dy, gy + dy]
+                .into_iter()
+                .take(if dy == 0 { 1 } else { 2 })
+            {
+                if y < 0 || y >= self.height as i64 {
                     continue;
                 }
                 let (x0, x1) = ((gx - half).max(0), (gx + half).min(self.width as i64 - 1));
