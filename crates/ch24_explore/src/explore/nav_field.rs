@@ -30,7 +30,7 @@ const FREE: u8 = 2;
 /// axis moves, then the diagonals. Each names its cell in the 3 × 3 block
 /// round the expanded cell (row-major, 4 is the centre), whether it is
 /// diagonal, and the two cells a diagonal squeezes between (an axis move
-/// names the centre twice, always passable).
+/// squeezes between none: its two are the centre, and go unread).
 const MOVES: [(usize, bool, usize, usize); 8] = [
     (5, false, 4, 4),
     (3, false, 4, 4),
@@ -170,8 +170,13 @@ pub struct NavField {
 }
 
 impl NavField {
-    /// Expands from `source` (a flat index) over the known-free cells of `grid`.
+    /// Expands from `source` (a flat index) over the known-free cells of `grid`,
+    /// whose resolution is positive (a world's grid's is).
     pub fn new(grid: &OccGrid, source: usize, th: &ClassThresholds, inflate: usize) -> Self {
+        debug_assert!(
+            grid.resolution() > 0.0,
+            "a grid's cells have a positive size"
+        );
         let (w, h) = (grid.width(), grid.height());
         let n = w * h;
         // Work on a copy padded with one ring of non-free cells, so that the
@@ -190,8 +195,9 @@ impl NavField {
         // The search's costs, signed: +∞ for a cell that may be entered and
         // is not reached yet, −∞ for one that may never be entered, and a
         // cell's cost negated once it is taken from the queue (−0 for a
-        // source at cost 0). A move's one test is then `next < cost`: no
-        // cost is below −0, so a closed or finished cell never passes.
+        // source at cost 0). A move's one test is then `next < cost`: every
+        // `next` is positive (the resolution is), so it never beats a cost of
+        // −0 or below, and a closed or taken cell never passes.
         // (The two infinities differ in the sign bit alone.)
         let mut pcost: Vec<f64> = state
             .iter()
@@ -582,6 +588,23 @@ mod tests {
                     assert_eq!(path.is_empty(), c.is_infinite());
                     if let Some(&first) = path.first() {
                         assert_eq!((first, path.last()), (source, Some(&i)));
+                    }
+                    // The steps, summed from the source in order (as the
+                    // search summed them), give the cell's cost exactly.
+                    let steps = path.windows(2).map(|p| {
+                        let diagonal = p[0] % w != p[1] % w && p[0] / w != p[1] / w;
+                        if diagonal {
+                            g.resolution() * core::f64::consts::SQRT_2
+                        } else {
+                            g.resolution()
+                        }
+                    });
+                    if !path.is_empty() {
+                        assert_eq!(
+                            steps.fold(0.0, |sum, s| sum + s).to_bits(),
+                            c.to_bits(),
+                            "cell {i}"
+                        );
                     }
                 }
             }
