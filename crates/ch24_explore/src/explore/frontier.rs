@@ -262,8 +262,7 @@ mod tests {
         let mut rng = crate::rng::SeededRng::new(6);
         let th = ClassThresholds::default();
         for _ in 0..400 {
-            let (w, h) = (1 + rng.below(21) as usize, 1 + rng.below(9) as usize);
-            let (rows, g) = random_sketch(&mut rng, w, h, &['f', 'f', '?', '#']);
+            let (rows, g) = random_sketch(&mut rng, 21, 9, &['f', 'f', '?', '#']);
             let class = |x: i64, y: i64| g.index_checked(x, y).map(|i| g.classify(i, &th));
             let mask = frontier_mask(&g, &th);
             for (i, &m) in mask.iter().enumerate() {

@@ -635,16 +635,18 @@ pub(crate) fn sketch(rows: &[&str]) -> OccGrid {
     g
 }
 
-/// A seeded random [`sketch`] of `h` rows of `w` cells, each drawn uniformly
+/// A seeded random [`sketch`] from one cell up to `max_w` × `max_h` (its
+/// width and height drawn first, in that order), each cell drawn uniformly
 /// from `palette` (repeat a character to weight it): its rows (for a failing
 /// test's message) and its grid.
 #[cfg(test)]
 pub(crate) fn random_sketch(
     rng: &mut crate::rng::SeededRng,
-    w: usize,
-    h: usize,
+    max_w: u64,
+    max_h: u64,
     palette: &[char],
 ) -> (Vec<String>, OccGrid) {
+    let (w, h) = (1 + rng.below(max_w) as usize, 1 + rng.below(max_h) as usize);
     let rows: Vec<String> = (0..h)
         .map(|_| {
             (0..w)

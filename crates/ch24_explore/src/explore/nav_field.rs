@@ -572,8 +572,8 @@ mod tests {
         let mut rng = crate::rng::SeededRng::new(7);
         let th = ClassThresholds::default();
         for _ in 0..150 {
-            let (w, h) = (1 + rng.below(14) as usize, 1 + rng.below(14) as usize);
-            let (rows, g) = random_sketch(&mut rng, w, h, &['#', '?', 'f', 'f', 'f', 'f']);
+            let (rows, g) = random_sketch(&mut rng, 14, 14, &['#', '?', 'f', 'f', 'f', 'f']);
+            let (w, h) = (g.width(), g.height());
             let source = rng.below((w * h) as u64) as usize;
             for r in [0, 1, 2, usize::MAX] {
                 let nav = NavField::new(&g, source, &th, r);
@@ -619,8 +619,8 @@ mod tests {
         let mut rng = crate::rng::SeededRng::new(11);
         let th = ClassThresholds::default();
         for _ in 0..200 {
-            let (w, h) = (1 + rng.below(12) as usize, 1 + rng.below(12) as usize);
-            let (rows, g) = random_sketch(&mut rng, w, h, &['#', '?', 'f', 'f']);
+            let (rows, g) = random_sketch(&mut rng, 12, 12, &['#', '?', 'f', 'f']);
+            let (w, h) = (g.width(), g.height());
             let nav = NavField::new(&g, rng.below((w * h) as u64) as usize, &th, 0);
             let goal = (rng.below(w as u64) as usize, rng.below(h as u64) as usize);
             for radius in [0, 1, 2, 3, 4, 7, 30, usize::MAX] {
