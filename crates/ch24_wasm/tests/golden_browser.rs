@@ -74,8 +74,25 @@ fn reference_walk_digests_match_native() {
     for (name, expected) in golden(include_str!("../../../tests/golden/foundation.txt")) {
         let seed: f64 = field(&name, "seed").parse().unwrap();
         let steps: u32 = field(&name, "steps").parse().unwrap();
-        let got = ch24_wasm::reference_digest(seed, steps).unwrap_or_else(|_| panic!("{name}"));
-        assert_eq!(got, expected, "{name}");
+        let walk =
+            |steps| ch24_wasm::reference_digest(seed, steps).unwrap_or_else(|_| panic!("{name}"));
+        let got = walk(steps);
+        if got != expected {
+            // The walk is a pure function of its seed, so a mismatch is the engine's. What it
+            // prints tells a wrong result every time from one the engine gave only once (the
+            // same walk again, in the same instance, now that its code has tiered up), and the
+            // shorter walks bracket the step where the two first part; each is checked with
+            // `cargo run --release -p ch24_explore --example reference_walk -- SEED STEPS`.
+            let again: Vec<String> = (0..3).map(|_| walk(steps)).collect();
+            let shorter: Vec<String> = [1, 2, 5, 10, 20, 50, 100, 200, 500]
+                .into_iter()
+                .filter(|&k| k < steps)
+                .map(|k| format!("steps={k} {}", walk(k)))
+                .collect();
+            panic!(
+                "{name}: got {got}, want {expected}; the same walk again: {again:?}; shorter walks: {shorter:?}"
+            );
+        }
     }
 }
 
