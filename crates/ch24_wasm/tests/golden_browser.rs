@@ -78,10 +78,11 @@ fn reference_walk_digests_match_native() {
             |steps| ch24_wasm::reference_digest(seed, steps).unwrap_or_else(|_| panic!("{name}"));
         let got = walk(steps);
         if got != expected {
-            // The walk is a pure function of its seed, so a mismatch is the engine's. What it
-            // prints tells a wrong result every time from one the engine gave only once (the
-            // same walk again, in the same instance, now that its code has tiered up), and the
-            // shorter walks bracket the step where the two first part; each is checked with
+            // The walk is a pure function of its seed, so a mismatch comes from the target:
+            // the engine, or code that compiles differently for wasm32. What it prints tells a
+            // wrong result every time from one the engine gave only once (the same walk again,
+            // in the same instance, now that its code has tiered up), and the shorter walks
+            // bracket the step where the two first part; each is checked with
             // `cargo run --release -p ch24_explore --example reference_walk -- SEED STEPS`.
             let again: Vec<String> = (0..3).map(|_| walk(steps)).collect();
             let shorter: Vec<String> = [1, 2, 5, 10, 20, 50, 100, 200, 500]
