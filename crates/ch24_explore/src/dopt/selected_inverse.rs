@@ -73,6 +73,10 @@ impl SparseFactor {
             for p in column.clone() {
                 let i = self.rows[p];
                 let lij = self.blocks[p];
+                // Every term for row i from the rows before it is in; the rest
+                // are summed here, in the same order, without a store per term
+                // (the compiler cannot tell that acc[m] is never acc[i]).
+                let mut acc_i = acc[i];
                 // Rows m > i of column j are rows of column i too; walk both in step.
                 let mut q = self.col_ptr[i];
                 for p2 in p + 1..column.end {
@@ -82,8 +86,9 @@ impl SparseFactor {
                     }
                     let zmi = lower[q];
                     acc[m] += zmi * lij;
-                    acc[i] += zmi.transpose() * self.blocks[p2];
+                    acc_i += zmi.transpose() * self.blocks[p2];
                 }
+                acc[i] = acc_i;
             }
             let inv = self.diag_inv[j];
             let mut s = Matrix3::zeros();
