@@ -78,15 +78,17 @@ impl SparseFactor {
                 // (the compiler cannot tell that acc[m] is never acc[i]).
                 let mut acc_i = acc[i];
                 // Rows m > i of column j are rows of column i too; walk both in step.
-                let mut q = self.col_ptr[i];
-                for p2 in p + 1..column.end {
-                    let m = self.rows[p2];
-                    while self.rows[q] < m {
+                let column_i = self.col_ptr[i]..self.col_ptr[i + 1];
+                let (rows_i, z_i) = (&self.rows[column_i.clone()], &lower[column_i]);
+                let mut q = 0;
+                let after = p + 1..column.end;
+                for (&m, lmj) in self.rows[after.clone()].iter().zip(&self.blocks[after]) {
+                    while rows_i[q] < m {
                         q += 1;
                     }
-                    let zmi = lower[q];
+                    let zmi = z_i[q];
                     acc[m] += zmi * lij;
-                    acc_i += zmi.transpose() * self.blocks[p2];
+                    acc_i += zmi.transpose() * lmj;
                 }
                 acc[i] = acc_i;
             }
