@@ -321,8 +321,9 @@ impl SparseFactor {
                 // L_kj = x_j L_jj⁻ᵀ; then x_i -= L_kj L_ijᵀ for the rows i < k of column j.
                 let lkj = x[j] * diag_inv[j].transpose();
                 x[j] = Matrix3::zeros();
-                for p in col_ptr[j]..next[j] {
-                    x[rows[p]] -= lkj * values[p].transpose();
+                let above = col_ptr[j]..next[j];
+                for (&i, lij) in rows[above.clone()].iter().zip(&values[above]) {
+                    x[i] -= lkj * lij.transpose();
                 }
                 d -= lkj * lkj.transpose();
                 rows[next[j]] = k;
