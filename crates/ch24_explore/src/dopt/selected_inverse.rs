@@ -73,9 +73,10 @@ impl SparseFactor {
             for p in column.clone() {
                 let i = self.rows[p];
                 let lij = self.blocks[p];
-                // Every term for row i from the rows before it is in; the rest
-                // are summed here, in the same order, without a store per term
-                // (the compiler cannot tell that acc[m] is never acc[i]).
+                // Row i's terms from the rows above it in this column are in
+                // acc[i] already; those from the rows below it are summed here,
+                // in the same order as ever, without a store per term (the
+                // compiler cannot tell that acc[m] is never acc[i]).
                 let mut acc_i = acc[i];
                 // Rows m > i of column j are rows of column i too; walk both in step.
                 let column_i = self.col_ptr[i]..self.col_ptr[i + 1];
