@@ -59,6 +59,13 @@ stage "wasm tests in headless Chromium"
 wasm_in CHROMEDRIVER="$(command -v chromedriver)" | tee "$log/wasm-chromium.txt"
 stage "wasm tests in headless Firefox"
 wasm_in GECKODRIVER="$(command -v geckodriver)" | tee "$log/wasm-firefox.txt"
+# WebKitGTK 2.50.6's in-place wasm interpreter (IPInt, the tier a function starts in before it
+# is compiled) now and then reads a local through a bad pointer: the web process once segfaulted
+# in IPInt's local.get handler during the page tests, and a wrong reference digest in CI the same
+# day (never reproduced) fits the same fault. Both WebKit stages run JavaScriptCore without it
+# (JSC_useWasmIPInt=0, the engine's own option): the same module then starts in JSC's older
+# interpreter and tiers up to the same compilers.
+export JSC_useWasmIPInt=0
 stage "wasm tests in WebKit (WebKitGTK, under Xvfb)"
 xvfb-run -a env SAFARIDRIVER="$(command -v WebKitWebDriver)" cargo test --target wasm32-unknown-unknown -p ch24_wasm 2>&1 \
   | tee "$log/wasm-webkit.txt"
