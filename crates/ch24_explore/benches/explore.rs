@@ -13,9 +13,9 @@ use std::hint::black_box;
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation as ablation_table, runs_under, table_of, AblationRun};
+use ch24_explore::explore::{ablation as ablation_table, run_one, table_of, AblationRun};
 use ch24_explore::explore::{ClassThresholds, OccGrid, ScanScratch};
-use ch24_explore::explore::{Config, Explorer, Robustness, W_C_DEFAULT};
+use ch24_explore::explore::{Config, Explorer, W_C_DEFAULT};
 use ch24_explore::rng::SeededRng;
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -52,48 +52,30 @@ fn slam_decision(c: &mut Criterion) {
 fn ablation(c: &mut Criterion) {
     let mut g = c.benchmark_group("ablation");
     g.sample_size(10);
-    // The chapter's table as the native example computes it, in one thread:
-    // the world built once, a copy for each run.
+    // The chapter's table as the native example computes it: the world built
+    // once, a copy for each run, the runs shared among the machine's threads.
     let world = World::apartment();
     g.bench_function("3 policies x 10 seeds", |b| {
         b.iter(|| black_box(ablation_table(&world, W_C_DEFAULT, 10).unwrap().rows.len()))
     });
-    // The same runs as the page's two workers take them: each policy's seeds
-    // in two shares (1–5, 6–10), six jobs handed out in order to whichever
-    // thread is free, put back together by `table_of`.
-    let jobs: Vec<(Policy, u64, u64)> = Policy::ALL
-        .iter()
-        .flat_map(|&p| [(p, 1, 5), (p, 6, 10)])
-        .collect();
-    let two_threads = || {
-        let next = std::sync::atomic::AtomicUsize::new(0);
-        let mut shares: Vec<(usize, Vec<AblationRun>)> = std::thread::scope(|s| {
-            let worker = || {
-                let mut done = Vec::new();
-                loop {
-                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(&(p, first, last)) = jobs.get(k) else {
-                        return done;
-                    };
-                    let runs = runs_under(&Robustness::default(), p, W_C_DEFAULT, first..=last);
-                    done.push((k, runs.expect("valid settings")));
-                }
-            };
-            let (a, b) = (s.spawn(worker), s.spawn(worker));
-            [a, b]
-                .into_iter()
-                .flat_map(|t| t.join().expect("no panic"))
-                .collect()
-        });
-        shares.sort_by_key(|(k, _)| *k);
-        table_of(shares.into_iter().flat_map(|(_, r)| r).collect()).expect("a whole table")
+    // The same thirty runs one after another in one thread, as one wasm
+    // thread runs them.
+    let one_thread = || {
+        let runs: Vec<AblationRun> = Policy::ALL
+            .iter()
+            .flat_map(|&p| (1..=10).map(move |seed| (p, seed)))
+            .map(|(p, seed)| run_one(&world, p, seed, W_C_DEFAULT).expect("valid settings"))
+            .collect();
+        table_of(runs).expect("a whole table")
     };
-    let one_thread = ablation_table(&world, W_C_DEFAULT, 10).unwrap();
-    assert_eq!(two_threads(), one_thread, "the shares make the same table");
-    g.bench_function(
-        "3 policies x 10 seeds, two threads as the page's workers",
-        |b| b.iter(|| black_box(two_threads().rows.len())),
+    assert_eq!(
+        one_thread(),
+        ablation_table(&world, W_C_DEFAULT, 10).unwrap(),
+        "the threads make the same table"
     );
+    g.bench_function("3 policies x 10 seeds, one thread", |b| {
+        b.iter(|| black_box(one_thread().rows.len()))
+    });
     g.finish();
 }
 

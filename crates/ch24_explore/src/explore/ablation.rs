@@ -13,6 +13,7 @@
 //!   got there), and the steps spent rescanning in place.
 
 use core::ops::RangeInclusive;
+use core::sync::atomic::{AtomicUsize, Ordering};
 
 use serde::{Deserialize, Serialize};
 
@@ -84,6 +85,46 @@ pub fn run_configured(world: &World, config: Config, seed: u64) -> Result<Ablati
     })
 }
 
+/// Every job's run (a configuration and a seed), in the jobs' order.
+///
+/// Natively the runs are shared among the machine's threads (the page's
+/// workers share them the same way): each thread takes the next job not yet
+/// taken. A run reads only the world, its configuration and its seed, so the
+/// result is the one the runs give one after another, bit for bit, and so is
+/// the error (the first job's, in order, that fails). Where threads cannot be
+/// started (wasm32), one thread runs them all.
+pub fn run_all(world: &World, jobs: &[(Config, u64)]) -> Result<Vec<AblationRun>, String> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, usize::from)
+        .min(jobs.len());
+    if threads <= 1 {
+        return jobs
+            .iter()
+            .map(|(config, seed)| run_configured(world, config.clone(), *seed))
+            .collect();
+    }
+    let next = AtomicUsize::new(0);
+    let mut done: Vec<(usize, Result<AblationRun, String>)> = std::thread::scope(|s| {
+        let worker = || {
+            let mut mine = Vec::new();
+            loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                let Some((config, seed)) = jobs.get(k) else {
+                    return mine;
+                };
+                mine.push((k, run_configured(world, config.clone(), *seed)));
+            }
+        };
+        let handles: Vec<_> = (0..threads).map(|_| s.spawn(worker)).collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
+            .collect()
+    });
+    done.sort_by_key(|(k, _)| *k);
+    done.into_iter().map(|(_, run)| run).collect()
+}
+
 /// Every policy over seeds `1..=seeds` at `w_C`, aggregated.
 ///
 /// Errors (never panics): no seeds, or a `w_C` the explorer refuses (NaN,
@@ -137,15 +178,16 @@ pub fn ablation_configured(
     let w_c = configs
         .first()
         .map_or(crate::explore::W_C_DEFAULT, |c| c.weights.w_c);
-    let mut rows = Vec::with_capacity(policies.len());
-    let mut runs = Vec::with_capacity(policies.len() * seeds as usize);
-    for (&policy, config) in policies.iter().zip(&configs) {
-        let first = runs.len();
-        for seed in 1..=seeds {
-            runs.push(run_configured(world, config.clone(), seed)?);
-        }
-        rows.push(aggregate(policy, &runs[first..]));
-    }
+    let jobs: Vec<(Config, u64)> = configs
+        .iter()
+        .flat_map(|c| (1..=seeds).map(move |seed| (c.clone(), seed)))
+        .collect();
+    let runs = run_all(world, &jobs)?;
+    let rows = policies
+        .iter()
+        .zip(runs.chunks(seeds as usize))
+        .map(|(&policy, share)| aggregate(policy, share))
+        .collect();
     Ok(Ablation {
         w_c,
         seeds,
@@ -173,10 +215,8 @@ pub fn runs_under(
     robustness.validate()?;
     let config = robustness.configure(Config::new(policy).with_w_c(w_c));
     config.validate()?;
-    let world = robustness.world();
-    seeds
-        .map(|seed| run_configured(&world, config.clone(), seed))
-        .collect()
+    let jobs: Vec<(Config, u64)> = seeds.map(|seed| (config.clone(), seed)).collect();
+    run_all(&robustness.world(), &jobs)
 }
 
 /// The table whose runs are `runs`: the policies one after another, each
@@ -302,6 +342,38 @@ mod tests {
         assert_eq!(median(vec![3.0, 1.0, 2.0]), Some(2.0));
         assert_eq!(median(vec![4.0, 1.0, 3.0, 2.0]), Some(2.5));
         assert_eq!(median(vec![]), None);
+    }
+
+    #[test]
+    fn runs_shared_among_threads_are_the_runs_one_after_another() {
+        let world = World::apartment();
+        let one_by_one = |jobs: &[(Config, u64)]| -> Result<Vec<AblationRun>, String> {
+            jobs.iter()
+                .map(|(c, seed)| run_configured(&world, c.clone(), *seed))
+                .collect()
+        };
+        // Policies and seeds out of order, and one seed twice.
+        let jobs: Vec<(Config, u64)> = [
+            (Policy::Utility, 3),
+            (Policy::Nearest, 1),
+            (Policy::Lawnmower, 2),
+            (Policy::Utility, 1),
+            (Policy::Utility, 3),
+        ]
+        .map(|(p, seed)| (Config::new(p).with_w_c(0.5), seed))
+        .into();
+        let runs = run_all(&world, &jobs).unwrap();
+        assert_eq!(runs, one_by_one(&jobs).unwrap());
+        assert_eq!(runs[0], runs[4]);
+        assert_eq!(run_all(&world, &jobs[1..2]).unwrap(), runs[1..2]);
+        assert_eq!(run_all(&world, &[]).unwrap(), Vec::new());
+        // Two bad jobs: the error is the first one's, as one after another.
+        let mut bad = jobs.clone();
+        bad[2].0.weights.w_c = f64::NAN;
+        bad[4].0.weights.w_c = -1.0;
+        let first = one_by_one(&bad).unwrap_err();
+        assert!(first.contains("NaN"), "{first}");
+        assert_eq!(run_all(&world, &bad).unwrap_err(), first);
     }
 
     #[test]

@@ -25,8 +25,9 @@ mod utility;
 mod world;
 
 pub use self::ablation::{
-    ablation, ablation_configured, ablation_of, ablation_under, aggregate, median, run_configured,
-    run_one, runs_under, table_of, Ablation, AblationRow, AblationRun, DEFAULT_SEEDS, MAX_SEEDS,
+    ablation, ablation_configured, ablation_of, ablation_under, aggregate, median, run_all,
+    run_configured, run_one, runs_under, table_of, Ablation, AblationRow, AblationRun,
+    DEFAULT_SEEDS, MAX_SEEDS,
 };
 pub use self::blacklist::{apply_min_distance, Blacklist, BlacklistRule, Listed};
 pub use self::config::{

@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 
-use crate::explore::{median, run_configured, AblationRun, Config, Policy, World};
+use crate::explore::{median, run_all, AblationRun, Config, Policy, World};
 
 /// One `w_G`'s aggregates over the seeds.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -73,9 +73,8 @@ pub fn slam_comparison(
     for w in [0.0, w_g] {
         let config = Config::new(Policy::Utility).with_w_c(w_c).with_slam(w);
         config.validate()?;
-        let runs = (1..=seeds)
-            .map(|seed| run_configured(world, config.clone(), seed))
-            .collect::<Result<Vec<_>, _>>()?;
+        let jobs: Vec<(Config, u64)> = (1..=seeds).map(|seed| (config.clone(), seed)).collect();
+        let runs = run_all(world, &jobs)?;
         rows.push(row(w, &runs));
         all.extend(runs);
     }
