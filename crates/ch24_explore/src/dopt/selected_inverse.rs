@@ -88,8 +88,8 @@ impl SparseFactor {
                         q += 1;
                     }
                     let zmi = &z_i[q];
-                    add_product(&mut acc[m], zmi, &lij);
-                    add_transposed_product(&mut acc_i, zmi, lmj);
+                    add_product::<false>(&mut acc[m], zmi, &lij);
+                    add_product::<true>(&mut acc_i, zmi, lmj);
                 }
                 acc[i] = acc_i;
             }
@@ -114,32 +114,27 @@ impl SparseFactor {
     }
 }
 
-/// The two block products of the inner loop, written out entry by entry and
-/// each entry rounded exactly as nalgebra rounds the plain expression (the
-/// product's entry is `(x₀y₀ + x₁y₁) + x₂y₂`, then added to `acc`), so the
-/// results' bits are the expressions'. On the column-major arrays, with no
-/// product held in a temporary, they take 0.89 × the instructions.
-///
-/// `acc += a b`.
+/// `acc += a b`, or `acc += aᵀ b` when `TRANSPOSED`: the inner loop's two
+/// block products, written out entry by entry and each entry rounded exactly
+/// as nalgebra rounds the plain expression (the product's entry is
+/// `(x₀y₀ + x₁y₁) + x₂y₂`, then added to `acc`), so the bits are the
+/// expression's. On the column-major arrays, with no product held in a
+/// temporary, they take 0.89 × the instructions.
 #[inline(always)]
-fn add_product(acc: &mut Matrix3<f64>, a: &Matrix3<f64>, b: &Matrix3<f64>) {
+fn add_product<const TRANSPOSED: bool>(acc: &mut Matrix3<f64>, a: &Matrix3<f64>, b: &Matrix3<f64>) {
     let (a, b, acc) = (a.as_slice(), b.as_slice(), acc.as_mut_slice());
-    for c in 0..3 {
-        let (b0, b1, b2) = (b[3 * c], b[3 * c + 1], b[3 * c + 2]);
-        for r in 0..3 {
-            acc[3 * c + r] += (a[r] * b0 + a[3 + r] * b1) + a[6 + r] * b2;
+    // Entry (r, k) of a, or of aᵀ, in a's column-major array.
+    let a_rk = |r: usize, k: usize| {
+        if TRANSPOSED {
+            a[3 * r + k]
+        } else {
+            a[3 * k + r]
         }
-    }
-}
-
-/// `acc += aᵀ b`.
-#[inline(always)]
-fn add_transposed_product(acc: &mut Matrix3<f64>, a: &Matrix3<f64>, b: &Matrix3<f64>) {
-    let (a, b, acc) = (a.as_slice(), b.as_slice(), acc.as_mut_slice());
+    };
     for c in 0..3 {
         let (b0, b1, b2) = (b[3 * c], b[3 * c + 1], b[3 * c + 2]);
         for r in 0..3 {
-            acc[3 * c + r] += (a[3 * r] * b0 + a[3 * r + 1] * b1) + a[3 * r + 2] * b2;
+            acc[3 * c + r] += (a_rk(r, 0) * b0 + a_rk(r, 1) * b1) + a_rk(r, 2) * b2;
         }
     }
 }
@@ -162,11 +157,11 @@ mod tests {
         for _ in 0..20_000 {
             let (a, b, start) = (block(&mut rng), block(&mut rng), block(&mut rng));
             let (mut ours, mut plain) = (start, start);
-            add_product(&mut ours, &a, &b);
+            add_product::<false>(&mut ours, &a, &b);
             plain += a * b;
             assert_eq!(bits(ours), bits(plain));
             let (mut ours, mut plain) = (start, start);
-            add_transposed_product(&mut ours, &a, &b);
+            add_product::<true>(&mut ours, &a, &b);
             plain += a.transpose() * b;
             assert_eq!(bits(ours), bits(plain));
         }
