@@ -87,12 +87,12 @@ pub fn run_configured(world: &World, config: Config, seed: u64) -> Result<Ablati
 
 /// Every job's run (a configuration and a seed), in the jobs' order.
 ///
-/// Natively the runs are shared among the machine's threads (the page's
-/// workers share them the same way): each thread takes the next job not yet
-/// taken. A run reads only the world, its configuration and its seed, so the
-/// result is the one the runs give one after another, bit for bit, and so is
-/// the error (the first job's, in order, that fails). Where threads cannot be
-/// started (wasm32), one thread runs them all.
+/// Natively the runs are shared among the machine's threads, as the page
+/// shares a table's runs among its workers: each thread takes the next job
+/// not yet taken. A run reads only the world, its configuration and its seed,
+/// so the result is the one the runs give one after another, bit for bit, and
+/// so is the error (the first job's, in order, that fails). Where the standard
+/// library knows of no threads (wasm32), one thread runs them all.
 pub fn run_all(world: &World, jobs: &[(Config, u64)]) -> Result<Vec<AblationRun>, String> {
     let threads = std::thread::available_parallelism()
         .map_or(1, usize::from)
