@@ -87,16 +87,29 @@ pub fn run_configured(world: &World, config: Config, seed: u64) -> Result<Ablati
 
 /// Every job's run (a configuration and a seed), in the jobs' order.
 ///
-/// Natively the runs are shared among the machine's threads, as the page
-/// shares a table's runs among its workers: each thread takes the next job
-/// not yet taken. A run reads only the world, its configuration and its seed,
-/// so the result is the one the runs give one after another, bit for bit, and
-/// so is the error (the first job's, in order, that fails). Where the standard
-/// library knows of no threads (wasm32), one thread runs them all.
+/// Natively the runs are shared among the machine's threads, as the page's
+/// workers share a table's runs, but a run at a time: each thread takes the
+/// next job not yet taken. A run reads only the world, its configuration and
+/// its seed, so the result is the one the runs give one after another, bit for
+/// bit, and so is the error (the first job's, in order, that fails; the jobs
+/// after it still run). Where the standard library knows of no threads
+/// (wasm32), one thread runs them all.
 pub fn run_all(world: &World, jobs: &[(Config, u64)]) -> Result<Vec<AblationRun>, String> {
-    let threads = std::thread::available_parallelism()
-        .map_or(1, usize::from)
-        .min(jobs.len());
+    let threads = if jobs.len() > 1 {
+        std::thread::available_parallelism().map_or(1, usize::from)
+    } else {
+        1
+    };
+    run_on(world, jobs, threads)
+}
+
+/// [`run_all`] on at most `threads` threads.
+fn run_on(
+    world: &World,
+    jobs: &[(Config, u64)],
+    threads: usize,
+) -> Result<Vec<AblationRun>, String> {
+    let threads = threads.min(jobs.len());
     if threads <= 1 {
         return jobs
             .iter()
@@ -362,18 +375,22 @@ mod tests {
         ]
         .map(|(p, seed)| (Config::new(p).with_w_c(0.5), seed))
         .into();
-        let runs = run_all(&world, &jobs).unwrap();
-        assert_eq!(runs, one_by_one(&jobs).unwrap());
+        let runs = one_by_one(&jobs).unwrap();
         assert_eq!(runs[0], runs[4]);
-        assert_eq!(run_all(&world, &jobs[1..2]).unwrap(), runs[1..2]);
-        assert_eq!(run_all(&world, &[]).unwrap(), Vec::new());
         // Two bad jobs: the error is the first one's, as one after another.
         let mut bad = jobs.clone();
         bad[2].0.weights.w_c = f64::NAN;
         bad[4].0.weights.w_c = -1.0;
         let first = one_by_one(&bad).unwrap_err();
         assert!(first.contains("NaN"), "{first}");
-        assert_eq!(run_all(&world, &bad).unwrap_err(), first);
+        // Whatever this machine has, and more threads than jobs.
+        for threads in [2, 3, 8] {
+            assert_eq!(run_on(&world, &jobs, threads).unwrap(), runs);
+            assert_eq!(run_on(&world, &jobs[1..2], threads).unwrap(), runs[1..2]);
+            assert_eq!(run_on(&world, &[], threads).unwrap(), Vec::new());
+            assert_eq!(run_on(&world, &bad, threads).unwrap_err(), first);
+        }
+        assert_eq!(run_all(&world, &jobs).unwrap(), runs);
     }
 
     #[test]

@@ -68,19 +68,19 @@ pub fn slam_comparison(
     if seeds == 0 {
         return Err("the comparison needs at least one seed (got 0)".into());
     }
-    let mut all = Vec::new();
-    let mut rows = Vec::new();
-    for w in [0.0, w_g] {
-        let config = Config::new(Policy::Utility).with_w_c(w_c).with_slam(w);
+    let configs = [0.0, w_g].map(|w| Config::new(Policy::Utility).with_w_c(w_c).with_slam(w));
+    for config in &configs {
         config.validate()?;
-        let jobs: Vec<(Config, u64)> = (1..=seeds).map(|seed| (config.clone(), seed)).collect();
-        let runs = run_all(world, &jobs)?;
-        rows.push(row(w, &runs));
-        all.extend(runs);
     }
-    let [a, b]: [SlamRow; 2] = rows.try_into().expect("two rows");
+    // Both rows' runs in one batch, so that no thread waits for the first row's last run.
+    let jobs: Vec<(Config, u64)> = configs
+        .iter()
+        .flat_map(|c| (1..=seeds).map(move |seed| (c.clone(), seed)))
+        .collect();
+    let runs = run_all(world, &jobs)?;
+    let (first, second) = runs.split_at(seeds as usize);
     Ok(SlamComparison {
-        rows: [a, b],
-        runs: all,
+        rows: [row(0.0, first), row(w_g, second)],
+        runs,
     })
 }
