@@ -297,41 +297,45 @@ test('a graph of thousands of nodes is drawn at once and its criteria, equal to 
   expect(r.maxGap).toBeLessThan(250); // the page never froze
 });
 
-test('the 3500-node Manhattan world: the page computes the native criteria, and how long it takes against native', async ({ page }, testInfo) => {
-  // The street grid of the budgets table (`d_optimality --manhattan 3500 5453`), timed whole:
-  // the native process (read, check, factor, four criteria) against the page's loadG2o.
-  const run = (args) => execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'd_optimality', '--', ...args], {
-    encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20,
-  });
-  const text = run(['--manhattan', '3500', '5453']);
-  const file = testInfo.outputPath('m3500.g2o');
-  mkdirSync(testInfo.outputDir, { recursive: true });
-  writeFileSync(file, text);
-  const want = JSON.parse(run(['--g2o', file, '--json']));
-  let nativeMs = Infinity;
-  for (let i = 0; i < 3; i++) {
-    const start = process.hrtime.bigint();
-    execFileSync('target/release/examples/d_optimality', ['--g2o', file, '--json'], { stdio: ['ignore', 'ignore', 'inherit'] });
-    nativeMs = Math.min(nativeMs, Number(process.hrtime.bigint() - start) / 1e6);
-  }
-  await openWidget(page);
-  const r = await page.evaluate(async (text) => {
-    const widget = document.getElementById('dopt');
-    let best = Infinity;
+// The street grids of the budgets table (`d_optimality --manhattan NODES EDGES`), timed whole:
+// the native process (read, check, factor, four criteria) against the page's loadG2o.
+for (const [nodes, edges] of [[3500, 5453], [10000, 20000]]) {
+  test(`the ${nodes}-node Manhattan world: the page computes the native criteria, and how long it takes against native`, async ({ page }, testInfo) => {
+    test.setTimeout(180_000);
+    const run = (args) => execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'd_optimality', '--', ...args], {
+      encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20,
+    });
+    const text = run(['--manhattan', String(nodes), String(edges)]);
+    const name = `m${nodes}.g2o`;
+    const file = testInfo.outputPath(name);
+    mkdirSync(testInfo.outputDir, { recursive: true });
+    writeFileSync(file, text);
+    const want = JSON.parse(run(['--g2o', file, '--json']));
+    let nativeMs = Infinity;
     for (let i = 0; i < 3; i++) {
-      const start = performance.now();
-      await widget.loadG2o(text, 'm3500.g2o');
-      best = Math.min(best, performance.now() - start);
+      const start = process.hrtime.bigint();
+      execFileSync('target/release/examples/d_optimality', ['--g2o', file, '--json'], { stdio: ['ignore', 'ignore', 'inherit'] });
+      nativeMs = Math.min(nativeMs, Number(process.hrtime.bigint() - start) / 1e6);
     }
-    return { ms: best, final: widget.shadowRoot.querySelector('.g2o-result').textContent };
-  }, text);
-  console.log(`[dopt] Manhattan 3500: page ${r.ms.toFixed(0)} ms, native ${nativeMs.toFixed(0)} ms (whole process), ${(r.ms / nativeMs).toFixed(2)} × (best of 3 each)`);
-  const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
-  expect(r.final).toContain(
-    `${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
-      `Dopt ${want.d_opt.toFixed(3)} · A-opt ${want.a_opt.toFixed(3)} · E-opt ${small(want.e_opt)}`,
-  );
-});
+    await openWidget(page);
+    const r = await page.evaluate(async ([text, name]) => {
+      const widget = document.getElementById('dopt');
+      let best = Infinity;
+      for (let i = 0; i < 3; i++) {
+        const start = performance.now();
+        await widget.loadG2o(text, name);
+        best = Math.min(best, performance.now() - start);
+      }
+      return { ms: best, final: widget.shadowRoot.querySelector('.g2o-result').textContent };
+    }, [text, name]);
+    console.log(`[dopt] Manhattan ${nodes}: page ${r.ms.toFixed(0)} ms, native ${nativeMs.toFixed(0)} ms (whole process), ${(r.ms / nativeMs).toFixed(2)} × (best of 3 each)`);
+    const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
+    expect(r.final).toContain(
+      `${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
+        `Dopt ${want.d_opt.toFixed(3)} · A-opt ${want.a_opt.toFixed(3)} · E-opt ${small(want.e_opt)}`,
+    );
+  });
+}
 
 test('a graph too large to draw still gets its criteria, and says why it is not drawn', async ({ page }) => {
   const el = await openWidget(page);
