@@ -59,13 +59,22 @@ stage "wasm tests in headless Chromium"
 wasm_in CHROMEDRIVER="$(command -v chromedriver)" | tee "$log/wasm-chromium.txt"
 stage "wasm tests in headless Firefox"
 wasm_in GECKODRIVER="$(command -v geckodriver)" | tee "$log/wasm-firefox.txt"
-# WebKitGTK 2.50.6's in-place wasm interpreter (IPInt, the tier a function starts in before it
-# is compiled) now and then reads a local through a bad pointer: the web process once segfaulted
-# in IPInt's local.get handler during the page tests, and a wrong reference digest in CI the same
-# day (never reproduced) fits the same fault. Both WebKit stages run JavaScriptCore without it
-# (JSC_useWasmIPInt=0, the engine's own option): the same module then starts in JSC's older
-# interpreter and tiers up to the same compilers.
-export JSC_useWasmIPInt=0
+# WebKitGTK 2.50.6's web process goes wrong now and then while it runs our page: a wrong
+# disambiguation-detour batch (mean steps 6.07 against 6.13), a wrong reference digest in the
+# wasm tests, a general-protection fault inside JavaScriptCore, a segfault in its in-place
+# interpreter, and once a JavaScript object that had become undefined in wasm-bindgen's glue.
+# Chromium and Firefox never did, with the same module. Both WebKit stages turn off two of
+# JavaScriptCore's wasm mechanisms, with the engine's own options:
+# * loop OSR entry (JSC_useWasmOSR=0), the jump of a long-running loop from the interpreter into
+#   compiled code mid-run. WebKit fixed a bug there after 2.50 branched (PR 52960, October 2025:
+#   the entry into BBQ code read the live floating-point registers' bytes as an integer and
+#   loaded that number, converted), which would give wrong numbers in long single calls like
+#   ours. With it on, 1 run of the page tests in 6 went wrong here; with it off, 1 in 22 (the
+#   undefined object). The runs were no slower: functions still tier up, each at its next call.
+# * the in-place interpreter (JSC_useWasmIPInt=0), whose local.get handler segfaulted once. The
+#   module then starts in JSC's older interpreter and goes to the same compilers.
+# A run that still goes wrong fails: nothing is retried.
+export JSC_useWasmIPInt=0 JSC_useWasmOSR=0
 stage "wasm tests in WebKit (WebKitGTK, under Xvfb)"
 xvfb-run -a env SAFARIDRIVER="$(command -v WebKitWebDriver)" cargo test --target wasm32-unknown-unknown -p ch24_wasm 2>&1 \
   | tee "$log/wasm-webkit.txt"
