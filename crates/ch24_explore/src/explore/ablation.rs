@@ -103,6 +103,18 @@ pub fn run_all(world: &World, jobs: &[(Config, u64)]) -> Result<Vec<AblationRun>
     run_on(world, jobs, threads)
 }
 
+/// The jobs of [`run_all`] for every seed in `seeds` under each configuration,
+/// configuration by configuration.
+pub(crate) fn seed_jobs<'a>(
+    configs: impl IntoIterator<Item = &'a Config>,
+    seeds: RangeInclusive<u64>,
+) -> Vec<(Config, u64)> {
+    configs
+        .into_iter()
+        .flat_map(|c| seeds.clone().map(move |seed| (c.clone(), seed)))
+        .collect()
+}
+
 /// [`run_all`] on at most `threads` threads.
 fn run_on(
     world: &World,
@@ -191,11 +203,7 @@ pub fn ablation_configured(
     let w_c = configs
         .first()
         .map_or(crate::explore::W_C_DEFAULT, |c| c.weights.w_c);
-    let jobs: Vec<(Config, u64)> = configs
-        .iter()
-        .flat_map(|c| (1..=seeds).map(move |seed| (c.clone(), seed)))
-        .collect();
-    let runs = run_all(world, &jobs)?;
+    let runs = run_all(world, &seed_jobs(&configs, 1..=seeds))?;
     let rows = policies
         .iter()
         .zip(runs.chunks(seeds as usize))
@@ -228,8 +236,7 @@ pub fn runs_under(
     robustness.validate()?;
     let config = robustness.configure(Config::new(policy).with_w_c(w_c));
     config.validate()?;
-    let jobs: Vec<(Config, u64)> = seeds.map(|seed| (config.clone(), seed)).collect();
-    run_all(&robustness.world(), &jobs)
+    run_all(&robustness.world(), &seed_jobs([&config], seeds))
 }
 
 /// The table whose runs are `runs`: the policies one after another, each

@@ -6,6 +6,7 @@
 
 use serde::Serialize;
 
+use crate::explore::ablation::seed_jobs;
 use crate::explore::{median, run_all, AblationRun, Config, Policy, World};
 
 /// One `w_G`'s aggregates over the seeds.
@@ -73,11 +74,7 @@ pub fn slam_comparison(
         config.validate()?;
     }
     // Both rows' runs in one batch, so that no thread waits for the first row's last run.
-    let jobs: Vec<(Config, u64)> = configs
-        .iter()
-        .flat_map(|c| (1..=seeds).map(move |seed| (c.clone(), seed)))
-        .collect();
-    let runs = run_all(world, &jobs)?;
+    let runs = run_all(world, &seed_jobs(&configs, 1..=seeds))?;
     let (first, second) = runs.split_at(seeds as usize);
     Ok(SlamComparison {
         rows: [row(0.0, first), row(w_g, second)],
