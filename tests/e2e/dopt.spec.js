@@ -311,24 +311,30 @@ for (const [nodes, edges] of [[3500, 5453], [10000, 20000]]) {
     mkdirSync(testInfo.outputDir, { recursive: true });
     writeFileSync(file, text);
     const want = JSON.parse(run(['--g2o', file, '--json']));
-    let nativeMs = Infinity;
-    for (let i = 0; i < 3; i++) {
+    // Native and page runs alternate, five of each, so that a swing of this machine's
+    // load falls on both sides; each side's best is compared, and each pair's ratio logged.
+    await openWidget(page);
+    const nativeOnce = () => {
       const start = process.hrtime.bigint();
       execFileSync('target/release/examples/d_optimality', ['--g2o', file, '--json'], { stdio: ['ignore', 'ignore', 'inherit'] });
-      nativeMs = Math.min(nativeMs, Number(process.hrtime.bigint() - start) / 1e6);
-    }
-    await openWidget(page);
-    const r = await page.evaluate(async ([text, name]) => {
+      return Number(process.hrtime.bigint() - start) / 1e6;
+    };
+    const pageOnce = () => page.evaluate(async ([text, name]) => {
       const widget = document.getElementById('dopt');
-      let best = Infinity;
-      for (let i = 0; i < 3; i++) {
-        const start = performance.now();
-        await widget.loadG2o(text, name);
-        best = Math.min(best, performance.now() - start);
-      }
-      return { ms: best, final: widget.shadowRoot.querySelector('.g2o-result').textContent };
+      const start = performance.now();
+      await widget.loadG2o(text, name);
+      return { ms: performance.now() - start, final: widget.shadowRoot.querySelector('.g2o-result').textContent };
     }, [text, name]);
-    console.log(`[dopt] Manhattan ${nodes}: page ${r.ms.toFixed(0)} ms, native ${nativeMs.toFixed(0)} ms (whole process), ${(r.ms / nativeMs).toFixed(2)} × (best of 3 each)`);
+    const pairs = [];
+    let r = null;
+    for (let i = 0; i < 5; i++) {
+      const nativeMs = nativeOnce();
+      r = await pageOnce();
+      pairs.push([r.ms, nativeMs]);
+    }
+    const best = (k) => Math.min(...pairs.map((p) => p[k]));
+    console.log(`[dopt] Manhattan ${nodes}: page ${best(0).toFixed(0)} ms, native ${best(1).toFixed(0)} ms (whole process), ` +
+      `${(best(0) / best(1)).toFixed(2)} × (best of 5 each, alternating; pair by pair ${pairs.map(([p, n]) => (p / n).toFixed(2)).join(', ')})`);
     const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
     expect(r.final).toContain(
       `${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
