@@ -328,13 +328,13 @@ for (const [nodes, edges] of [[3500, 5453], [10000, 20000]]) {
     const pairs = [];
     let r = null;
     for (let i = 0; i < 5; i++) {
-      const nativeMs = nativeOnce();
+      const native = nativeOnce();
       r = await pageOnce();
-      pairs.push([r.ms, nativeMs]);
+      pairs.push({ page: r.ms, native });
     }
-    const best = (k) => Math.min(...pairs.map((p) => p[k]));
-    console.log(`[dopt] Manhattan ${nodes}: page ${best(0).toFixed(0)} ms, native ${best(1).toFixed(0)} ms (whole process), ` +
-      `${(best(0) / best(1)).toFixed(2)} × (best of 5 each, alternating; pair by pair ${pairs.map(([p, n]) => (p / n).toFixed(2)).join(', ')})`);
+    const best = (side) => Math.min(...pairs.map((p) => p[side]));
+    console.log(`[dopt] Manhattan ${nodes}: page ${best('page').toFixed(0)} ms, native ${best('native').toFixed(0)} ms (whole process), ` +
+      `${(best('page') / best('native')).toFixed(2)} × (best of 5 each, alternating; pair by pair ${pairs.map((p) => (p.page / p.native).toFixed(2)).join(', ')})`);
     const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
     expect(r.final).toContain(
       `${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
