@@ -27,19 +27,20 @@ const OPEN: u8 = 1;
 const FREE: u8 = 2;
 
 /// The moves, in the order they are tried (which fixes the ties): the four
-/// axis moves, then the diagonals. Each names its cell in the 3 × 3 block
-/// round the expanded cell (row-major, 4 is the centre), whether it is
-/// diagonal, and the two cells a diagonal squeezes between (an axis move
-/// squeezes between none: its two are the centre, and go unread).
-const MOVES: [(usize, bool, usize, usize); 8] = [
-    (5, false, 4, 4),
-    (3, false, 4, 4),
-    (7, false, 4, 4),
-    (1, false, 4, 4),
-    (8, true, 5, 7),
-    (6, true, 3, 7),
-    (2, true, 5, 1),
-    (0, true, 3, 1),
+/// axis moves (right, left, down, up), then the diagonals (down-right,
+/// down-left, up-right, up-left). Each names its cell in the 3 × 3 block
+/// round the expanded cell (row-major, 4 is the centre) and whether it is
+/// diagonal; [`squeezes`] knows which two axis neighbours each diagonal
+/// passes between.
+const MOVES: [(usize, bool); 8] = [
+    (5, false),
+    (3, false),
+    (7, false),
+    (1, false),
+    (8, true),
+    (6, true),
+    (2, true),
+    (0, true),
 ];
 
 /// Each move's step in a padded grid `pw` cells wide.
@@ -154,6 +155,54 @@ fn states(grid: &OccGrid, th: &ClassThresholds, source: usize, inflate: usize) -
     state
 }
 
+/// The moves each cell of a padded grid of states `pw` cells wide allows by
+/// its neighbours' kinds alone (bit k for move k of [`MOVES`]): every axis
+/// move, and a diagonal only between two free cells, the two axis neighbours
+/// on its side (down-right passes between right and down, and so on). The
+/// ring's cells, never expanded, allow none. Made once per field in one pass
+/// over the grid, so that the search reads one byte per cell for it.
+fn squeezes(state: &[u8], pw: usize) -> Vec<u8> {
+    let mut out = vec![0u8; state.len()];
+    // The cells off the ring's first and last rows: `inner` of them from
+    // entry `pw + 1` on, each with its neighbours `pw` and 1 entries away.
+    let Some(inner) = state.len().checked_sub(2 * pw + 2) else {
+        return out;
+    };
+    let free = |s: u8| (s & FREE) / FREE;
+    let (up, down) = (&state[1..], &state[2 * pw + 1..]);
+    let (left, right) = (&state[pw..], &state[pw + 2..]);
+    let cells = out[pw + 1..][..inner].iter_mut().zip(up).zip(down);
+    for (((o, &u), &d), (&l, &r)) in cells.zip(left.iter().zip(right)) {
+        let (u, d, l, r) = (free(u), free(d), free(l), free(r));
+        // Bits 0–3 the axis moves, 4–7 the diagonals in `MOVES`'s order.
+        *o = 0x0f | (r & d) << 4 | (l & d) << 5 | (r & u) << 6 | (l & u) << 7;
+    }
+    out
+}
+
+/// The lowest cost in bucket `k` of buckets `res` wide: the least `c` whose
+/// `(c / res) as u32` is `k` or more (the division is monotone in `c`, so
+/// a step or two of one ulp from `k·res` finds it; `c` is never negative,
+/// so a step is one in its bits). Infinite past the last bucket or the
+/// largest cost.
+fn lowest_in_bucket(k: usize, res: f64) -> f64 {
+    let Ok(k) = u32::try_from(k) else {
+        return f64::INFINITY;
+    };
+    let bucket_of = |c: f64| (c / res) as u32;
+    let mut c = f64::from(k) * res;
+    if !c.is_finite() {
+        return f64::INFINITY;
+    }
+    while c > 0.0 && bucket_of(c) >= k {
+        c = f64::from_bits(c.to_bits() - 1);
+    }
+    while bucket_of(c) < k {
+        c = f64::from_bits(c.to_bits() + 1);
+    }
+    c
+}
+
 /// Dijkstra costs and parents from one source cell.
 ///
 /// Both are kept on the padded copy the search ran on (one ring of cells
@@ -189,6 +238,7 @@ impl NavField {
             usize::MAX
         };
         let state = states(grid, th, source, inflate);
+        let squeeze = squeezes(&state, pw);
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
         let step_of = steps(pw);
@@ -218,14 +268,16 @@ impl NavField {
         // grid has cells, and a side is at most 4096 cells.)
         // `ring[0]` is the lowest bucket, `b`; the ring turns when it empties.
         // A cost pushed from bucket b is at least the cell's, and less than
-        // b + 3 buckets: it goes `bucket_of(next) − b` (0, 1 or 2) along.
-        let bucket_of = |c: f64| (c / res) as u32 as usize;
+        // b + 3 buckets: it goes `(next / res) as u32 − b` (0, 1 or 2)
+        // buckets along, which two comparisons with the lowest costs of
+        // buckets b + 1 and b + 2 tell without a division.
         let mut ring: [Vec<u32>; 3] = core::array::from_fn(|_| Vec::with_capacity(2 * pw));
         if source < n {
             pcost[psource] = 0.0;
             ring[0].push(psource as u32);
         }
         let mut b = 0usize;
+        let mut edges = [lowest_in_bucket(1, res), lowest_in_bucket(2, res)];
         loop {
             let Some(i) = ring[0].pop() else {
                 if ring.iter().all(Vec::is_empty) {
@@ -233,6 +285,7 @@ impl NavField {
                 }
                 ring.rotate_left(1);
                 b += 1;
+                edges = [edges[1], lowest_in_bucket(b + 2, res)];
                 continue;
             };
             let i = i as usize;
@@ -241,29 +294,27 @@ impl NavField {
                 continue;
             }
             pcost[i] = -c;
-            // The 3 × 3 block round the cell, and the moves open from it (bit
-            // k for move k): cheaper than the cell's cost so far (so into an
-            // open cell not yet taken), and for a diagonal between two free
-            // cells. Every test is made without a branch; the loop then
-            // visits only the open moves, in order.
-            let (near, costs) = (block(&state, i, pw), block(&pcost, i, pw));
+            // The costs round the cell, and the moves open from it (bit k for
+            // move k): cheaper than the cell's cost so far (so into an open
+            // cell not yet taken), and allowed by the neighbours' kinds (a
+            // diagonal between two free cells). Every test is made without a
+            // branch; the loop then visits only the open moves, in order.
+            let costs = block(&pcost, i, pw);
             let (axis, diagonal) = (c + res, c + diag);
             let mut open = 0u8;
-            for (k, &(q, is_diagonal, sa, sb)) in MOVES.iter().enumerate() {
-                let (next, squeeze) = if is_diagonal {
-                    (diagonal, (near[sa] & near[sb]) / FREE)
-                } else {
-                    (axis, 1)
-                };
-                open |= (squeeze & u8::from(next < costs[q])) << k;
+            for (k, &(q, is_diagonal)) in MOVES.iter().enumerate() {
+                let next = if is_diagonal { diagonal } else { axis };
+                open |= u8::from(next < costs[q]) << k;
             }
+            open &= squeeze[i];
             // The axis moves (bits 0–3) all land in one bucket, the diagonals
             // (bits 4–7) in one.
             for (moves, next, first) in [(open & 0x0f, axis, 0), (open >> 4, diagonal, 4)] {
                 if moves == 0 {
                     continue;
                 }
-                let bucket = &mut ring[bucket_of(next) - b];
+                let ahead = usize::from(next >= edges[0]) + usize::from(next >= edges[1]);
+                let bucket = &mut ring[ahead];
                 let mut moves = moves;
                 while moves != 0 {
                     let k = first + moves.trailing_zeros() as usize;
@@ -419,6 +470,30 @@ mod tests {
     use crate::explore::grid::{random_sketch, sketch as grid_from};
 
     #[test]
+    fn a_buckets_lowest_cost_is_the_first_the_division_puts_in_it() {
+        let mut rng = crate::rng::SeededRng::new(5);
+        let bucket_of = |c: f64, res: f64| (c / res) as u32 as usize;
+        for _ in 0..2000 {
+            // Resolutions from 1 mm to 10 m, buckets near zero and far out.
+            let res = 1e-3 * libm::pow(10.0, 4.0 * rng.uniform());
+            let k = if rng.below(2) == 0 {
+                rng.below(64)
+            } else {
+                rng.below(1 << 24)
+            } as usize;
+            let c = lowest_in_bucket(k, res);
+            assert!(bucket_of(c, res) >= k, "res {res}, bucket {k}");
+            if c > 0.0 {
+                let below = f64::from_bits(c.to_bits() - 1);
+                assert!(bucket_of(below, res) < k, "res {res}, bucket {k}");
+            }
+        }
+        assert_eq!(lowest_in_bucket(0, 0.15), 0.0);
+        assert_eq!(lowest_in_bucket(usize::MAX, 0.15), f64::INFINITY);
+        assert_eq!(lowest_in_bucket(1 << 20, f64::MAX / 4.0), f64::INFINITY);
+    }
+
+    #[test]
     fn cost_goes_round_the_wall_not_through_it() {
         let g = grid_from(&["fffff", "f###f", "fffff"]);
         let th = ClassThresholds::default();
@@ -572,8 +647,15 @@ mod tests {
         let mut rng = crate::rng::SeededRng::new(7);
         let th = ClassThresholds::default();
         for _ in 0..150 {
-            let (rows, g) = random_sketch(&mut rng, 14, 14, &['#', '?', 'f', 'f', 'f', 'f']);
-            let (w, h) = (g.width(), g.height());
+            let (rows, sketched) = random_sketch(&mut rng, 14, 14, &['#', '?', 'f', 'f', 'f', 'f']);
+            let (w, h) = (sketched.width(), sketched.height());
+            // At the chapter's resolution and others, whose bucket edges fall
+            // elsewhere among the sums.
+            let res = [0.15, 0.1, 1.0 / 3.0, 0.05, 2.5][rng.below(5) as usize];
+            let mut g = OccGrid::new(w, h, res);
+            for (i, &l) in sketched.log_odds().iter().enumerate() {
+                g.set_log_odds(i, l);
+            }
             let source = rng.below((w * h) as u64) as usize;
             for r in [0, 1, 2, usize::MAX] {
                 let nav = NavField::new(&g, source, &th, r);
