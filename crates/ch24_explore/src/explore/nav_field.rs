@@ -51,13 +51,15 @@ fn steps(pw: usize) -> [isize; 8] {
 
 /// The 3 × 3 block of `v` round entry `centre` of a grid `pw` entries wide,
 /// read entry by entry from the one slice that spans it (its bounds tested
-/// once; the entries' tests against its length the compiler can mostly
-/// drop): a slice copy per row would be a `memory.copy` call where the wasm
-/// is not optimised (the tests' builds), and those calls are the search's hot
-/// loop.
+/// once; the entries' tests against its length the compiler drops): a slice
+/// copy per row would be a `memory.copy` call where the wasm is not
+/// optimised (the tests' builds), and those calls are the search's hot loop.
 #[inline(always)]
-fn block<T: Copy>(v: &[T], centre: usize, pw: usize) -> [T; 9] {
-    let s = &v[centre - pw - 1..centre + pw + 2];
+fn block<T: Copy>(v: &[T], centre: usize, pw: u32) -> [T; 9] {
+    // A width under 2³² lets the compiler see that no sum below wraps, so
+    // that every entry lies inside the slice.
+    let pw = pw as usize;
+    let s = &v[centre - pw - 1..][..2 * pw + 3];
     let (b, c) = (pw, 2 * pw);
     [
         s[0],
@@ -242,6 +244,8 @@ impl NavField {
         let res = grid.resolution();
         let diag = res * core::f64::consts::SQRT_2;
         let step_of = steps(pw);
+        // (A row of 2³² cells would not fit in memory, let alone the grid.)
+        let block_width = u32::try_from(pw).expect("a grid row fits in memory");
         // The search's costs, signed: +∞ for a cell that may be entered and
         // is not reached yet, −∞ for one that may never be entered, and a
         // cell's cost negated once it is taken from the queue (−0 for a
@@ -299,7 +303,7 @@ impl NavField {
             // cell not yet taken), and allowed by the neighbours' kinds (a
             // diagonal between two free cells). Every test is made without a
             // branch; the loop then visits only the open moves, in order.
-            let costs = block(&pcost, i, pw);
+            let costs = block(&pcost, i, block_width);
             let (axis, diagonal) = (c + res, c + diag);
             let mut open = 0u8;
             for (k, &(q, is_diagonal)) in MOVES.iter().enumerate() {
