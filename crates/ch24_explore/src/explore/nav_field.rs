@@ -275,24 +275,31 @@ impl NavField {
         // b + 3 buckets: it goes `(next / res) as u32 − b` (0, 1 or 2)
         // buckets along, which two comparisons with the lowest costs of
         // buckets b + 1 and b + 2 tell without a division.
-        let mut ring: [Vec<u32>; 3] = core::array::from_fn(|_| Vec::with_capacity(2 * pw));
+        // A bucket is a buffer and how many cells it holds, apart (unlike a
+        // `Vec`'s length, a count no store to the costs can reach, so that the
+        // compiler need not read it back after each).
+        let mut ring: [Vec<u32>; 3] = core::array::from_fn(|_| vec![0; 2 * pw]);
+        let mut held = [0usize; 3];
         if source < n {
             pcost[psource] = 0.0;
-            ring[0].push(psource as u32);
+            ring[0][0] = psource as u32;
+            held[0] = 1;
         }
         let mut b = 0usize;
         let mut edges = [lowest_in_bucket(1, res), lowest_in_bucket(2, res)];
         loop {
-            let Some(i) = ring[0].pop() else {
-                if ring.iter().all(Vec::is_empty) {
+            if held[0] == 0 {
+                if held == [0; 3] {
                     break;
                 }
                 ring.rotate_left(1);
+                held.rotate_left(1);
                 b += 1;
                 edges = [edges[1], lowest_in_bucket(b + 2, res)];
                 continue;
-            };
-            let i = i as usize;
+            }
+            held[0] -= 1;
+            let i = ring[0][held[0]] as usize;
             let c = pcost[i];
             if c.is_sign_negative() {
                 continue;
@@ -305,10 +312,20 @@ impl NavField {
             // branch; the loop then visits only the open moves, in order.
             let costs = block(&pcost, i, block_width);
             let (axis, diagonal) = (c + res, c + diag);
+            // `next < cost` is tested on the bits as signed integers, which
+            // is the same test here: every `next` is positive, positive
+            // doubles order as their bits do, and every cost with the sign
+            // bit set (−∞, −0, a taken cell's) reads as a negative integer.
+            // (An integer comparison can read its operand from memory.)
             let mut open = 0u8;
+            let (axis_bits, diagonal_bits) = (axis.to_bits() as i64, diagonal.to_bits() as i64);
             for (k, &(q, is_diagonal)) in MOVES.iter().enumerate() {
-                let next = if is_diagonal { diagonal } else { axis };
-                open |= u8::from(next < costs[q]) << k;
+                let next = if is_diagonal {
+                    diagonal_bits
+                } else {
+                    axis_bits
+                };
+                open |= u8::from(costs[q].to_bits() as i64 > next) << k;
             }
             open &= squeeze[i];
             // The axis moves (bits 0–3) all land in one bucket, the diagonals
@@ -318,7 +335,10 @@ impl NavField {
                     continue;
                 }
                 let ahead = usize::from(next >= edges[0]) + usize::from(next >= edges[1]);
-                let bucket = &mut ring[ahead];
+                let (bucket, len) = (&mut ring[ahead], &mut held[ahead]);
+                if *len + 4 > bucket.len() {
+                    bucket.resize(2 * bucket.len() + 4, 0);
+                }
                 let mut moves = moves;
                 while moves != 0 {
                     let k = first + moves.trailing_zeros() as usize;
@@ -326,7 +346,8 @@ impl NavField {
                     let j = i.wrapping_add_signed(step_of[k]);
                     pcost[j] = next;
                     pmove[j] = k as u8;
-                    bucket.push(j as u32);
+                    bucket[*len] = j as u32;
+                    *len += 1;
                 }
             }
         }
