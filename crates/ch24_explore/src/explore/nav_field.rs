@@ -170,14 +170,32 @@ fn squeezes(state: &[u8], pw: usize) -> Vec<u8> {
     let Some(inner) = state.len().checked_sub(2 * pw + 2) else {
         return out;
     };
-    let free = |s: u8| (s & FREE) / FREE;
-    let (up, down) = (&state[1..], &state[2 * pw + 1..]);
-    let (left, right) = (&state[pw..], &state[pw + 2..]);
-    let cells = out[pw + 1..][..inner].iter_mut().zip(up).zip(down);
-    for (((o, &u), &d), (&l, &r)) in cells.zip(left.iter().zip(right)) {
-        let (u, d, l, r) = (free(u), free(d), free(l), free(r));
+    // Eight cells to a 64-bit word, as in `bytewise` (then cell by cell): a
+    // byte's free bit, moved to its bit 0 and on to a move's bit, never
+    // reaches the next byte.
+    const { assert!(FREE == 2) };
+    let free = |s: u64| (s >> 1) & LOW_BITS;
+    let rule = |[u, d, l, r]: [u64; 4]| {
         // Bits 0–3 the axis moves, 4–7 the diagonals in `MOVES`'s order.
-        *o = 0x0f | (r & d) << 4 | (l & d) << 5 | (r & u) << 6 | (l & u) << 7;
+        (0x0f * LOW_BITS) | (r & d) << 4 | (l & d) << 5 | (r & u) << 6 | (l & u) << 7
+    };
+    // The span's up, down, left and right neighbours, entry for entry.
+    let span = &mut out[pw + 1..][..inner];
+    let near = [1, 2 * pw + 1, pw, pw + 2].map(|d| &state[d..][..inner]);
+    let word = |c: &[u8]| free(u64::from_le_bytes(c.try_into().expect("eight bytes")));
+    let mut words = span.chunks_exact_mut(8);
+    let mut neighbours = near.map(|s| s.chunks_exact(8));
+    for o in &mut words {
+        let cells = rule(
+            neighbours
+                .each_mut()
+                .map(|n| word(n.next().expect("as many words as the span"))),
+        );
+        o.copy_from_slice(&cells.to_le_bytes());
+    }
+    let rest = near.map(|s| &s[inner - inner % 8..]);
+    for (k, o) in words.into_remainder().iter_mut().enumerate() {
+        *o = rule(rest.map(|s| free(u64::from(s[k])))) as u8;
     }
     out
 }
@@ -215,6 +233,8 @@ pub struct NavField {
     width: usize,
     height: usize,
     source: usize,
+    /// Each cell's cost as the search left it (negated once taken, −∞ if
+    /// closed): read it through `cost_at`.
     cost: Vec<f64>,
     /// The move that reached each cell (an index into [`MOVES`]; 8: none).
     reached_by: Vec<u8>,
@@ -352,10 +372,8 @@ impl NavField {
             }
         }
         // Every cell queued was taken, so every finite cost is negated; a
-        // closed cell's −∞ reads as unreachable.
-        for c in &mut pcost {
-            *c = c.abs();
-        }
+        // closed cell's −∞ reads as unreachable. The costs are kept as the
+        // search left them and read through `abs` (see `cost_at`).
         Self {
             width: w,
             height: h,
@@ -363,6 +381,13 @@ impl NavField {
             cost: pcost,
             reached_by: pmove,
         }
+    }
+
+    /// The path cost at padded entry `p`: the search leaves every reached
+    /// cell's cost negated (and a closed cell's at −∞); a pass over every
+    /// cell to undo that would cost more than the reads do.
+    fn cost_at(&self, p: usize) -> f64 {
+        self.cost[p].abs()
     }
 
     /// The padded index of cell `(x, y)` of the grid.
@@ -381,14 +406,14 @@ impl NavField {
 
     /// Path cost in metres to cell `i`; infinite when unreachable.
     pub fn cost(&self, i: usize) -> f64 {
-        self.padded_of(i).map_or(f64::INFINITY, |p| self.cost[p])
+        self.padded_of(i).map_or(f64::INFINITY, |p| self.cost_at(p))
     }
 
     /// Every cell's path cost, in index order.
     pub fn costs(&self) -> impl Iterator<Item = f64> + '_ {
         (0..self.height).flat_map(move |y| {
             let p = self.padded(0, y);
-            self.cost[p..p + self.width].iter().copied()
+            self.cost[p..p + self.width].iter().map(|c| c.abs())
         })
     }
 
@@ -428,7 +453,7 @@ impl NavField {
                 let (x0, x1) = ((gx - half).max(0), (gx + half).min(self.width as i64 - 1));
                 let row = self.padded(0, y as usize);
                 for x in x0..=x1 {
-                    let c = self.cost[row + x as usize];
+                    let c = self.cost_at(row + x as usize);
                     if !c.is_finite() {
                         continue;
                     }
