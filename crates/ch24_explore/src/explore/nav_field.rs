@@ -161,8 +161,9 @@ fn states(grid: &OccGrid, th: &ClassThresholds, source: usize, inflate: usize) -
 /// its neighbours' kinds alone (bit k for move k of [`MOVES`]): every axis
 /// move, and a diagonal only between two free cells, the two axis neighbours
 /// on its side (down-right passes between right and down, and so on). The
-/// ring's cells, never expanded, allow none. Made once per field in one pass
-/// over the grid, so that the search reads one byte per cell for it.
+/// ring's cells are never expanded, so what this gives them goes unread.
+/// Made once per field in one pass over the grid, so that the search reads
+/// one byte per cell for it.
 fn squeezes(state: &[u8], pw: usize) -> Vec<u8> {
     let mut out = vec![0u8; state.len()];
     // The cells off the ring's first and last rows: `inner` of them from
