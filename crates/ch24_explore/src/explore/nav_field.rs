@@ -423,18 +423,20 @@ impl NavField {
     }
 
     /// The best reachable cell within `radius` cells (Euclidean, in cells) of
-    /// `goal` by `order` over `(cell, path cost, squared distance to goal)`, a
-    /// total order (the cell breaks ties). Returns the cell and its path cost.
+    /// `goal`: the one with the least `key(cost, squared distance to goal,
+    /// cell)`, the cost given as its bits (a reachable cell's is finite and
+    /// never negative, so its bits order as it does). Returns the cell and its
+    /// path cost.
     fn best_within(
         &self,
         goal: (usize, usize),
         radius: usize,
-        order: impl Fn(&(usize, f64, i64), &(usize, f64, i64)) -> core::cmp::Ordering,
+        key: impl Fn(u64, u64, usize) -> (u64, u64, usize),
     ) -> Option<(usize, f64)> {
         // (Past w + h cells the disc covers the grid from any goal on it.)
         let r = radius.min(self.width + self.height) as i64;
         let (gx, gy) = (goal.0 as i64, goal.1 as i64);
-        let mut best: Option<(usize, f64, i64)> = None;
+        let mut best: Option<((u64, u64, usize), usize, f64)> = None;
         // Row by row, the disc's span: the widest `dx` with dx² + dy² ≤ r²,
         // found by narrowing the previous row's (rows move away from the
         // centre, so spans only narrow).
@@ -458,24 +460,23 @@ impl NavField {
                     if !c.is_finite() {
                         continue;
                     }
-                    let d2 = (x - gx) * (x - gx) + dy * dy;
-                    let here = (y as usize * self.width + x as usize, c, d2);
-                    if best.is_none_or(|b| order(&here, &b).is_lt()) {
-                        best = Some(here);
+                    let d2 = ((x - gx) * (x - gx) + dy * dy) as u64;
+                    let cell = y as usize * self.width + x as usize;
+                    let here = key(c.to_bits(), d2, cell);
+                    if best.is_none_or(|(b, ..)| here < b) {
+                        best = Some((here, cell, c));
                     }
                 }
             }
         }
-        best.map(|(i, c, _)| (i, c))
+        best.map(|(_, i, c)| (i, c))
     }
 
     /// The reachable cell nearest to `goal` (squared cell distance), within
     /// `radius` cells of it; ties go to the cheaper cell, then the lower index.
     /// Returns the cell and its path cost.
     pub fn nearest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        self.best_within(goal, radius, |a, b| {
-            a.2.cmp(&b.2).then(a.1.total_cmp(&b.1)).then(a.0.cmp(&b.0))
-        })
+        self.best_within(goal, radius, |cost, d2, cell| (d2, cost, cell))
     }
 
     /// The cheapest reachable cell (path cost from the source) within `radius`
@@ -486,9 +487,7 @@ impl NavField {
     /// within `radius` of a frontier's representative, the target is the
     /// robot's own cell and its cost is 0.
     pub fn cheapest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        self.best_within(goal, radius, |a, b| {
-            a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)).then(a.0.cmp(&b.0))
-        })
+        self.best_within(goal, radius, |cost, d2, cell| (cost, d2, cell))
     }
 
     /// Cells from the source to `goal`, both included; empty when unreachable.
