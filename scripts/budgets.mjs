@@ -94,6 +94,10 @@ try {
     const core = await import('./widgets/core.js').then((m) => m.loadCore());
     const run = new core.ExplorationRun(1, 'utility', 0.35);
     run.stepMany(150);
+    // As natively: the cores run slower for the first tens of milliseconds after an idle
+    // spell, so decide untimed for 0.3 s first.
+    const warm = performance.now();
+    while (performance.now() - warm < 300) run.decideCount();
     // performance.now() is coarsened in the browser (0.1 ms steps), so time rounds of 100
     // decisions: a round's median is then good to 1 µs a decision.
     const times = [];

@@ -17,12 +17,22 @@ use ch24_explore::explore::Policy;
 use ch24_explore::explore::{Explorer, Robustness};
 use std::time::Instant;
 
+/// Seconds of untimed decisions before the timed ones (see below).
+const WARM_UP_S: f64 = 0.3;
+
 /// The median of one decision at step 150 of seed 1 under `r`, in ms.
 fn median_decision_ms(r: &Robustness, repeats: usize) -> f64 {
     let config = r.config(Policy::Utility, 0.35).expect("valid settings");
     let mut explorer = Explorer::new(r.world(), config, 1).expect("the run is valid");
     for _ in 0..150 {
         explorer.step();
+    }
+    // This machine's cores run at about two thirds of their speed for the
+    // first 50–70 ms of work after an idle spell (the clock ramps up), and a
+    // whole timing takes less than that: decide untimed for 0.3 s first.
+    let warm = Instant::now();
+    while warm.elapsed().as_secs_f64() < WARM_UP_S {
+        std::hint::black_box(explorer.clone().decide());
     }
     // Rounds of 10 decisions, as the page measures them (its clock is coarse).
     // Each decision is made on its own copy of the state: with the blacklist
