@@ -83,8 +83,8 @@ try {
   budget('live ablation table (median of 5)', tableMs, 250, 'ms');
   budget('longest main-thread gap, table filling', maxGap, 50, 'ms');
 
-  // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps.
-  // This machine's speed drifts from minute to minute, so the native decision is timed just
+  // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps,
+  // decided again and again on the one state on both sides. This machine's speed drifts from minute to minute, so the native decision is timed just
   // before and just after the wasm one, and the ratio is taken to the mean of the two.
   execFileSync('cargo', ['build', '-q', '--release', '-p', 'ch24_explore', '--example', 'decision_timing']);
   const timing = join(process.env.CARGO_TARGET_DIR ?? 'target', 'release', 'examples', 'decision_timing');

@@ -6,11 +6,12 @@
 //! cargo run --release -p ch24_explore --example decision_timing -- [REPEATS] [--every-option]
 //! ```
 //! Prints the median time of one decision in milliseconds. The state is the
-//! one the page measures: seed 1, utility policy, w_C = 0.35, after 150 steps.
-//! With `--every-option` it first times the chapter's run and then the same
-//! run with every failure mode and remedy on (windows, blacklist, `d_min`
-//! 0.5 m, hysteresis 2 bits, regions split over 12 cells), in the same run of
-//! the program, and prints both and their ratio; the last line is still one
+//! one the page measures: seed 1, utility policy, w_C = 0.35, after 150 steps,
+//! decided again and again as the page decides it. With `--every-option` it
+//! times the chapter's run and then the same run with every failure mode and
+//! remedy on (windows, blacklist, `d_min` 0.5 m, hysteresis 2 bits, regions
+//! split over 12 cells), both on copies of the state, in the same run of the
+//! program, and prints both and their ratio; the last line is still one
 //! decision's median, the one with every option on.
 
 use ch24_explore::explore::Policy;
@@ -20,8 +21,23 @@ use std::time::Instant;
 /// Seconds of untimed decisions before the timed ones (see below).
 const WARM_UP_S: f64 = 0.3;
 
+/// How the decisions are repeated.
+#[derive(Clone, Copy)]
+enum Repeat {
+    /// Again and again on the one state, as the page's timing and criterion's
+    /// `decision mid-run` decide: the chapter's run, where deciding changes
+    /// nothing the next decision reads.
+    OneState,
+    /// Each on its own copy of the state, ten copies made before each round
+    /// of ten: with the blacklist on, deciding again and again on one state
+    /// would list its target. Ten copies outgrow the caches a state fits, so
+    /// these decisions read colder memory (53–56 µs against 46–48 µs on one
+    /// state for the chapter's run, in one session).
+    Copies,
+}
+
 /// The median of one decision at step 150 of seed 1 under `r`, in ms.
-fn median_decision_ms(r: &Robustness, repeats: usize) -> f64 {
+fn median_decision_ms(r: &Robustness, repeats: usize, how: Repeat) -> f64 {
     let config = r.config(Policy::Utility, 0.35).expect("valid settings");
     let mut explorer = Explorer::new(r.world(), config, 1).expect("the run is valid");
     for _ in 0..150 {
@@ -35,13 +51,15 @@ fn median_decision_ms(r: &Robustness, repeats: usize) -> f64 {
         std::hint::black_box(explorer.clone().decide());
     }
     // Rounds of 10 decisions, as the page measures them (its clock is coarse).
-    // Each decision is made on its own copy of the state: with the blacklist
-    // on, deciding again and again on one state would list its target.
     let mut times: Vec<f64> = (0..(repeats / 10).max(1))
         .map(|_| {
-            let mut copies = vec![explorer.clone(); 10];
+            let mut copies = match how {
+                Repeat::OneState => Vec::new(),
+                Repeat::Copies => vec![explorer.clone(); 10],
+            };
             let started = Instant::now();
-            for e in &mut copies {
+            for k in 0..10 {
+                let e = copies.get_mut(k).unwrap_or(&mut explorer);
                 std::hint::black_box(e.decide());
             }
             started.elapsed().as_secs_f64() * 1e3 / 10.0
@@ -55,11 +73,13 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let every_option = args.iter().any(|a| a == "--every-option");
     let repeats: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(200);
-    let chapter = median_decision_ms(&Robustness::default(), repeats);
     if !every_option {
+        let chapter = median_decision_ms(&Robustness::default(), repeats, Repeat::OneState);
         println!("{chapter}");
         return;
     }
+    // Both runs on copies, so that their ratio compares like with like.
+    let chapter = median_decision_ms(&Robustness::default(), repeats, Repeat::Copies);
     let all = Robustness {
         windows: true,
         blacklist: true,
@@ -68,7 +88,7 @@ fn main() {
         split_cells: 12,
         ..Robustness::default()
     };
-    let on = median_decision_ms(&all, repeats);
+    let on = median_decision_ms(&all, repeats, Repeat::Copies);
     println!("chapter's run: {chapter:.3} ms a decision");
     println!(
         "every option on: {on:.3} ms a decision ({:.2} × the chapter's run)",
