@@ -64,20 +64,32 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     // Cell i sees class[i ± 1] and class[i ± pw]. The padding is occupied,
     // so the rule holds on the padded rows end to end, the padding itself
     // included (never free, never marked): the flat array is worked eight
-    // cells to a 64-bit word (wasm32 has no SIMD here), then cell by cell.
+    // cells to a 64-bit word (two words to a SIMD register where the compiler
+    // can), then cell by cell.
     let mut mark = vec![0u8; class.len()];
     let rule = |mid: u64, near: u64| mid & LOW_BITS & (near >> 1);
-    let word = |at: usize| u64::from_le_bytes(class[at..at + 8].try_into().expect("eight bytes"));
-    let (first, last) = (pw, class.len() - pw);
-    let mut i = first;
-    while i + 8 <= last {
-        let near = word(i - 1) | word(i + 1) | word(i - pw) | word(i + pw);
-        mark[i..i + 8].copy_from_slice(&rule(word(i), near).to_le_bytes());
-        i += 8;
+    // The cells off the first and last padded rows, each with its four
+    // neighbours: the span and its shifts by ∓1 and ∓pw, entry for entry.
+    let Some(inner) = class.len().checked_sub(2 * pw) else {
+        return mark;
+    };
+    let span = &mut mark[pw..][..inner];
+    let [mid, left, right, up, down] =
+        [pw, pw - 1, pw + 1, 0, 2 * pw].map(|d| &class[d..][..inner]);
+    let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
+    let mut words = span.chunks_exact_mut(8);
+    let mut cells = [mid, left, right, up, down].map(|c| c.chunks_exact(8));
+    for o in &mut words {
+        let [m, l, r, u, d] = cells
+            .each_mut()
+            .map(|c| word(c.next().expect("as many words as the span")));
+        o.copy_from_slice(&rule(m, l | r | u | d).to_le_bytes());
     }
-    for i in i..last {
-        let near = class[i - 1] | class[i + 1] | class[i - pw] | class[i + pw];
-        mark[i] = (rule(u64::from(class[i]), u64::from(near))) as u8;
+    let done = inner - inner % 8;
+    for (k, o) in words.into_remainder().iter_mut().enumerate() {
+        let at = done + k;
+        let near = left[at] | right[at] | up[at] | down[at];
+        *o = rule(u64::from(mid[at]), u64::from(near)) as u8;
     }
     mark
 }
