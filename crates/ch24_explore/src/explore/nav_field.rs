@@ -76,8 +76,8 @@ fn block<T: Copy>(v: &[T], centre: usize, pw: u32) -> [T; 9] {
 
 /// `out[k] = f(out[k], other[k])` for a byte-wise `f` (no bit of one byte
 /// reaches another's low bit), eight entries to a 64-bit word, then one by
-/// one: wasm32 has no SIMD here, and a word at a time is eight times fewer
-/// operations.
+/// one: a word at a time is eight times fewer operations, and the compiler
+/// puts two words in a SIMD register where it can.
 fn bytewise(out: &mut [u8], other: &[u8], f: impl Fn(u64, u64) -> u64) {
     let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
     let (mut wo, mut wt) = (out.chunks_exact_mut(8), other.chunks_exact(8));
