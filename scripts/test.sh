@@ -73,6 +73,8 @@ wasm_in GECKODRIVER="$(command -v geckodriver)" | tee "$log/wasm-firefox.txt"
 #   undefined object). The runs were no slower: functions still tier up, each at its next call.
 # * the in-place interpreter (JSC_useWasmIPInt=0), whose local.get handler segfaulted once. The
 #   module then starts in JSC's older interpreter and goes to the same compilers.
+# With the module built with simd128, 1 run of the page tests in 25 went wrong: the allocator's own
+# check (dlmalloc's `psize >= size + min_overhead`) found its heap corrupted in the detour batch.
 # A run that still goes wrong fails: nothing is retried.
 export JSC_useWasmIPInt=0 JSC_useWasmOSR=0
 stage "wasm tests in WebKit (WebKitGTK, under Xvfb)"
