@@ -84,8 +84,9 @@ try {
   budget('longest main-thread gap, table filling', maxGap, 50, 'ms');
 
   // The same mid-run decision as examples/decision_timing.rs: seed 1, utility, after 150 steps,
-  // decided again and again on the one state on both sides. This machine's speed drifts from minute to minute, so the native decision is timed just
-  // before and just after the wasm one, and the ratio is taken to the mean of the two.
+  // decided again and again on the one state on both sides. This machine's speed drifts from
+  // minute to minute, so the native decision is timed just before and just after the wasm one,
+  // and the ratio is taken to the mean of the two.
   execFileSync('cargo', ['build', '-q', '--release', '-p', 'ch24_explore', '--example', 'decision_timing']);
   const timing = join(process.env.CARGO_TARGET_DIR ?? 'target', 'release', 'examples', 'decision_timing');
   const nativeRound = () => Number(execFileSync(timing, ['200'], { encoding: 'utf8' }).trim());

@@ -43,28 +43,35 @@ fn median_decision_ms(r: &Robustness, repeats: usize, how: Repeat) -> f64 {
     for _ in 0..150 {
         explorer.step();
     }
+    // A round of 10 decisions, as the page measures them (its clock is
+    // coarse): the time of one, in ms.
+    let mut round = || {
+        let started;
+        match how {
+            Repeat::OneState => {
+                started = Instant::now();
+                for _ in 0..10 {
+                    std::hint::black_box(explorer.decide());
+                }
+            }
+            Repeat::Copies => {
+                let mut copies = vec![explorer.clone(); 10];
+                started = Instant::now();
+                for e in &mut copies {
+                    std::hint::black_box(e.decide());
+                }
+            }
+        }
+        started.elapsed().as_secs_f64() * 1e3 / 10.0
+    };
     // This machine's cores run at about two thirds of their speed for the
     // first 50–70 ms of work after an idle spell (the clock ramps up), and a
-    // whole timing takes less than that: decide untimed for 0.3 s first.
+    // whole timing takes less than that: untimed rounds for 0.3 s first.
     let warm = Instant::now();
     while warm.elapsed().as_secs_f64() < WARM_UP_S {
-        std::hint::black_box(explorer.clone().decide());
+        round();
     }
-    // Rounds of 10 decisions, as the page measures them (its clock is coarse).
-    let mut times: Vec<f64> = (0..(repeats / 10).max(1))
-        .map(|_| {
-            let mut copies = match how {
-                Repeat::OneState => Vec::new(),
-                Repeat::Copies => vec![explorer.clone(); 10],
-            };
-            let started = Instant::now();
-            for k in 0..10 {
-                let e = copies.get_mut(k).unwrap_or(&mut explorer);
-                std::hint::black_box(e.decide());
-            }
-            started.elapsed().as_secs_f64() * 1e3 / 10.0
-        })
-        .collect();
+    let mut times: Vec<f64> = (0..(repeats / 10).max(1)).map(|_| round()).collect();
     times.sort_by(f64::total_cmp);
     times[times.len() / 2]
 }

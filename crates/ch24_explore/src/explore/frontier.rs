@@ -15,7 +15,7 @@
 
 use serde::Serialize;
 
-use crate::explore::grid::LOW_BITS;
+use crate::explore::grid::{words_of, LOW_BITS};
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// One frontier region.
@@ -64,8 +64,7 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     // Cell i sees class[i ± 1] and class[i ± pw]. The padding is occupied,
     // so the rule holds on the padded rows end to end, the padding itself
     // included (never free, never marked): the flat array is worked eight
-    // cells to a 64-bit word (two words to a SIMD register where the compiler
-    // can), then cell by cell.
+    // cells to a word (`words_of`).
     let mut mark = vec![0u8; class.len()];
     let rule = |mid: u64, near: u64| mid & LOW_BITS & (near >> 1);
     // The cells off the first and last padded rows, each with its four
@@ -73,24 +72,10 @@ fn padded_mask(grid: &OccGrid, th: &ClassThresholds) -> Vec<u8> {
     let Some(inner) = class.len().checked_sub(2 * pw) else {
         return mark;
     };
-    let span = &mut mark[pw..][..inner];
-    let [mid, left, right, up, down] =
-        [pw, pw - 1, pw + 1, 0, 2 * pw].map(|d| &class[d..][..inner]);
-    let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
-    let mut words = span.chunks_exact_mut(8);
-    let mut cells = [mid, left, right, up, down].map(|c| c.chunks_exact(8));
-    for o in &mut words {
-        let [m, l, r, u, d] = cells
-            .each_mut()
-            .map(|c| word(c.next().expect("as many words as the span")));
-        o.copy_from_slice(&rule(m, l | r | u | d).to_le_bytes());
-    }
-    let done = inner - inner % 8;
-    for (k, o) in words.into_remainder().iter_mut().enumerate() {
-        let at = done + k;
-        let near = left[at] | right[at] | up[at] | down[at];
-        *o = rule(u64::from(mid[at]), u64::from(near)) as u8;
-    }
+    let spans = [pw, pw - 1, pw + 1, 0, 2 * pw].map(|d| &class[d..][..inner]);
+    words_of(&mut mark[pw..][..inner], spans, |[mid, l, r, u, d]| {
+        rule(mid, l | r | u | d)
+    });
     mark
 }
 

@@ -167,6 +167,32 @@ pub(crate) fn slot_of(bits: u64, slot_bits: u32) -> usize {
 /// with it.
 pub(crate) const LOW_BITS: u64 = 0x0101_0101_0101_0101;
 
+/// `out[k] = f([spans[0][k], …])` for a byte-wise `f` (no bit of one byte
+/// reaches another byte), eight entries to a 64-bit word and then one by one:
+/// a word at a time is eight times fewer operations, and the compiler puts
+/// two words in a SIMD register where it can. Every span is `out`'s length.
+pub(crate) fn words_of<const N: usize>(
+    out: &mut [u8],
+    spans: [&[u8]; N],
+    f: impl Fn([u64; N]) -> u64,
+) {
+    let n = out.len();
+    let spans = spans.map(|s| &s[..n]);
+    let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
+    let mut words = out.chunks_exact_mut(8);
+    let mut ins = spans.map(|s| s.chunks_exact(8));
+    for o in &mut words {
+        let w = ins
+            .each_mut()
+            .map(|c| word(c.next().expect("as many words as the output")));
+        o.copy_from_slice(&f(w).to_le_bytes());
+    }
+    let done = n - n % 8;
+    for (k, o) in words.into_remainder().iter_mut().enumerate() {
+        *o = f(spans.map(|s| u64::from(s[done + k]))) as u8;
+    }
+}
+
 /// `f64::floor(x) as i64`, for every `x` (NaN gives 0; the ends saturate),
 /// without the call: the baseline x86-64 has no rounding instruction, so
 /// `floor` is a library routine there, and a scan finds a cell for each of its

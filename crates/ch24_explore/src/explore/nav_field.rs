@@ -17,7 +17,7 @@
 //! * The queue is a bucket queue (see [`NavField::new`]); its order, and so
 //!   the choice among equal-cost parents, is fixed by the grid alone.
 
-use crate::explore::grid::LOW_BITS;
+use crate::explore::grid::{words_of, LOW_BITS};
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// The padded copy's state bits: open (may be entered, because free and not
@@ -76,8 +76,7 @@ fn block<T: Copy>(v: &[T], centre: usize, pw: u32) -> [T; 9] {
 
 /// `out[k] = f(out[k], other[k])` for a byte-wise `f` (no bit of one byte
 /// reaches another's low bit), eight entries to a 64-bit word, then one by
-/// one: a word at a time is eight times fewer operations, and the compiler
-/// puts two words in a SIMD register where it can.
+/// one, as [`words_of`] does for an output that is not also an input.
 fn bytewise(out: &mut [u8], other: &[u8], f: impl Fn(u64, u64) -> u64) {
     let word = |c: &[u8]| u64::from_le_bytes(c.try_into().expect("eight bytes"));
     let (mut wo, mut wt) = (out.chunks_exact_mut(8), other.chunks_exact(8));
@@ -171,33 +170,17 @@ fn squeezes(state: &[u8], pw: usize) -> Vec<u8> {
     let Some(inner) = state.len().checked_sub(2 * pw + 2) else {
         return out;
     };
-    // Eight cells to a 64-bit word, as in `bytewise` (then cell by cell): a
-    // byte's free bit, moved to its bit 0 and on to a move's bit, never
+    // A byte's free bit, moved to its bit 0 and on to a move's bit, never
     // reaches the next byte.
     const { assert!(FREE == 2) };
     let free = |s: u64| (s >> 1) & LOW_BITS;
-    let rule = |[u, d, l, r]: [u64; 4]| {
+    // The span's up, down, left and right neighbours, entry for entry.
+    let near = [1, 2 * pw + 1, pw, pw + 2].map(|d| &state[d..][..inner]);
+    words_of(&mut out[pw + 1..][..inner], near, |n| {
+        let [u, d, l, r] = n.map(free);
         // Bits 0–3 the axis moves, 4–7 the diagonals in `MOVES`'s order.
         (0x0f * LOW_BITS) | (r & d) << 4 | (l & d) << 5 | (r & u) << 6 | (l & u) << 7
-    };
-    // The span's up, down, left and right neighbours, entry for entry.
-    let span = &mut out[pw + 1..][..inner];
-    let near = [1, 2 * pw + 1, pw, pw + 2].map(|d| &state[d..][..inner]);
-    let word = |c: &[u8]| free(u64::from_le_bytes(c.try_into().expect("eight bytes")));
-    let mut words = span.chunks_exact_mut(8);
-    let mut neighbours = near.map(|s| s.chunks_exact(8));
-    for o in &mut words {
-        let cells = rule(
-            neighbours
-                .each_mut()
-                .map(|n| word(n.next().expect("as many words as the span"))),
-        );
-        o.copy_from_slice(&cells.to_le_bytes());
-    }
-    let rest = near.map(|s| &s[inner - inner % 8..]);
-    for (k, o) in words.into_remainder().iter_mut().enumerate() {
-        *o = rule(rest.map(|s| free(u64::from(s[k])))) as u8;
-    }
+    });
     out
 }
 
