@@ -1,7 +1,7 @@
 //! ROS map_server's PGM maps (P2 and P5), read as map_server reads them: the
 //! trinary classification of a pixel, and a belief grid built from it.
 
-use crate::explore::world::check_resolution;
+use crate::explore::map::check_resolution;
 use crate::explore::{MapError, OccGrid, MAX_SIDE};
 
 /// A decoded greyscale image, values scaled to 0..=255.

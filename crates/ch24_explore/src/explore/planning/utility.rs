@@ -193,7 +193,7 @@ mod tests {
     use crate::explore::detect_frontiers;
     use crate::explore::ClassThresholds;
 
-    use crate::explore::grid::sketch as grid_from;
+    use crate::explore::map::sketch::sketch as grid_from;
 
     #[test]
     fn unreachable_frontiers_are_skipped_not_fatal() {

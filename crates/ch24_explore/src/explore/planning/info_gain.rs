@@ -13,10 +13,54 @@
 use serde::Serialize;
 
 pub use crate::explore::binary_entropy;
-use crate::explore::grid::{memo_slot, MEMO_EMPTY, MEMO_SIZE};
-use crate::explore::sensor::{beam_end_memo, Turns};
-use crate::explore::{beam_bearing, Pose, SensingParams};
-use crate::explore::{LineTable, OccGrid};
+use crate::explore::kernels::{memo_slot, LineTable, Turns, MEMO_EMPTY, MEMO_SIZE};
+use crate::explore::sensing::beam_end_memo;
+use crate::explore::{beam_bearing, OccGrid, Pose, RangeSensor};
+
+/// The sensor as the planner models it (the chapter's `SensingParams`). The
+/// chapter calls the reliability `z_hit`; here it is `q`, the symbol of
+/// [`cell_mutual_information`](crate::explore::cell_mutual_information)`(p, q)`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SensingParams {
+    /// Beams the planner casts from a candidate pose.
+    pub n_beams: usize,
+    /// Field of view they spread over, radians.
+    pub fov: f64,
+    /// Reach of each beam, metres.
+    pub max_range: f64,
+    /// Probability the inverse model calls one cell correctly.
+    pub q: f64,
+}
+
+impl Default for SensingParams {
+    /// The simulated sensor's geometry with only 12 beams: the planner's model
+    /// is deliberately coarser than the estimator it feeds (and cheaper).
+    fn default() -> Self {
+        let s = RangeSensor::default();
+        Self {
+            n_beams: 12,
+            fov: s.fov,
+            max_range: s.max_range,
+            q: 0.9,
+        }
+    }
+}
+
+impl SensingParams {
+    pub fn validate(&self) -> Result<(), String> {
+        RangeSensor {
+            n_beams: self.n_beams,
+            fov: self.fov,
+            max_range: self.max_range,
+            noise_sigma: 0.0,
+        }
+        .validate()?;
+        if !(self.q > 0.5 && self.q <= 1.0) {
+            return Err(format!("q must be in (0.5, 1] (got {})", self.q));
+        }
+        Ok(())
+    }
+}
 
 /// Reach below which a beam's remaining cells are ignored.
 pub const MIN_REACH: f64 = 1e-3;

@@ -15,12 +15,11 @@
 //! Readers never panic: malformed input comes back as a [`MapError`] that
 //! names the line and column (ASCII) or the header field (PGM) at fault.
 
-use std::fmt;
-
-use crate::explore::{parse_pgm, trinary, OccGrid, Trinary, RESOLUTION};
+use super::{check_resolution, clearance};
+use crate::explore::{parse_pgm, trinary, MapError, OccGrid, Trinary, RESOLUTION};
 
 /// The chapter's apartment floorplan.
-pub const APARTMENT: &str = include_str!("../../assets/apartment.txt");
+pub const APARTMENT: &str = include_str!("../../../assets/apartment.txt");
 
 /// The windows of [`World::apartment_with_windows`]: two panes of 1.2 m in
 /// outside walls, `(x, y, length)` along the wall's row.
@@ -29,45 +28,6 @@ pub const APARTMENT_WINDOWS: [(usize, usize, usize); 2] = [(6, 0, 8), (34, 59, 8
 /// Largest side a map may have, so that a corrupt header cannot ask for
 /// gigabytes.
 pub const MAX_SIDE: usize = 4096;
-
-/// Why a floorplan or map image was refused.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct MapError {
-    /// 1-based line (ASCII) when the problem has one.
-    pub line: Option<usize>,
-    /// 1-based column (ASCII) when the problem has one.
-    pub column: Option<usize>,
-    pub message: String,
-}
-
-impl MapError {
-    pub(super) fn new(message: impl Into<String>) -> Self {
-        Self {
-            line: None,
-            column: None,
-            message: message.into(),
-        }
-    }
-    fn at(line: usize, column: Option<usize>, message: impl Into<String>) -> Self {
-        Self {
-            line: Some(line),
-            column,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for MapError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (self.line, self.column) {
-            (Some(l), Some(c)) => write!(f, "line {l}, column {c}: {}", self.message),
-            (Some(l), None) => write!(f, "line {l}: {}", self.message),
-            _ => write!(f, "{}", self.message),
-        }
-    }
-}
-
-impl std::error::Error for MapError {}
 
 /// Ground truth: which cells are walls, and where the robot starts.
 #[derive(Clone, Debug, PartialEq)]
@@ -326,53 +286,6 @@ impl World {
         }
         seen
     }
-}
-
-pub(super) fn check_resolution(resolution: f64) -> Result<(), MapError> {
-    if resolution.is_finite() && resolution > 0.0 {
-        Ok(())
-    } else {
-        Err(MapError::new(format!(
-            "resolution must be a positive number of metres (got {resolution})"
-        )))
-    }
-}
-
-/// [`World::clearance`] for every cell: the two passes of a chamfer transform
-/// with unit steps to all eight neighbours, which is exact for the Chebyshev
-/// distance, on a copy padded with one ring of wall (the outside), so that
-/// every cell of the map has all eight neighbours.
-fn clearance(width: usize, height: usize, wall: &[bool]) -> Vec<u8> {
-    let pw = width + 2;
-    let mut d = vec![0u8; pw * (height + 2)];
-    for (row, walls) in d[pw..].chunks_exact_mut(pw).zip(wall.chunks_exact(width)) {
-        for (c, &w) in row[1..=width].iter_mut().zip(walls) {
-            *c = if w { 0 } else { u8::MAX };
-        }
-    }
-    // The neighbours a pass has already visited: in the forward pass these
-    // offsets back (left, up-right, up, up-left), in the backward pass the
-    // same offsets on (right, down-left, down, down-right).
-    let before = [1, pw - 1, pw, pw + 1];
-    for i in (1..=height).flat_map(|y| (1..=width).map(move |x| y * pw + x)) {
-        for o in before {
-            d[i] = d[i].min(d[i - o].saturating_add(1));
-        }
-    }
-    for i in (1..=height)
-        .rev()
-        .flat_map(|y| (1..=width).rev().map(move |x| y * pw + x))
-    {
-        for o in before {
-            d[i] = d[i].min(d[i + o].saturating_add(1));
-        }
-    }
-    d[pw..]
-        .chunks_exact(pw)
-        .take(height)
-        .flat_map(|row| &row[1..=width])
-        .copied()
-        .collect()
 }
 
 #[cfg(test)]

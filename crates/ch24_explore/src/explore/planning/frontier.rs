@@ -15,7 +15,7 @@
 
 use serde::Serialize;
 
-use crate::explore::grid::{words_of, LOW_BITS};
+use crate::explore::kernels::{words_of, LOW_BITS};
 use crate::explore::{CellClass, ClassThresholds, OccGrid};
 
 /// One frontier region.
@@ -198,7 +198,7 @@ pub fn split_frontier(f: &Frontier, max_cells: usize) -> Vec<Frontier> {
 
 /// Whether a free cell with an unknown 4-neighbour lies within `r` cells
 /// (Chebyshev) of `goal`.
-pub(super) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &ClassThresholds) -> bool {
+pub(crate) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &ClassThresholds) -> bool {
     let (gx, gy) = grid.xy(goal);
     let class = |x: i64, y: i64| grid.index_checked(x, y).map(|i| grid.classify(i, th));
     for y in gy as i64 - r..=gy as i64 + r {
@@ -221,7 +221,7 @@ pub(super) fn frontier_near(grid: &OccGrid, goal: usize, r: i64, th: &ClassThres
 mod tests {
     use super::*;
 
-    use crate::explore::grid::{random_sketch, sketch as grid_from};
+    use crate::explore::map::sketch::{random_sketch, sketch as grid_from};
 
     #[test]
     fn a_long_region_is_split_across_its_principal_axis() {

@@ -35,6 +35,8 @@ use crate::explore::{
 };
 use crate::rng::SeededRng;
 
+use super::recast::{directions, recast, same_bearings, Direction};
+
 /// The Gauss–Newton run after each loop closure (warm-started, so a few
 /// iterations suffice; the tolerance is far below a cell).
 const OPTIMIZER: GaussNewton = GaussNewton {
@@ -422,62 +424,5 @@ fn to_pose(p: &Pose2) -> Pose {
         x: p.x,
         y: p.y,
         heading: p.theta,
-    }
-}
-
-/// A beam's bearing, and its cosine and sine.
-#[derive(Clone, Copy, Debug)]
-struct Direction {
-    bearing: f64,
-    cos: f64,
-    sin: f64,
-}
-
-fn directions(beams: &[Beam]) -> Vec<Direction> {
-    beams
-        .iter()
-        .map(|b| Direction {
-            bearing: b.bearing,
-            cos: libm::cos(b.bearing),
-            sin: libm::sin(b.bearing),
-        })
-        .collect()
-}
-
-fn same_bearings(dirs: &[Direction], beams: &[Beam]) -> bool {
-    dirs.len() == beams.len()
-        && dirs
-            .iter()
-            .zip(beams)
-            .all(|(d, b)| d.bearing.to_bits() == b.bearing.to_bits())
-}
-
-/// The scan of `beams` measured at `at`: each beam's line is recast from
-/// `at`, its direction the heading's rotation of the bearing's, taken from
-/// `table` if it holds the beams' bearings (else computed here).
-fn recast(grid: &OccGrid, at: &Pose, max_range: f64, beams: &[Beam], table: &[Direction]) -> Scan {
-    let own;
-    let dirs = if same_bearings(table, beams) {
-        table
-    } else {
-        own = directions(beams);
-        &own
-    };
-    let (c, s) = (libm::cos(at.heading), libm::sin(at.heading));
-    let beams = beams
-        .iter()
-        .zip(dirs)
-        .map(|(b, d)| Beam {
-            far: grid.world_to_cell([
-                at.x + max_range * (c * d.cos - s * d.sin),
-                at.y + max_range * (s * d.cos + c * d.sin),
-            ]),
-            ..*b
-        })
-        .collect();
-    Scan {
-        pose: *at,
-        max_range,
-        beams,
     }
 }

@@ -48,54 +48,48 @@
 //!   and rescanning does not clear it);
 //! * `SweepDone` — the lawnmower ran out of waypoints.
 
-use crate::dopt::Pose2;
-use crate::explore::blacklist::near;
-use crate::explore::frontier::frontier_near;
-use crate::explore::lawnmower::Lawnmower;
+use crate::explore::planning::Lawnmower;
+use crate::explore::slam::Localizer;
 use crate::explore::InfoGainEstimator;
-use crate::explore::NavField;
 use crate::explore::World;
-use crate::explore::{apply_min_distance, Blacklist, Listed};
-use crate::explore::{detect_frontiers, split_frontier, Frontier};
-use crate::explore::{gain_rate, score_candidates, Candidate};
-use crate::explore::{integrate_scan, simulate_scan, Pose, ScanScratch};
-use crate::explore::{loop_candidates, GraphGainModel, Localization, Slam};
+use crate::explore::{detect_frontiers, Blacklist, Listed};
+use crate::explore::{Candidate, Frontier, Pose, ScanScratch, Slam};
 use crate::explore::{Config, Decision, OccGrid, Policy, StopReason, Summary, TracePoint};
 use crate::rng::SeededRng;
 
 /// The explorer: true world, belief, robot, and the loop's state.
 #[derive(Clone, Debug)]
 pub struct Explorer {
-    world: World,
-    config: Config,
-    seed: u64,
-    rng: SeededRng,
-    grid: OccGrid,
-    cell: usize,
-    heading: f64,
+    pub(super) world: World,
+    pub(super) config: Config,
+    pub(super) seed: u64,
+    pub(super) rng: SeededRng,
+    pub(super) grid: OccGrid,
+    pub(super) cell: usize,
+    pub(super) heading: f64,
     /// Remaining path, stored reversed (next cell last).
-    path: Vec<usize>,
-    arrival_heading: Option<f64>,
-    frontiers: Vec<Frontier>,
-    decision: Option<Decision>,
-    trace: Vec<TracePoint>,
-    stop: Option<StopReason>,
-    distance: f64,
-    steps: usize,
-    stall_steps: usize,
-    consecutive_stall: usize,
-    decisions: usize,
-    since_decide: usize,
+    pub(super) path: Vec<usize>,
+    pub(super) arrival_heading: Option<f64>,
+    pub(super) frontiers: Vec<Frontier>,
+    pub(super) decision: Option<Decision>,
+    pub(super) trace: Vec<TracePoint>,
+    pub(super) stop: Option<StopReason>,
+    pub(super) distance: f64,
+    pub(super) steps: usize,
+    pub(super) stall_steps: usize,
+    pub(super) consecutive_stall: usize,
+    pub(super) decisions: usize,
+    pub(super) since_decide: usize,
     /// The step count when the last decision was made: a decision made
     /// before a step (as the widget shows the first one) is that step's.
-    decided_at: Option<usize>,
-    lawnmower: Lawnmower,
-    initial_entropy: f64,
-    scan_scratch: ScanScratch,
-    gain: InfoGainEstimator,
-    blacklist: Blacklist,
-    /// The pose graph under the map (`Slam` localization only).
-    slam: Option<Slam>,
+    pub(super) decided_at: Option<usize>,
+    pub(super) lawnmower: Lawnmower,
+    pub(super) initial_entropy: f64,
+    pub(super) scan_scratch: ScanScratch,
+    pub(super) gain: InfoGainEstimator,
+    pub(super) blacklist: Blacklist,
+    /// How the robot knows where it is: ideally, or by a pose graph.
+    pub(super) localizer: Localizer,
 }
 
 impl Explorer {
@@ -111,10 +105,7 @@ impl Explorer {
         let cell = grid.index(sx, sy);
         let lawnmower = Lawnmower::new(&world, &config);
         let initial_entropy = grid.entropy_bits();
-        let slam = (config.localization == Localization::Slam).then(|| {
-            let [x, y] = grid.cell_center(sx, sy);
-            Slam::new(Pose2::new(x, y, 0.0), config.slam, seed)
-        });
+        let localizer = Localizer::new(config.localization, &grid, (sx, sy), config.slam, seed);
         let mut e = Self {
             world,
             config,
@@ -141,7 +132,7 @@ impl Explorer {
             scan_scratch: ScanScratch::default(),
             gain: InfoGainEstimator::new(),
             blacklist: Blacklist::default(),
-            slam,
+            localizer,
         };
         e.scan();
         e.record(false);
@@ -165,21 +156,11 @@ impl Explorer {
     /// The robot's pose as it believes it (cell centre and heading; the SLAM
     /// estimate, which an optimization can move off the centre).
     pub fn pose(&self) -> Pose {
-        match &self.slam {
-            Some(s) => {
-                let e = s.estimate();
-                Pose {
-                    x: e.x,
-                    y: e.y,
-                    heading: e.theta,
-                }
-            }
-            None => Pose::at_cell(&self.grid, self.grid.xy(self.cell), self.heading),
-        }
+        self.localizer.pose(&self.grid, self.cell, self.heading)
     }
     /// The SLAM back-end (`None` with ideal localization).
     pub fn slam(&self) -> Option<&Slam> {
-        self.slam.as_ref()
+        self.localizer.slam()
     }
     /// The robot's cell `[x, y]`.
     pub fn robot_cell(&self) -> [usize; 2] {
@@ -247,218 +228,7 @@ impl Explorer {
         self.initial_entropy
     }
 
-    // ---- the loop -------------------------------------------------------
-
-    /// Identify and select: makes a new decision from the current map and
-    /// adopts its path (or records the stop).
-    pub fn decide(&mut self) -> &Decision {
-        let d = self.make_decision();
-        if let Some(r) = d.stop {
-            self.stop = Some(r);
-        }
-        self.decisions += 1;
-        self.since_decide = 0;
-        self.decided_at = Some(self.steps);
-        self.decision = Some(d);
-        self.decision.as_ref().expect("just set")
-    }
-
-    fn make_decision(&mut self) -> Decision {
-        let mut d = Decision {
-            candidates: Vec::new(),
-            chosen: None,
-            target: None,
-            path: Vec::new(),
-            best_rate: None,
-            stop: None,
-            close_loop: None,
-        };
-        if let Some(r) = self.stop.or_else(|| self.limits_reached()) {
-            d.stop = Some(r);
-            return d;
-        }
-        if self.config.policy == Policy::Lawnmower {
-            self.lawnmower_leg(&mut d);
-            return d;
-        }
-        let th = self.config.thresholds;
-        self.frontiers = detect_frontiers(&self.grid, &th, self.config.min_frontier_size);
-        if self.frontiers.is_empty() {
-            // Small regions are dropped only while bigger ones exist: the run
-            // never declares the map finished with a reachable frontier left.
-            self.frontiers = detect_frontiers(&self.grid, &th, 1);
-        }
-        if self.config.split_cells > 0 {
-            let n = self.config.split_cells;
-            self.frontiers = self
-                .frontiers
-                .iter()
-                .flat_map(|f| split_frontier(f, n))
-                .collect();
-        }
-        let nav = NavField::new(&self.grid, self.cell, &th, self.config.inflation);
-        let model = self
-            .slam
-            .as_ref()
-            .and_then(|s| GraphGainModel::new(s, self.grid.resolution()));
-        // Before the first keyframe there is no Ω to compare with: Δ = 0.
-        let predict = |pose: &Pose, cost: f64| {
-            model.as_ref().map_or(0.0, |m| {
-                m.predict(Pose2::new(pose.x, pose.y, pose.heading), cost)
-                    .graph_gain
-            })
-        };
-        let mut candidates = score_candidates(
-            &self.grid,
-            &self.frontiers,
-            &nav,
-            &self.config.planner,
-            &self.config.weights,
-            self.config.target_radius,
-            &mut self.gain,
-            self.slam
-                .is_some()
-                .then_some(&predict as &dyn Fn(&Pose, f64) -> f64),
-        );
-        if candidates.is_empty() {
-            d.stop = Some(if self.frontiers.is_empty() {
-                StopReason::NoFrontiers
-            } else {
-                StopReason::Unreachable
-            });
-            return d;
-        }
-        if let Some(m) = &model {
-            candidates.extend(loop_candidates(
-                m,
-                &self.grid,
-                &nav,
-                self.cell,
-                self.config.target_radius,
-                &self.config.planner,
-                &self.config.weights,
-                &mut self.gain,
-            ));
-            crate::explore::sort_candidates(&mut candidates);
-        }
-        apply_min_distance(&mut candidates, self.config.d_min_m);
-        if let Some(rule) = self.config.blacklist {
-            self.blacklist
-                .drop_covered(&mut candidates, &self.frontiers, &rule);
-        }
-        self.keep_current_target(&mut candidates);
-        if let Some(rule) = self.config.blacklist {
-            let (list, frontiers) = (&mut self.blacklist, &self.frontiers);
-            let known = self.grid.resolved_count(&th);
-            while let Some(best) = candidates.first() {
-                // A loop closure is judged by the graph, not by the map's growth.
-                if best.close_loop.is_some() {
-                    break;
-                }
-                if !list.judge(best.target, known, self.decisions + 1, &rule) {
-                    break;
-                }
-                list.drop_covered(&mut candidates, frontiers, &rule);
-            }
-            if candidates.is_empty() {
-                d.stop = Some(StopReason::AllBlacklisted);
-                return d;
-            }
-        }
-        let res = self.grid.resolution();
-        let best_rate = candidates
-            .iter()
-            .map(|c| gain_rate(c, res))
-            .fold(f64::NEG_INFINITY, f64::max);
-        d.best_rate = Some(best_rate);
-        if best_rate < self.config.epsilon {
-            d.candidates = candidates;
-            d.stop = Some(StopReason::GainRate);
-            return d;
-        }
-        let best = &candidates[0];
-        let target = self.grid.index(best.target[0], best.target[1]);
-        let path = nav.path_to(target);
-        self.adopt_path(&path, Some(best.heading));
-        d.chosen = Some(0);
-        d.close_loop = best.close_loop;
-        d.target = Some(best.target);
-        d.path = self.path();
-        d.candidates = candidates;
-        d
-    }
-
-    /// Hysteresis: at a replan, the candidate aiming where the robot is
-    /// already driving (its target within `target_radius` cells of the
-    /// current goal) goes first unless the best beats it by the margin.
-    fn keep_current_target(&self, candidates: &mut Vec<Candidate>) {
-        let margin = self.config.hysteresis_bits;
-        let Some(&goal) = self.path.first() else {
-            return;
-        };
-        if margin <= 0.0 || candidates.is_empty() {
-            return;
-        }
-        let (gx, gy) = self.grid.xy(goal);
-        let r = self.config.target_radius;
-        if let Some(k) = candidates.iter().position(|c| near(c.target, [gx, gy], r)) {
-            if k > 0 && candidates[0].utility < candidates[k].utility + margin {
-                let current = candidates.remove(k);
-                candidates.insert(0, current);
-            }
-        }
-    }
-
-    fn limits_reached(&self) -> Option<StopReason> {
-        if self.distance >= self.config.budget_m {
-            Some(StopReason::Budget)
-        } else if self.steps >= self.config.max_steps {
-            Some(StopReason::StepCap)
-        } else {
-            None
-        }
-    }
-
-    /// `path` runs from the robot's cell to the target, both included.
-    fn adopt_path(&mut self, path: &[usize], arrival_heading: Option<f64>) {
-        self.path.clear();
-        self.path.extend(path.iter().skip(1).rev());
-        self.arrival_heading = arrival_heading;
-    }
-
-    /// The lawnmower's next leg (the rule is in `lawnmower`).
-    fn lawnmower_leg(&mut self, d: &mut Decision) {
-        let th = self.config.thresholds;
-        let leg = self.lawnmower.leg(
-            &self.grid,
-            self.cell,
-            &th,
-            self.consecutive_stall,
-            self.config.max_stall,
-        );
-        match leg {
-            Some(leg) => {
-                d.target = Some(leg.target);
-                self.adopt_path(&leg.path, leg.arrival_heading);
-                d.path = self.path();
-            }
-            None => {
-                d.target = None;
-                d.stop = Some(StopReason::SweepDone);
-            }
-        }
-    }
-
-    /// Whether the current target still has a frontier cell within
-    /// `target_radius + 1` cells. A target whose frontier has been cleared
-    /// on the way is not worth finishing the drive for.
-    fn target_still_open(&self) -> bool {
-        let Some(&goal) = self.path.first() else {
-            return false;
-        };
-        let r = self.config.target_radius as i64 + 1;
-        frontier_near(&self.grid, goal, r, &self.config.thresholds)
-    }
+    // ---- execute (the decision is in `decision.rs`) ---------------------
 
     /// Execute: one move along the path (or an in-place rescan), then a scan.
     /// Returns `false` once the run has stopped.
@@ -486,28 +256,8 @@ impl Explorer {
             }
         }
         let stalled = match self.path.pop() {
-            Some(next) if self.slam.is_some() => {
-                self.drive_estimated(next);
-                self.consecutive_stall = 0;
-                false
-            }
             Some(next) => {
-                let (x0, y0) = self.grid.xy(self.cell);
-                let (x1, y1) = self.grid.xy(next);
-                let (dx, dy) = (x1 as f64 - x0 as f64, y1 as f64 - y0 as f64);
-                let res = self.grid.resolution();
-                self.distance += if dx != 0.0 && dy != 0.0 {
-                    res * core::f64::consts::SQRT_2
-                } else {
-                    res
-                };
-                self.heading = libm::atan2(dy, dx);
-                self.cell = next;
-                if self.path.is_empty() {
-                    if let Some(h) = self.arrival_heading {
-                        self.heading = h;
-                    }
-                }
+                self.drive_to(next);
                 self.consecutive_stall = 0;
                 false
             }
@@ -523,10 +273,7 @@ impl Explorer {
         };
         self.steps += 1;
         self.since_decide += 1;
-        let node = self
-            .slam
-            .as_mut()
-            .and_then(|s| s.keyframe(self.path.is_empty()));
+        let node = self.localizer.keyframe(self.path.is_empty());
         self.scan();
         if let Some(node) = node {
             self.close_loop(node);
@@ -548,15 +295,11 @@ impl Explorer {
         self.summary()
     }
 
-    /// SLAM: one commanded move to the centre of cell `next`, facing along the
-    /// move; then, at the path's end, the turn to the arrival heading.
-    fn drive_estimated(&mut self, next: usize) {
-        let (x1, y1) = self.grid.xy(next);
-        let [cx, cy] = self.grid.cell_center(x1, y1);
-        let slam = self.slam.as_mut().expect("slam mode");
-        let e = slam.estimate();
-        let heading = libm::atan2(cy - e.y, cx - e.x);
-        self.distance += slam.drive(Pose2::new(cx, cy, heading));
+    /// One move to the neighbouring cell `next`, facing along the move; then,
+    /// at the path's end, the turn to the arrival heading.
+    fn drive_to(&mut self, next: usize) {
+        let (metres, heading) = self.localizer.drive(&self.grid, self.cell, next);
+        self.distance += metres;
         self.heading = heading;
         self.cell = next;
         if self.path.is_empty() {
@@ -566,34 +309,23 @@ impl Explorer {
         }
     }
 
-    /// Turns in place to `heading` (in SLAM, a commanded rotation with noise).
-    fn turn_to(&mut self, heading: f64) {
-        if let Some(slam) = self.slam.as_mut() {
-            let e = slam.estimate();
-            slam.drive(Pose2::new(e.x, e.y, heading));
-            self.heading = slam.estimate().theta;
-        } else {
-            self.heading = heading;
-        }
+    /// Turns in place to `heading` (with SLAM, a commanded rotation with noise).
+    pub(super) fn turn_to(&mut self, heading: f64) {
+        self.heading = self.localizer.turn(heading);
     }
 
-    /// SLAM: looks for a loop closure at the new node; on one, the graph has
-    /// been optimized, so the map is rebuilt from the optimized poses (unless
-    /// no node moved by a quarter of a cell) and the robot, now somewhere else
-    /// on it, plans afresh.
+    /// With SLAM, a loop closure at the new node that moved the graph: the map
+    /// has been rebuilt from the optimized poses, and the robot, now somewhere
+    /// else on it, plans afresh.
     fn close_loop(&mut self, node: usize) {
-        let Some(slam) = self.slam.as_mut() else {
+        let Some(e) = self.localizer.close_loop(
+            &mut self.grid,
+            node,
+            &self.config.inverse,
+            &mut self.scan_scratch,
+        ) else {
             return;
         };
-        let Some(closure) = slam.close_loop(&self.grid, node) else {
-            return;
-        };
-        // A correction under a quarter of a cell would repaint the same map.
-        if closure.correction_m < 0.25 * self.grid.resolution() {
-            return;
-        }
-        slam.rebuild(&mut self.grid, &self.config.inverse, &mut self.scan_scratch);
-        let e = slam.estimate();
         let (x, y) = self.grid.world_to_cell([e.x, e.y]);
         let (w, h) = (self.grid.width() as i64 - 1, self.grid.height() as i64 - 1);
         self.cell = self
@@ -607,42 +339,14 @@ impl Explorer {
         // The footprint: the robot is standing on this cell, so it is free.
         let clamp = self.grid.clamp();
         self.grid.set_log_odds(self.cell, -clamp);
-        if let Some(slam) = self.slam.as_mut() {
-            let t = slam.truth();
-            let truth = Pose {
-                x: t.x,
-                y: t.y,
-                heading: t.theta,
-            };
-            let scan = simulate_scan(
-                &self.world,
-                &self.grid,
-                &truth,
-                &self.config.sensor,
-                &mut self.rng,
-                &mut self.scan_scratch,
-            );
-            slam.integrate(
-                &mut self.grid,
-                &scan,
-                &self.config.inverse,
-                &mut self.scan_scratch,
-            );
-            return;
-        }
-        let pose = self.pose();
-        let scan = simulate_scan(
+        let believed = self.pose();
+        self.localizer.scan(
             &self.world,
-            &self.grid,
-            &pose,
-            &self.config.sensor,
-            &mut self.rng,
-            &mut self.scan_scratch,
-        );
-        integrate_scan(
             &mut self.grid,
-            &scan,
+            believed,
+            &self.config.sensor,
             &self.config.inverse,
+            &mut self.rng,
             &mut self.scan_scratch,
         );
     }

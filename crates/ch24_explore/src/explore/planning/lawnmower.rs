@@ -43,14 +43,14 @@ pub fn boustrophedon(
 
 /// The sweep in progress: its waypoints `(x, y)` and the next one.
 #[derive(Clone, Debug)]
-pub(super) struct Lawnmower {
+pub(crate) struct Lawnmower {
     waypoints: Vec<(usize, usize)>,
     next_waypoint: usize,
 }
 
 /// The next leg: the waypoint it heads for, and the path from the robot's
 /// cell to where the leg ends (both included; one cell for a hold).
-pub(super) struct Leg {
+pub(crate) struct Leg {
     pub target: [usize; 2],
     pub path: Vec<usize>,
     pub arrival_heading: Option<f64>,
@@ -59,7 +59,7 @@ pub(super) struct Leg {
 impl Lawnmower {
     /// Lanes inside `lane_margin` of the map border, or across the whole map
     /// when it is too small for the margin.
-    pub(super) fn new(world: &World, config: &Config) -> Self {
+    pub(crate) fn new(world: &World, config: &Config) -> Self {
         let m = config.lane_margin;
         let (w, h) = (world.width(), world.height());
         let waypoints = if w > 2 * m && h > 2 * m {
@@ -74,7 +74,7 @@ impl Lawnmower {
     }
 
     /// The next leg from `cell`, or `None` when the sweep is done.
-    pub(super) fn leg(
+    pub(crate) fn leg(
         &mut self,
         grid: &OccGrid,
         cell: usize,

@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 
-use crate::explore::ablation::seed_jobs;
+use crate::explore::experiments::seed_jobs;
 use crate::explore::{median, run_all, AblationRun, Config, Policy, World};
 
 /// One `w_G`'s aggregates over the seeds.

@@ -1,0 +1,13 @@
+//! A run: its configuration, the exploration loop (identify, select, execute),
+//! and what it records (the trace, each decision, the summary and digest).
+
+mod config;
+mod decision;
+mod explorer;
+mod trace;
+
+pub use self::config::{
+    Config, D_MIN_MAX, HYSTERESIS_MAX, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP,
+};
+pub use self::explorer::Explorer;
+pub use self::trace::{Decision, SlamSummary, StopReason, Summary, TracePoint};

@@ -1,0 +1,17 @@
+//! Sensing: where the robot stands, the simulated range finder that scans the
+//! true world, and the inverse sensor model that paints a scan into the map.
+//!
+//! The planner does not use this model. It sees the sensor only through
+//! [`SensingParams`](crate::explore::SensingParams): beam count, field of
+//! view, range and one reliability number `q`.
+
+mod inverse_model;
+mod pose;
+mod range_sensor;
+mod scratch;
+
+pub use self::inverse_model::{integrate_scan, integrate_scan_into, InverseModel};
+pub use self::pose::Pose;
+pub(crate) use self::range_sensor::beam_end_memo;
+pub use self::range_sensor::{beam_bearing, beam_end, simulate_scan, Beam, RangeSensor, Scan};
+pub use self::scratch::ScanScratch;

@@ -1,0 +1,21 @@
+//! Where the robot is and which way it faces.
+
+use serde::Serialize;
+
+use crate::explore::OccGrid;
+
+/// Where the robot is and which way it faces (metres, radians from +x to +y).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Pose {
+    pub x: f64,
+    pub y: f64,
+    pub heading: f64,
+}
+
+impl Pose {
+    /// Standing at the centre of grid cell `(x, y)`, facing `heading`.
+    pub fn at_cell(grid: &OccGrid, (x, y): (usize, usize), heading: f64) -> Self {
+        let [x, y] = grid.cell_center(x, y);
+        Self { x, y, heading }
+    }
+}
