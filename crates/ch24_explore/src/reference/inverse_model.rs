@@ -119,17 +119,19 @@ mod tests {
     use crate::rng::SeededRng;
 
     /// `scans` scans of `world` from random poses with `sensor`, painted into
-    /// one grid by the fast path and into another by the reference: the same
-    /// count of changed cells each scan and the same log odds, bit for bit.
+    /// one copy of `blank` by the fast path and into another by the
+    /// reference: the same count of changed cells each scan and the same log
+    /// odds, bit for bit.
     fn agree(
         world: &World,
+        blank: &OccGrid,
         sensor: &RangeSensor,
         model: &InverseModel,
         scans: usize,
         seed: u64,
     ) -> Result<(), TestCaseError> {
         let mut rng = SeededRng::new(seed);
-        let (mut fast, mut plain) = (world.blank_grid(), world.blank_grid());
+        let (mut fast, mut plain) = (blank.clone(), blank.clone());
         let mut scratch = ScanScratch::default();
         for k in 0..scans {
             let pose = maps::random_pose(&fast, &mut rng);
@@ -169,6 +171,8 @@ mod tests {
     proptest! {
         #![proptest_config(maps::cases(128))]
 
+        /// The chapter's sensor and model, or random ones with a clamp that
+        /// a few scans reach.
         #[test]
         fn scans_of_random_worlds_paint_the_chapters_log_odds(
             w in 3usize..60, h in 3usize..45, density in 0.0f64..0.35, seed in any::<u64>(),
@@ -184,7 +188,9 @@ mod tests {
             } else {
                 InverseModel { l_free: -rng.range(0.1, 3.0), l_occ: rng.range(0.1, 3.0) }
             };
-            agree(&world, &s, &model, scans, seed ^ 7)?;
+            let clamp = if chapter { crate::explore::LOG_ODDS_CLAMP } else { rng.range(0.5, 4.0) };
+            let blank = world.blank_grid().with_clamp(clamp);
+            agree(&world, &blank, &s, &model, scans, seed ^ 7)?;
         }
     }
 

@@ -107,17 +107,16 @@ pub(crate) mod maps {
         World::from_cells(w, h, 0.15, wall, (start % w, start / w)).ok()
     }
 
-    /// A random pose on `grid` (origin at 0): any cell, walls and edges too,
-    /// anywhere inside it, any heading.
+    /// A random pose on `grid` (origin at 0) or in the ring of cells round it:
+    /// any cell, walls and edges too, anywhere inside it, any heading.
     pub(crate) fn random_pose(grid: &OccGrid, rng: &mut SeededRng) -> Pose {
-        let (x, y) = (
-            rng.below(grid.width() as u64),
-            rng.below(grid.height() as u64),
-        );
-        let res = grid.resolution();
+        let mut along = |cells: usize| {
+            (rng.below(cells as u64 + 2) as f64 - 1.0 + rng.uniform()) * grid.resolution()
+        };
+        let (x, y) = (along(grid.width()), along(grid.height()));
         Pose {
-            x: (x as f64 + rng.uniform()) * res,
-            y: (y as f64 + rng.uniform()) * res,
+            x,
+            y,
             heading: rng.range(-4.0, 4.0),
         }
     }

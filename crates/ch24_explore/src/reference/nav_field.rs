@@ -239,11 +239,11 @@ mod tests {
         source: usize,
         inflate: usize,
         goal: (usize, usize),
+        th: &ClassThresholds,
     ) -> Result<(), TestCaseError> {
-        let th = ClassThresholds::default();
         let (plain, fast) = (
-            dijkstra(g, source, &th, inflate),
-            explore::NavField::new(g, source, &th, inflate),
+            dijkstra(g, source, th, inflate),
+            explore::NavField::new(g, source, th, inflate),
         );
         let w = g.width();
         for i in 0..g.len() {
@@ -292,25 +292,34 @@ mod tests {
         #![proptest_config(maps::cases(192))]
 
         /// Random log-odds grids at several resolutions (whose bucket edges
-        /// fall elsewhere among the sums), sources on every kind of cell and
-        /// off the grid, inflation from none to past the map.
+        /// fall elsewhere among the sums), under the chapter's thresholds and
+        /// under ones that call p = ½ free, sources on every kind of cell and
+        /// off the grid, inflation from none to past the map, goals anywhere
+        /// on the grid. (Only on it: the fast queries cap the radius at
+        /// `width + height`, which covers the grid from a goal on it but not
+        /// from one past its edge, where they can miss a cell this reference
+        /// finds. Every caller's goal is a frontier cell, on the grid.)
         #[test]
         fn the_heap_and_the_bucket_queue_give_the_same_field(
             w in 1usize..24, h in 1usize..20, seed in any::<u64>(), bias in 0u64..4,
-            res_k in 0usize..5, source in any::<u64>(), inflate_k in 0usize..5,
-            gx in any::<u64>(), gy in any::<u64>(),
+            res_k in 0usize..7, source in any::<u64>(), inflate_k in 0usize..5,
+            gx in any::<u64>(), gy in any::<u64>(), wide in any::<bool>(),
         ) {
-            let res = [0.15, 0.1, 1.0 / 3.0, 0.05, 2.5][res_k];
+            let res = [0.15, 0.1, 1.0 / 3.0, 0.05, 2.5, 1e-3, 1e3][res_k];
+            let th = if wide {
+                ClassThresholds { free_below: 0.55, occupied_above: 0.8 }
+            } else {
+                ClassThresholds::default()
+            };
             let g = maps::random_grid(w, h, res, seed, bias.max(2));
             // One draw in sixteen puts the source off the grid.
             let source = (source % (g.len() as u64 + g.len() as u64 / 15 + 1)) as usize;
             let inflate = [0, 1, 2, 3, usize::MAX][inflate_k];
             let goal = ((gx % w as u64) as usize, (gy % h as u64) as usize);
-            agree(&g, source, inflate, goal)?;
+            agree(&g, source, inflate, goal, &th)?;
         }
 
-        /// A run's belief after a few random scans, from the robot's kind of
-        /// source (a cell a scan was taken from is mostly free).
+        /// A run's belief after a few random scans, from any cell.
         #[test]
         fn the_fields_of_partly_scanned_worlds_agree(
             w in 6usize..40, h in 6usize..30, density in 0.0f64..0.25, seed in any::<u64>(),
@@ -321,7 +330,7 @@ mod tests {
             };
             let g = maps::scanned(&world, scans, seed ^ 2);
             let source = (source % g.len() as u64) as usize;
-            agree(&g, source, inflate, world.start())?;
+            agree(&g, source, inflate, world.start(), &ClassThresholds::default())?;
         }
     }
 
@@ -331,10 +340,10 @@ mod tests {
         let g = e.grid();
         let [x, y] = e.robot_cell();
         let here = g.index(x, y);
-        let inflate = e.config().inflation;
-        let plain = dijkstra(g, here, &e.config().thresholds, inflate);
+        let (inflate, th) = (e.config().inflation, &e.config().thresholds);
+        let plain = dijkstra(g, here, th, inflate);
         assert!((0..g.len()).filter(|&i| plain.is_reachable(i)).count() > 200);
-        agree(g, here, inflate, (40, 30)).unwrap();
-        agree(g, here, inflate + 1, (x, y)).unwrap();
+        agree(g, here, inflate, (40, 30), th).unwrap();
+        agree(g, here, inflate + 1, (x, y), th).unwrap();
     }
 }
