@@ -147,3 +147,42 @@ pub(crate) mod maps {
         e
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::maps;
+
+    /// The plain classes are the ones the grid keeps (under its thresholds)
+    /// and classifies afresh (under others), on random grids, under valid
+    /// thresholds and under one that fails validation (free tested first).
+    #[test]
+    fn the_plain_classes_are_the_grids() {
+        let ths = [
+            ClassThresholds::default(),
+            ClassThresholds {
+                free_below: 0.55,
+                occupied_above: 0.8,
+            },
+            ClassThresholds {
+                free_below: 0.72,
+                occupied_above: 0.31,
+            },
+        ];
+        for seed in 0..200 {
+            let g = maps::random_grid(
+                1 + seed as usize % 17,
+                1 + seed as usize % 5,
+                0.15,
+                seed,
+                seed % 4,
+            );
+            for th in &ths {
+                let plain: Vec<u8> = classes(&g, th).into_iter().map(|c| c as u8).collect();
+                assert_eq!(plain[..], g.class_bytes(th)[..], "seed {seed}, {th:?}");
+            }
+        }
+        assert_eq!(classify(f64::NAN, &ths[0]), CellClass::Unknown);
+        assert_eq!(classify(0.5, &ths[2]), CellClass::Free);
+    }
+}
