@@ -41,20 +41,13 @@
 pub mod digest;
 pub mod rng;
 
-/// Frontier Chaser (with its ablation table and stopping curve): mapping an unknown apartment.
+// The three widgets' engines (each module's own doc says what it holds).
+pub mod detour;
+pub mod dopt;
 pub mod explore;
 
-/// Disambiguation Detour: active Markov localization in a symmetric corridor.
-pub mod detour;
-
-/// D-optimality: the pose graph's information matrix as a decision variable.
-pub mod dopt;
-
-/// Every widget's ranges, defaults and vocabularies, from the constants the checks use.
-pub mod limits;
-
-/// Fidelity: the run-dependent figures beside the chapter's.
+// Every widget's ranges and vocabularies; the figures beside the chapter's;
+// the chapter's algorithms in plain code.
 pub mod fidelity;
-
-/// The chapter's algorithms in plain code, the oracles of the fast paths.
+pub mod limits;
 pub mod reference;

@@ -95,7 +95,7 @@ pub fn e_optimality(graph: &PoseGraph) -> Result<f64, GraphError> {
 pub const DENSE_EIGEN_MAX_DIM: usize = 60;
 
 /// E-optimality from a factor already at hand: dense below
-/// [`DENSE_EIGEN_MAX_DIM`], else subspace iteration with the envelope factor or
+/// `DENSE_EIGEN_MAX_DIM`, else subspace iteration with the envelope factor or
 /// Lanczos with the sparse one (the envelope path is the one the chapter's
 /// digests were taken with).
 pub fn e_opt_from(graph: &PoseGraph, factor: &InformationFactor) -> f64 {

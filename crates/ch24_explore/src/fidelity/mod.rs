@@ -5,8 +5,8 @@
 //! Each [`Figure`] is one number (a count, metres, bits, a percentage, or 1/0
 //! for a sentence that holds or not) and the closed band `[low, high]` the
 //! chapter's value allows. The figures come from the same calls the widgets
-//! make: the ablation's runs and [`aggregate`], the stopping curve, the
-//! utility policy's decisions, [`run_trials`] and [`Scenario::run`].
+//! make: the ablation's runs and [`aggregate`](crate::explore::aggregate), the stopping curve, the
+//! utility policy's decisions, [`run_trials`](crate::detour::run_trials) and [`Scenario::run`](crate::dopt::Scenario::run).
 //!
 //! [`Model`] gathers the model's inputs (the floorplan, the explorer's
 //! configuration, the detour's configuration, the D-optimality scenario's

@@ -2,7 +2,7 @@
 
 use crate::explore::kernels::{LineTable, Turns};
 
-/// Scratch space for [`simulate_scan`] and [`integrate_scan`]: a per-cell
+/// Scratch space for [`simulate_scan`](crate::explore::simulate_scan) and [`integrate_scan`](crate::explore::integrate_scan): a per-cell
 /// stamp so that each cell is updated at most once per scan, without a hash
 /// set, the scan's painted cells, and the beams' lines and directions, kept
 /// from scan to scan.
