@@ -275,7 +275,7 @@ mod tests {
                 prop_assert_eq!(sum.to_bits(), c.to_bits());
             }
         }
-        for radius in [0, 1, 2, 4, 9, usize::MAX] {
+        for radius in [0, 1, 2, 4, 9, 17, 40, usize::MAX] {
             prop_assert_eq!(
                 plain.nearest_reachable(goal, radius),
                 fast.nearest_reachable(goal, radius)
@@ -294,11 +294,9 @@ mod tests {
         /// Random log-odds grids at several resolutions (whose bucket edges
         /// fall elsewhere among the sums), under the chapter's thresholds and
         /// under ones that call p = ½ free, sources on every kind of cell and
-        /// off the grid, inflation from none to past the map, goals anywhere
-        /// on the grid. (Only on it: the fast queries cap the radius at
-        /// `width + height`, which covers the grid from a goal on it but not
-        /// from one past its edge, where they can miss a cell this reference
-        /// finds. Every caller's goal is a frontier cell, on the grid.)
+        /// off the grid, inflation from none to past the map, goals on the
+        /// grid and past its edges (one draw in two), where a radius must
+        /// reach back across the gap.
         #[test]
         fn the_heap_and_the_bucket_queue_give_the_same_field(
             w in 1usize..24, h in 1usize..20, seed in any::<u64>(), bias in 0u64..4,
@@ -315,7 +313,7 @@ mod tests {
             // One draw in sixteen puts the source off the grid.
             let source = (source % (g.len() as u64 + g.len() as u64 / 15 + 1)) as usize;
             let inflate = [0, 1, 2, 3, usize::MAX][inflate_k];
-            let goal = ((gx % w as u64) as usize, (gy % h as u64) as usize);
+            let goal = ((gx % (2 * w as u64)) as usize, (gy % (2 * h as u64)) as usize);
             agree(&g, source, inflate, goal, &th)?;
         }
 

@@ -229,41 +229,32 @@ impl NavField {
         &self,
         goal: (usize, usize),
         radius: usize,
-        key: impl Fn(u64, u64, usize) -> (u64, u64, usize),
+        key: impl Fn(u64, u128, usize) -> (u128, u128, usize),
     ) -> Option<(usize, f64)> {
-        // (Past w + h cells the disc covers the grid from any goal on it.)
-        let r = radius.min(self.width + self.height) as i64;
-        let (gx, gy) = (goal.0 as i64, goal.1 as i64);
-        let mut best: Option<((u64, u64, usize), usize, f64)> = None;
-        // Row by row, the disc's span: the widest `dx` with dx² + dy² ≤ r²,
-        // found by narrowing the previous row's (rows move away from the
-        // centre, so spans only narrow).
-        let mut half = r;
-        for dy in 0..=r {
-            while half * half + dy * dy > r * r {
-                half -= 1;
-            }
-            // The row dy above the goal, and the one below unless it is the same.
-            for y in [gy - dy, gy + dy]
-                .into_iter()
-                .take(if dy == 0 { 1 } else { 2 })
-            {
-                if y < 0 || y >= self.height as i64 {
+        // The rows of the grid the disc reaches, each with its span: the
+        // widest `dx` with dx² + dy² ≤ r². Squares of coordinates and radii
+        // up to 2⁶⁴ fit a u128, so a goal or radius anywhere is answered.
+        let r = radius as u128;
+        let (gx, gy) = (goal.0 as i128, goal.1 as i128);
+        let rows = (gy - r as i128).max(0)..=(gy + r as i128).min(self.height as i128 - 1);
+        let mut best: Option<((u128, u128, usize), usize, f64)> = None;
+        for y in rows {
+            let dy = y.abs_diff(gy);
+            let room = r * r - dy * dy;
+            let half = room.isqrt() as i128;
+            let (x0, x1) = ((gx - half).max(0), (gx + half).min(self.width as i128 - 1));
+            let row = self.padded(0, y as usize);
+            for x in x0..=x1 {
+                let c = self.cost_at(row + x as usize);
+                if !c.is_finite() {
                     continue;
                 }
-                let (x0, x1) = ((gx - half).max(0), (gx + half).min(self.width as i64 - 1));
-                let row = self.padded(0, y as usize);
-                for x in x0..=x1 {
-                    let c = self.cost_at(row + x as usize);
-                    if !c.is_finite() {
-                        continue;
-                    }
-                    let d2 = ((x - gx) * (x - gx) + dy * dy) as u64;
-                    let cell = y as usize * self.width + x as usize;
-                    let here = key(c.to_bits(), d2, cell);
-                    if best.is_none_or(|(b, ..)| here < b) {
-                        best = Some((here, cell, c));
-                    }
+                let dx = x.abs_diff(gx);
+                let d2 = dx * dx + dy * dy;
+                let cell = y as usize * self.width + x as usize;
+                let here = key(c.to_bits(), d2, cell);
+                if best.is_none_or(|(b, ..)| here < b) {
+                    best = Some((here, cell, c));
                 }
             }
         }
@@ -274,7 +265,7 @@ impl NavField {
     /// `radius` cells of it; ties go to the cheaper cell, then the lower index.
     /// Returns the cell and its path cost.
     pub fn nearest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        self.best_within(goal, radius, |cost, d2, cell| (d2, cost, cell))
+        self.best_within(goal, radius, |cost, d2, cell| (d2, cost.into(), cell))
     }
 
     /// The cheapest reachable cell (path cost from the source) within `radius`
@@ -285,7 +276,7 @@ impl NavField {
     /// within `radius` of a frontier's representative, the target is the
     /// robot's own cell and its cost is 0.
     pub fn cheapest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {
-        self.best_within(goal, radius, |cost, d2, cell| (cost, d2, cell))
+        self.best_within(goal, radius, |cost, d2, cell| (cost.into(), d2, cell))
     }
 
     /// Cells from the source to `goal`, both included; empty when unreachable.

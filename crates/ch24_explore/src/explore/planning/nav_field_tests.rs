@@ -55,6 +55,39 @@ fn cheapest_reachable_is_the_robots_own_cell_when_it_is_in_range() {
     assert_eq!(nav.cheapest_reachable((4, 0), 2), None);
 }
 
+/// A goal past the grid's edge still finds the cells within its radius: the
+/// disc reaches back across the gap (and a goal farther than its radius from
+/// every cell finds none).
+#[test]
+fn a_goal_off_the_grid_finds_the_cells_within_its_radius() {
+    let g = grid_from(&["f"]);
+    let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
+    assert_eq!(nav.cheapest_reachable((0, 3), 4), Some((0, 0.0)));
+    assert_eq!(nav.cheapest_reachable((0, 3), 3), Some((0, 0.0)));
+    assert_eq!(nav.cheapest_reachable((0, 3), 2), None);
+    let g = grid_from(&["fffff", "fffff", "fffff", "fffff"]);
+    let nav = NavField::new(&g, 0, &ClassThresholds::default(), 0);
+    let (i, c) = nav.nearest_reachable((20, 0), 17).unwrap();
+    assert_eq!(i, 4);
+    assert!((c - 0.6).abs() < 1e-12);
+    assert_eq!(nav.nearest_reachable((20, 0), 15), None);
+    // The farthest goal and radius there are: the corner (MAX, MAX) is √2·MAX
+    // from every cell, out of reach; (MAX, 0) reaches the row's cells.
+    assert_eq!(
+        nav.nearest_reachable((usize::MAX, usize::MAX), usize::MAX),
+        None
+    );
+    assert_eq!(
+        nav.nearest_reachable((usize::MAX, 0), usize::MAX)
+            .map(|t| t.0),
+        Some(4)
+    );
+    assert_eq!(
+        nav.cheapest_reachable((usize::MAX, 0), usize::MAX),
+        Some((0, 0.0))
+    );
+}
+
 #[test]
 fn inflation_never_strands_the_robot() {
     // The robot stands right against a wall: every neighbour is inflated.
