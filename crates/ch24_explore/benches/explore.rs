@@ -13,7 +13,7 @@ use std::hint::black_box;
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation as ablation_table, run_one, table_of, AblationRun};
+use ch24_explore::explore::{ablation as ablation_table, run_configured, table_of, AblationRun};
 use ch24_explore::explore::{ClassThresholds, OccGrid, ScanScratch};
 use ch24_explore::explore::{Config, Explorer, W_C_DEFAULT};
 use ch24_explore::rng::SeededRng;
@@ -64,7 +64,10 @@ fn ablation(c: &mut Criterion) {
         let runs: Vec<AblationRun> = Policy::ALL
             .iter()
             .flat_map(|&p| (1..=10).map(move |seed| (p, seed)))
-            .map(|(p, seed)| run_one(&world, p, seed, W_C_DEFAULT).expect("valid settings"))
+            .map(|(p, seed)| {
+                run_configured(&world, Config::new(p).with_w_c(W_C_DEFAULT), seed)
+                    .expect("valid settings")
+            })
             .collect();
         table_of(runs).expect("a whole table")
     };

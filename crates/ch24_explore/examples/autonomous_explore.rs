@@ -31,7 +31,7 @@
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, ablation_under, median, run_configured, run_one, Ablation};
+use ch24_explore::explore::{ablation, ablation_under, median, run_configured, Ablation};
 use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
 
@@ -168,7 +168,7 @@ fn main() {
         println!("# Regenerate: cargo run --release -p ch24_explore --example autonomous_explore -- --golden > tests/golden/explore.txt");
         for p in Policy::ALL {
             for seed in 1..=3 {
-                match run_one(&World::apartment(), p, seed, 0.35) {
+                match run_configured(&World::apartment(), Config::new(p).with_w_c(0.35), seed) {
                     Ok(r) => println!(
                         "explore/policy={p}/seed={seed}/w_c=0.35 {}",
                         r.summary.digest

@@ -13,27 +13,14 @@
 //!   got there), and the steps spent rescanning in place.
 
 use core::ops::RangeInclusive;
-use core::sync::atomic::{AtomicUsize, Ordering};
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
+use crate::explore::experiments::runs::{run_all, seed_jobs};
 use crate::explore::Policy;
 use crate::explore::Robustness;
 use crate::explore::World;
-use crate::explore::{Config, Explorer, Summary};
-
-/// One run of the ablation: its summary (the `--json` line) and the two
-/// step counts the table's stall column needs. It reads back from its JSON
-/// (the page's workers send their shares of a table's runs to [`table_of`]).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct AblationRun {
-    #[serde(flatten)]
-    pub summary: Summary,
-    /// Steps spent rescanning in place (the target under the wheels).
-    pub stall_steps: usize,
-    /// All steps, moves and rescans.
-    pub steps: usize,
-}
+use crate::explore::{AblationRun, Config, Summary};
 
 /// More seeds than this would keep a worker busy for minutes: the bindings refuse them.
 pub const MAX_SEEDS: u64 = 1000;
@@ -69,108 +56,17 @@ pub struct Ablation {
     pub runs: Vec<AblationRun>,
 }
 
-/// One seeded run to its end, with the default configuration but `w_C`.
-pub fn run_one(world: &World, policy: Policy, seed: u64, w_c: f64) -> Result<AblationRun, String> {
-    run_configured(world, Config::new(policy).with_w_c(w_c), seed)
-}
-
-/// One seeded run of any configuration, to its end.
-pub fn run_configured(world: &World, config: Config, seed: u64) -> Result<AblationRun, String> {
-    let mut e = Explorer::new(world.clone(), config, seed)?;
-    let summary = e.run_to_end();
-    Ok(AblationRun {
-        summary,
-        stall_steps: e.stall_steps(),
-        steps: e.steps(),
-    })
-}
-
-/// Every job's run (a configuration and a seed), in the jobs' order.
-///
-/// Natively the runs are shared among the machine's threads, as the page's
-/// workers share a table's runs, but a run at a time: each thread takes the
-/// next job not yet taken. A run reads only the world, its configuration and
-/// its seed, so the result is the one the runs give one after another, bit for
-/// bit, and so is the error (the first job's, in order, that fails; the jobs
-/// after it still run). Where the standard library knows of no threads
-/// (wasm32), one thread runs them all.
-pub fn run_all(world: &World, jobs: &[(Config, u64)]) -> Result<Vec<AblationRun>, String> {
-    let threads = if jobs.len() > 1 {
-        std::thread::available_parallelism().map_or(1, usize::from)
-    } else {
-        1
-    };
-    run_on(world, jobs, threads)
-}
-
-/// The jobs of [`run_all`] for every seed in `seeds` under each configuration,
-/// configuration by configuration.
-pub(crate) fn seed_jobs<'a>(
-    configs: impl IntoIterator<Item = &'a Config>,
-    seeds: RangeInclusive<u64>,
-) -> Vec<(Config, u64)> {
-    configs
-        .into_iter()
-        .flat_map(|c| seeds.clone().map(move |seed| (c.clone(), seed)))
-        .collect()
-}
-
-/// [`run_all`] on at most `threads` threads.
-fn run_on(
-    world: &World,
-    jobs: &[(Config, u64)],
-    threads: usize,
-) -> Result<Vec<AblationRun>, String> {
-    let threads = threads.min(jobs.len());
-    if threads <= 1 {
-        return jobs
-            .iter()
-            .map(|(config, seed)| run_configured(world, config.clone(), *seed))
-            .collect();
-    }
-    let next = AtomicUsize::new(0);
-    let mut done: Vec<(usize, Result<AblationRun, String>)> = std::thread::scope(|s| {
-        let worker = || {
-            let mut mine = Vec::new();
-            loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                let Some((config, seed)) = jobs.get(k) else {
-                    return mine;
-                };
-                mine.push((k, run_configured(world, config.clone(), *seed)));
-            }
-        };
-        let handles: Vec<_> = (0..threads).map(|_| s.spawn(worker)).collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-            .collect()
-    });
-    done.sort_by_key(|(k, _)| *k);
-    done.into_iter().map(|(_, run)| run).collect()
-}
-
 /// Every policy over seeds `1..=seeds` at `w_C`, aggregated.
 ///
 /// Errors (never panics): no seeds, or a `w_C` the explorer refuses (NaN,
 /// negative, above 2).
 pub fn ablation(world: &World, w_c: f64, seeds: u64) -> Result<Ablation, String> {
-    ablation_of(world, &Policy::ALL, w_c, seeds)
+    ablation_configured(world, &Policy::ALL, seeds, |p| Config::new(p).with_w_c(w_c))
 }
 
-/// [`ablation`] for some of the policies, in the order given. A row depends
-/// only on its own policy's runs.
-pub fn ablation_of(
-    world: &World,
-    policies: &[Policy],
-    w_c: f64,
-    seeds: u64,
-) -> Result<Ablation, String> {
-    ablation_configured(world, policies, seeds, |p| Config::new(p).with_w_c(w_c))
-}
-
-/// [`ablation_of`] in the world and configuration `robustness` gives: the
-/// live table follows the chaser's robustness panel with this.
+/// The table of `policies` (in the order given) in the world and
+/// configuration `robustness` gives: the live table follows the chaser's
+/// robustness panel with this.
 pub fn ablation_under(
     robustness: &Robustness,
     policies: &[Policy],
@@ -183,7 +79,8 @@ pub fn ablation_under(
     })
 }
 
-/// [`ablation_of`] with each policy's configuration made by `config` (the
+/// The table of `policies` (in the order given; a row depends only on its
+/// own policy's runs), each policy's configuration made by `config` (the
 /// failure modes and their remedies change more than `w_C`). The table's
 /// `w_C` is the first policy's.
 pub fn ablation_configured(
@@ -365,42 +262,6 @@ mod tests {
     }
 
     #[test]
-    fn runs_shared_among_threads_are_the_runs_one_after_another() {
-        let world = World::apartment();
-        let one_by_one = |jobs: &[(Config, u64)]| -> Result<Vec<AblationRun>, String> {
-            jobs.iter()
-                .map(|(c, seed)| run_configured(&world, c.clone(), *seed))
-                .collect()
-        };
-        // Policies and seeds out of order, and one seed twice.
-        let jobs: Vec<(Config, u64)> = [
-            (Policy::Utility, 3),
-            (Policy::Nearest, 1),
-            (Policy::Lawnmower, 2),
-            (Policy::Utility, 1),
-            (Policy::Utility, 3),
-        ]
-        .map(|(p, seed)| (Config::new(p).with_w_c(0.5), seed))
-        .into();
-        let runs = one_by_one(&jobs).unwrap();
-        assert_eq!(runs[0], runs[4]);
-        // Two bad jobs: the error is the first one's, as one after another.
-        let mut bad = jobs.clone();
-        bad[2].0.weights.w_c = f64::NAN;
-        bad[4].0.weights.w_c = -1.0;
-        let first = one_by_one(&bad).unwrap_err();
-        assert!(first.contains("NaN"), "{first}");
-        // Whatever this machine has, and more threads than jobs.
-        for threads in [2, 3, 8] {
-            assert_eq!(run_on(&world, &jobs, threads).unwrap(), runs);
-            assert_eq!(run_on(&world, &jobs[1..2], threads).unwrap(), runs[1..2]);
-            assert_eq!(run_on(&world, &[], threads).unwrap(), Vec::new());
-            assert_eq!(run_on(&world, &bad, threads).unwrap_err(), first);
-        }
-        assert_eq!(run_all(&world, &jobs).unwrap(), runs);
-    }
-
-    #[test]
     fn zero_seeds_and_bad_w_c_are_refused() {
         let world = World::apartment();
         assert!(ablation(&world, 0.35, 0).unwrap_err().contains("seed"));
@@ -432,7 +293,10 @@ mod tests {
     fn one_policy_is_its_row_of_the_whole_table() {
         let world = World::apartment();
         let whole = ablation(&world, 0.6, 2).unwrap();
-        let part = ablation_of(&world, &[Policy::Utility], 0.6, 2).unwrap();
+        let part = ablation_configured(&world, &[Policy::Utility], 2, |p| {
+            Config::new(p).with_w_c(0.6)
+        })
+        .unwrap();
         assert_eq!(part.rows, whole.rows[2..]);
         assert_eq!(part.runs, whole.runs[4..]);
     }
@@ -489,34 +353,5 @@ mod tests {
         assert!(runs_under(&r, Policy::Nearest, f64::NAN, 1..=1)
             .unwrap_err()
             .contains("w_C"));
-    }
-
-    /// As the page's values carry it: numbers as numbers (parsing JSON text
-    /// would be another matter, and is not what the workers do).
-    #[test]
-    fn a_run_reads_back_from_its_json() {
-        let world = World::apartment();
-        let run = run_one(&world, Policy::Utility, 2, 0.35).unwrap();
-        let json = serde_json::to_value(&run).unwrap();
-        assert_eq!(serde_json::from_value::<AblationRun>(json).unwrap(), run);
-        let slam = Robustness {
-            localization: crate::explore::Localization::Slam,
-            ..Robustness::default()
-        };
-        let run = runs_under(&slam, Policy::Utility, 0.35, 1..=1)
-            .unwrap()
-            .remove(0);
-        assert!(run.summary.slam.is_some());
-        let json = serde_json::to_value(&run).unwrap();
-        assert_eq!(serde_json::from_value::<AblationRun>(json).unwrap(), run);
-    }
-
-    #[test]
-    fn a_run_is_the_explorers_own_run() {
-        let world = World::apartment();
-        let r = run_one(&world, Policy::Nearest, 3, 0.35).unwrap();
-        let mut e = Explorer::new(world, Config::new(Policy::Nearest), 3).unwrap();
-        assert_eq!(r.summary, e.run_to_end());
-        assert_eq!(r.steps, e.steps());
     }
 }

@@ -3,15 +3,16 @@
 //! localization.
 
 mod ablation;
+mod runs;
 mod slam_comparison;
 mod stopping;
 
-pub(crate) use self::ablation::seed_jobs;
 pub use self::ablation::{
-    ablation, ablation_configured, ablation_of, ablation_under, aggregate, median, run_all,
-    run_configured, run_one, runs_under, table_of, Ablation, AblationRow, AblationRun,
-    DEFAULT_SEEDS, MAX_SEEDS,
+    ablation, ablation_configured, ablation_under, aggregate, median, runs_under, table_of,
+    Ablation, AblationRow, DEFAULT_SEEDS, MAX_SEEDS,
 };
+pub(crate) use self::runs::{run_all, seed_jobs};
+pub use self::runs::{run_configured, AblationRun};
 pub use self::slam_comparison::{slam_comparison, SlamComparison, SlamRow};
 pub use self::stopping::{
     stopping_chart, validate_epsilon, CurvePoint, DecisionRate, StopBand, StopPoint, StoppingChart,

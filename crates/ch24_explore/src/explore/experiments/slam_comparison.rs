@@ -6,8 +6,8 @@
 
 use serde::Serialize;
 
-use crate::explore::experiments::seed_jobs;
-use crate::explore::{median, run_all, AblationRun, Config, Policy, World};
+use crate::explore::experiments::{run_all, seed_jobs};
+use crate::explore::{median, AblationRun, Config, Policy, World};
 
 /// One `w_G`'s aggregates over the seeds.
 #[derive(Clone, Debug, PartialEq, Serialize)]
