@@ -32,6 +32,7 @@ use serde::Serialize;
 
 /// What the door detector can report about the patch of wall beside the robot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 #[serde(rename_all = "snake_case")]
 pub enum Feature {
     Wall,

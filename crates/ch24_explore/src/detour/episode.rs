@@ -20,6 +20,7 @@ fn index_of(candidates: &[CandidateScore], decision: &PomcpDecision) -> usize {
 
 /// What happened in one decision.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct StepRecord {
     pub step: usize,
     pub candidate: String,

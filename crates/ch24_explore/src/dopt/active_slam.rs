@@ -119,6 +119,7 @@ impl BranchKind {
 
 /// An edge for drawing.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct EdgeView {
     pub from: usize,
     pub to: usize,
@@ -128,6 +129,7 @@ pub struct EdgeView {
 /// The loop-closure factor a branch added, and what the determinant lemma
 /// predicted for it before it was added.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct LoopClosure {
     pub from: usize,
     pub to: usize,

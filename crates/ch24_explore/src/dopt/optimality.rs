@@ -164,6 +164,7 @@ fn orthonormal(mut x: DMatrix<f64>) -> DMatrix<f64> {
 
 /// The four criteria of one graph, side by side.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Criteria {
     /// n = dim Ω.
     pub dim: usize,
@@ -279,6 +280,7 @@ pub fn log_det_with_factor(
 /// A 1-σ covariance ellipse of a node's position: semi-axes in metres and
 /// the major axis' angle in radians, for drawing.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct CovarianceEllipse {
     pub x: f64,
     pub y: f64,

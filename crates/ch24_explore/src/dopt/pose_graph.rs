@@ -85,6 +85,7 @@ impl std::error::Error for GraphError {}
 /// What produced a factor. Only the widget's colours and the loop-closure
 /// bookkeeping care; the algebra treats both alike.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 #[serde(rename_all = "snake_case")]
 pub enum FactorKind {
     Odometry,
@@ -130,6 +131,7 @@ pub fn is_spd(m: &Information) -> bool {
 
 /// Standard deviations of a relative-pose measurement: metres, metres, radians.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Sigmas {
     pub x: f64,
     pub y: f64,

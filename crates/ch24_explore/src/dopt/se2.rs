@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 /// A planar pose: position in metres, heading in radians, wrapped to (−π, π].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Pose2 {
     pub x: f64,
     pub y: f64,

@@ -26,6 +26,7 @@ use crate::explore::{Config, Explorer, Summary};
 /// step counts the table's stall column needs. It reads back from its JSON
 /// (the page's workers send their shares of a table's runs to [`table_of`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct AblationRun {
     #[serde(flatten)]
     pub summary: Summary,
@@ -42,6 +43,7 @@ pub const DEFAULT_SEEDS: u64 = 10;
 
 /// One row of the table: a policy's aggregates over the seeds.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct AblationRow {
     pub policy: Policy,
     pub runs: usize,
@@ -62,8 +64,10 @@ pub struct AblationRow {
 /// The whole table: rows in the order of its policies ([`Policy::ALL`] for
 /// [`ablation`]), and every run, policy by policy, seed by seed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Ablation {
     pub w_c: f64,
+    #[cfg_attr(test, ts(type = "number"))]
     pub seeds: u64,
     pub rows: Vec<AblationRow>,
     pub runs: Vec<AblationRun>,

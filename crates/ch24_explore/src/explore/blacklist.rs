@@ -73,11 +73,13 @@ pub struct Blacklist {
 /// known map grew by `grew_cells`, fewer than the rule asks (negative when
 /// rescans pushed known cells back into the unknown band).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Listed {
     pub target: [usize; 2],
     /// The decision (counted from 1) that listed it.
     pub decision: usize,
     pub choices: usize,
+    #[cfg_attr(test, ts(type = "number"))]
     pub grew_cells: i64,
 }
 

@@ -25,6 +25,7 @@ use crate::explore::{Config, Explorer, StopReason};
 
 /// One point of the curve: information cleared against distance driven.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct CurvePoint {
     pub distance_m: f64,
     /// Bits cleared since the start (initial `H(m)` minus current).
@@ -35,6 +36,7 @@ pub struct CurvePoint {
 
 /// A decision of the full run and its best gain-per-cost rate.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct DecisionRate {
     /// Index into [`StoppingCurve::points`] of the state the decision saw.
     pub point: usize,
@@ -65,6 +67,7 @@ pub struct StopPoint {
 
 /// A range of `ε` that stops at the same point: `above < ε ≤ up_to`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct StopBand {
     /// Exclusive lower end; `None` means every `ε ≥ 0` down to 0 included.
     pub above: Option<f64>,
@@ -75,8 +78,10 @@ pub struct StopBand {
 
 /// One seeded run with the floor off, ready to be cut at any `ε`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct StoppingCurve {
     pub policy: Policy,
+    #[cfg_attr(test, ts(type = "number"))]
     pub seed: u64,
     pub w_c: f64,
     pub initial_entropy_bits: f64,
@@ -231,6 +236,7 @@ impl StoppingCurve {
 
 /// The curve and its bands in one value: what the stopping widget draws.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct StoppingChart {
     #[serde(flatten)]
     pub curve: StoppingCurve,

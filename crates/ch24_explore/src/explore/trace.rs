@@ -71,6 +71,7 @@ impl StopReason {
 
 /// One step of the trace (what the sparkline and the stopping chart draw).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct TracePoint {
     pub step: usize,
     pub distance_m: f64,
