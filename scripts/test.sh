@@ -44,9 +44,9 @@ fi
 stage "native tests"
 cargo test --workspace 2>&1 | tee "$log/native.txt"
 # cargo test writes the TypeScript declarations of the core's types: the committed ones must match.
-if [ -n "$(git status --porcelain -- widgets/generated)" ]; then
-  git status --porcelain -- widgets/generated >&2
-  echo "widgets/generated/ differs from what the Rust types give: commit what cargo test wrote" >&2
+if [ -n "$(git status --porcelain -- widgets/generated tests/unit/generated)" ]; then
+  git status --porcelain -- widgets/generated tests/unit/generated >&2
+  echo "widgets/generated/ or tests/unit/generated/ differs from what the core gives: commit what cargo test wrote" >&2
   exit 1
 fi
 

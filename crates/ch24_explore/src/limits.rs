@@ -413,4 +413,18 @@ mod tests {
         assert_eq!(v["dopt"]["branch"]["values"][1], "push_on");
         assert_eq!(v["dopt"]["chain_steps"][2], 12);
     }
+
+    /// The widgets' JavaScript tests run without the wasm module; they read the
+    /// limits from this file, written here from [`widget_limits`] (scripts/test.sh
+    /// fails when `cargo test` leaves it different from the committed one, and the
+    /// page tests compare it with the built module's `widgetLimits()`).
+    #[test]
+    fn writes_the_limits_the_javascript_tests_read() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/unit/generated");
+        let json = serde_json::to_string_pretty(&widget_limits()).unwrap() + "\n";
+        std::fs::create_dir_all(dir).unwrap();
+        let path = format!("{dir}/limits.json");
+        std::fs::write(&path, &json).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), json);
+    }
 }
