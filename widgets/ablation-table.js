@@ -9,6 +9,7 @@
 import { ChapterWidget, h } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, parseAttributes, robustnessOf } from './attributes.js';
+import * as paint from './render/ablation.js';
 
 const FOLLOWED = ['w-c', ...ROBUSTNESS_NAMES];
 
@@ -16,43 +17,6 @@ const FOLLOWED = ['w-c', ...ROBUSTNESS_NAMES];
 function seedShares(n, parts) {
   const k = Math.min(n, parts);
   return Array.from({ length: k }, (_, i) => [Math.floor((i * n) / k) + 1, Math.floor(((i + 1) * n) / k)]);
-}
-
-/** The settings that differ from the chapter's run, for the caption. */
-function settingsText(o, defaults) {
-  const parts = [];
-  if (o.windows !== defaults.windows) parts.push(o.windows ? 'with windows' : 'without windows');
-  if (o.inflation !== defaults.inflation) parts.push(`inflation ${o.inflation}`);
-  if (o.blacklist !== defaults.blacklist) parts.push(o.blacklist ? 'blacklist on' : 'blacklist off');
-  if (o.d_min_m !== defaults.d_min_m) parts.push(`d_min ${o.d_min_m} m`);
-  if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits} bits`);
-  if (o.split_cells !== defaults.split_cells) parts.push(`regions split over ${o.split_cells} cells`);
-  if (o.localization === 'slam') parts.push(`SLAM with odometry drift, w_G = ${o.w_g} for utility`);
-  return parts.join(', ');
-}
-
-const w = (sub) => [h('var', {}, 'w'), h('sub', {}, sub)];
-const detail = (...parts) => h('span', { class: 'long' }, ...parts);
-const LABELS = {
-  lawnmower: () => ['lawnmower', detail(' (scripted sweep)')],
-  nearest: () => ['nearest', detail(' frontier (', ...w('I'), ' = 0)')],
-  utility: (w_c) => ['utility', detail(' (', ...w('I'), ' = 1, ', ...w('C'), ` = ${w_c})`)],
-};
-
-/** A number and its unit; the unit moves to the heading on phone widths (ablation-table.css). */
-const withUnit = (text, unit) => [text, h('span', { class: 'unit' }, unit)];
-const metres = (m) => (m == null ? ['—'] : withUnit(m.toFixed(1), ' m'));
-
-/** The table's cells for one row, in the chapter's column order. */
-function rowCells(row) {
-  return [
-    [`${row.reached} / ${row.runs}`],
-    metres(row.median_distance_to_target_m),
-    metres(row.mean_total_distance_m),
-    withUnit(String(Math.round(row.mean_final_entropy_bits)), ' b'),
-    withUnit((100 * row.mean_cells_resolved).toFixed(1), '%'),
-    [row.mean_bits_per_metre.toFixed(1)],
-  ];
 }
 
 export class AblationTable extends ChapterWidget {
@@ -71,26 +35,15 @@ export class AblationTable extends ChapterWidget {
     this.pending = null; // the latest w_C asked for while a batch runs
     this.running = false;
     this.generation = 0;
-    this.caption = h('caption', {});
-    this.rows = h('tbody', {});
+    const view = paint.tableView(h);
+    this.tableEl = view.table;
+    this.caption = view.caption;
+    this.rows = view.body;
     // Not a live region: it changes at every step of a drag. `announce` speaks for the table
     // once it has caught up with the slider.
     this.status = h('p', { class: 'at-status' });
     this.sourceNote = h('p', { class: 'at-note' });
-    // Each heading has a long form and a short one for phone widths (ablation-table.css picks).
-    const hm = () => ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'];
-    const head = [
-      ['policy', 'policy'],
-      ['runs reaching 4000 of 4800 bits', 'reach 4000 b'],
-      ['median distance to 4000 bits', 'median m to 4000 b'],
-      ['total distance', 'total m'],
-      [hm(), [...hm(), ' b']],
-      ['cells resolved', 'cells %'],
-      ['bits per metre', 'b/m'],
-    ].map(([long, short]) => [h('span', { class: 'long' }, long), h('span', { class: 'short', 'aria-hidden': 'true' }, short)]);
-    this.tableEl = h('table', { class: 'at-table' }, this.caption,
-      h('thead', {}, h('tr', {}, head.map((c) => h('th', { scope: 'col' }, c)))), this.rows);
-    this.body.append(h('div', { class: 'at-scroll', tabindex: '0' }, this.tableEl), this.status, this.sourceNote);
+    this.body.append(view.root, this.status, this.sourceNote);
     this.attributesChanged(values);
   }
 
@@ -197,17 +150,12 @@ export class AblationTable extends ChapterWidget {
     this.table = table;
     this.ms = ms;
     this.wallMs = wallMs;
-    this.rows.replaceChildren(...table.rows.map((row) =>
-      h('tr', { 'data-policy': row.policy },
-        h('th', { scope: 'row' }, LABELS[row.policy](table.w_c)),
-        rowCells(row).map((c) => h('td', {}, ...c)))));
-    const settings = settingsText(table.options, this.defaults);
-    this.caption.replaceChildren(`${table.runs.length / table.rows.length} seeds per policy at `,
-      h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`, settings ? `, ${settings}` : '');
+    this.rows.replaceChildren(...paint.tableRows(h, table));
+    const settings = paint.settingsText(table.options, this.defaults);
+    this.caption.replaceChildren(...paint.captionParts(h, table, settings));
     this.tableEl.removeAttribute('aria-busy');
     this.classList.remove('computing', 'following');
-    this.status.textContent = `${table.runs.length} runs computed in ${(wallMs / 1000).toFixed(2)} s `
-      + `in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
+    this.status.textContent = paint.statusText(table.runs.length, wallMs, workers);
     // Announced once the table has caught up with the slider, not at every step of a drag.
     if (this.pending === null) this.announce(`Table updated for w_C = ${table.w_c}${settings ? `, ${settings}` : ''}.`, true);
     this.dispatchEvent(new CustomEvent('computed', { detail: { w_c: table.w_c, options: table.options, ms, wallMs, table } }));

@@ -13,8 +13,9 @@ import { ChapterWidget, h, svg } from './base.js';
 import { runInPool, warmPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/dopt.js';
+import { fixed, fixedSmall, metres } from './format.js';
 
-const { BRANCH_SHORT, fmt, describe } = paint;
+const { BRANCH_SHORT, describe } = paint;
 const STYLESHEET = new URL('./d-optimality.css', import.meta.url).href;
 const BRANCH_LABEL = { push_on: 'Push on into room E', close_loop: 'Close the loop at room B' };
 // A loaded g2o graph larger than this gets its criteria but no drawing: its path data
@@ -193,7 +194,7 @@ export class DOptimality extends ChapterWidget {
     const what = branch ? `${this.previewing ? 'previewing' : 'after'} ${BRANCH_SHORT[branch]}` : 'at the decision';
     this.mapTitle.textContent =
       `Pose graph ${what}: ${graph.nodes.length} nodes, ${graph.edges.length} factors, ` +
-      `trajectory error ${fmt(graph.error_m, 2)} m.`;
+      `trajectory error ${metres(graph.error_m, 2)}.`;
     this.legend.replaceChildren(...paint.mapLegend(h, graph, this.ellipseScale));
   }
 
@@ -245,8 +246,8 @@ export class DOptimality extends ChapterWidget {
     if (this.previewing && this.previewing !== this.taken) where += ` Previewing “${BRANCH_SHORT[this.previewing]}”.`;
     this.status.textContent =
       `${where} Seed ${this.values.seed}; the decision graph has ${d.nodes.length} nodes, ` +
-      `log det ${fmt(d.criteria.log_det, 2)} nats, Dopt ${fmt(d.criteria.d_opt, 2)}, ` +
-      `error ${fmt(d.error_m, 2)} m. Each branch drives ${this.limits.branch_steps} more steps.`;
+      `log det ${fixed(d.criteria.log_det, 2)} nats, Dopt ${fixed(d.criteria.d_opt, 2)}, ` +
+      `error ${metres(d.error_m, 2)}. Each branch drives ${this.limits.branch_steps} more steps.`;
     const shown = this.shownBranch();
     const digest = shown ? this.views[shown].digest : '';
     this.digestOut.textContent = shown ? `${shown} ${digest}` : '— (hover or focus a branch)';
@@ -322,8 +323,8 @@ export class DOptimality extends ChapterWidget {
       return null;
     }
     this.g2oResult(
-      `${counts} · log det Ω ${fmt(c.log_det, 3)} nats · ` +
-        `Dopt ${fmt(c.d_opt, 3)} · A-opt ${fmt(c.a_opt, 3)} · E-opt ${paint.fmtSmall(c.e_opt)}`,
+      `${counts} · log det Ω ${fixed(c.log_det, 3)} nats · ` +
+        `Dopt ${fixed(c.d_opt, 3)} · A-opt ${fixed(c.a_opt, 3)} · E-opt ${fixedSmall(c.e_opt)}`,
       false,
     );
     this.announce(this.g2oOut.textContent, true);

@@ -15,6 +15,7 @@ import { ChapterWidget, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES, clampNumber } from './attributes.js';
 import * as paint from './render/detour.js';
+import { bits, fixed, milliseconds } from './format.js';
 
 const STEP_MS = 700; // one decision per 0.7 s when animated: slow enough to follow the belief
 const STYLESHEET = new URL('./disambiguation-detour.css', import.meta.url).href;
@@ -49,7 +50,7 @@ export class DisambiguationDetour extends ChapterWidget {
       oninput: () => this.noiseMoved(false),
       onchange: () => this.noiseMoved(true),
     });
-    this.noiseOut = h('output', { id: 'noise-readout', class: 'noise-value', text: noise.toFixed(3) });
+    this.noiseOut = h('output', { id: 'noise-readout', class: 'noise-value', text: fixed(noise, 3) });
     this.policySelect = h('select', { name: 'policy', onchange: () => this.policyChosen() },
       this.schema.policy.values.map((p) => h('option', { value: p, text: paint.policyLabel(p), selected: p === policy })));
     this.layoutSelect = h('select', { name: 'layout', onchange: () => this.layoutChosen() },
@@ -86,7 +87,7 @@ export class DisambiguationDetour extends ChapterWidget {
     const { min, max } = this.schema.noise;
     const noise = clampNumber(this.noiseInput.value, min, max, this.values.noise);
     this.guard(() => this.session.setNoise(noise));
-    this.noiseOut.textContent = noise.toFixed(3);
+    this.noiseOut.textContent = fixed(noise, 3);
     this.values.noise = noise;
     this.renderCandidates();
     // The link is written once the slider settles: history.replaceState is rate-limited.
@@ -118,7 +119,7 @@ export class DisambiguationDetour extends ChapterWidget {
 
   attributesChanged(values) {
     this.noiseInput.value = values.noise;
-    this.noiseOut.textContent = values.noise.toFixed(3);
+    this.noiseOut.textContent = fixed(values.noise, 3);
     this.policySelect.value = values.policy;
     this.layoutSelect.value = values.layout;
     this.seedInput.value = values.seed;
@@ -156,7 +157,7 @@ export class DisambiguationDetour extends ChapterWidget {
       this.render();
       this.dispatchEvent(new CustomEvent('step', { detail: record }));
       if (this.session.done) this.finished();
-      else this.announce(`Step ${record.step}: ${paint.prettyName(record.candidate)}; H(bel) ${record.entropy_bits.toFixed(3)} bits.`);
+      else this.announce(`Step ${record.step}: ${paint.prettyName(record.candidate)}; H(bel) ${bits(record.entropy_bits, 3)}.`);
       return record;
     });
   }
@@ -206,10 +207,10 @@ export class DisambiguationDetour extends ChapterWidget {
 
   renderReadouts() {
     const r = this.readouts;
-    r.entropy.textContent = this.session.entropyBits.toFixed(3);
+    r.entropy.textContent = fixed(this.session.entropyBits, 3);
     r.steps.textContent = String(this.session.steps);
     r.reading.textContent = this.lastRecord ? this.lastRecord.reading : '—';
-    r.decisionMs.textContent = this.decisionMs == null ? '—' : `${this.decisionMs.toFixed(1)} ms`;
+    r.decisionMs.textContent = this.decisionMs == null ? '—' : milliseconds(this.decisionMs, 1);
     const done = this.session.done;
     r.outcome.textContent = done ? paint.outcomeText(this.outcome()) : '';
     r.outcome.className = done ? (this.outcome().success ? 'success' : 'failure') : '';
@@ -243,14 +244,14 @@ export class DisambiguationDetour extends ChapterWidget {
       choice = this.session.choiceIndex();
     }
     this.table.caption.textContent =
-      `Candidate motions at noise ${this.session.noise.toFixed(3)}; U = w_I·I − w_C·C − w_T·T, T the metres still owed to the goal` +
-      (this.flipNoise !== undefined ? `; at the start the argmax flips to the direct route above noise ${this.flipNoise.toFixed(4)}` : '');
+      `Candidate motions at noise ${fixed(this.session.noise, 3)}; U = w_I·I − w_C·C − w_T·T, T the metres still owed to the goal` +
+      (this.flipNoise !== undefined ? `; at the start the argmax flips to the direct route above noise ${fixed(this.flipNoise, 4)}` : '');
     this.table.body.replaceChildren(
       ...paint.candidateRows(h, list, this.session.argmaxIndex(), choice, this.session.policy, lookahead),
     );
     if (lookahead) {
       this.table.caption.textContent +=
-        `; lookahead: ${lookahead.simulations} simulations to depth ${lookahead.depth}, ${this.searchMs.toFixed(1)} ms`;
+        `; lookahead: ${lookahead.simulations} simulations to depth ${lookahead.depth}, ${milliseconds(this.searchMs, 1)}`;
     }
     this.lastCandidates = list;
   }
@@ -261,7 +262,7 @@ export class DisambiguationDetour extends ChapterWidget {
     const alcove = list.find((c) => c.name === 'alcove_detour');
     if (!best) return;
     const alcoveText = alcove ? `; the alcove detour is worth ${paint.fixed3(alcove.info_bits)} bits` : '';
-    this.announce(`Noise ${this.session.noise.toFixed(3)}: argmax ${paint.prettyName(best.name)}${alcoveText}.`);
+    this.announce(`Noise ${fixed(this.session.noise, 3)}: argmax ${paint.prettyName(best.name)}${alcoveText}.`);
   }
 
   async trialsClicked() {
@@ -289,7 +290,7 @@ export class DisambiguationDetour extends ChapterWidget {
     p.button.disabled = true;
     p.root.classList.add('running');
     const policies = [];
-    let ms = 0;
+    let elapsed = 0;
     try {
       const all = this.schema.policy.values;
       for (const [i, policy] of all.entries()) {
@@ -297,7 +298,7 @@ export class DisambiguationDetour extends ChapterWidget {
         const job = await runInPool('detourTrials', noise, n, policy, baseSeed, layout);
         const decisions = job.result.mean_steps * job.result.trials;
         policies.push({ ...job.result, ms_per_decision: job.ms / decisions });
-        ms += job.ms;
+        elapsed += job.ms;
       }
     } catch (err) {
       p.status.textContent = `The trial batch failed: ${err.message}`;
@@ -307,16 +308,16 @@ export class DisambiguationDetour extends ChapterWidget {
       p.root.classList.remove('running');
     }
     const summary = { noise, base_seed: baseSeed, layout, policies };
-    this.showTrials(summary, ms);
+    this.showTrials(summary, elapsed);
     return summary;
   }
 
-  showTrials(summary, ms) {
+  showTrials(summary, elapsed) {
     const p = this.trialPanel;
     p.results.replaceChildren(...paint.trialRows(h, summary));
     p.table.hidden = false;
     const text = paint.trialsText(summary);
-    p.status.textContent = `${text} (${Math.round(ms)} ms in a worker).`;
+    p.status.textContent = `${text} (${milliseconds(elapsed)} in a worker).`;
     this.announce(`${text}.`, true);
   }
 

@@ -7,6 +7,8 @@
 import { ChapterWidget, h } from './base.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, robustnessOf } from './attributes.js';
 import * as paint from './render/chaser.js';
+import * as controls from './controls/chaser.js';
+import { fixed } from './format.js';
 
 export class FrontierChaser extends ChapterWidget {
   static attributeSpecs = ATTRIBUTES['frontier-chaser'];
@@ -36,7 +38,7 @@ export class FrontierChaser extends ChapterWidget {
   }
 
   buildControls() {
-    const { rows, ...refs } = paint.chaserControls(h, this.schema, this.speed, this.copyLinkButton(), {
+    const { rows, ...refs } = controls.chaserControls(h, this.schema, this.speed, this.copyLinkButton(), {
       policy: (p) => this.changeSetting('policy', p),
       weight: (w_c) => this.queueWeight(w_c),
       seed: (raw) => this.changeSeed(raw),
@@ -54,14 +56,14 @@ export class FrontierChaser extends ChapterWidget {
   }
 
   buildRobustness() {
-    const { root, ...parts } = paint.robustnessControls(h, this.schema, () => this.run.resolution, {
+    const { root, ...parts } = controls.robustnessControls(h, this.schema, () => this.run.resolution, {
       change: (name, value) => this.changeSetting(name, value),
       listed: (k) => this.setListedHighlight(k),
     });
     this.robustness = parts;
     this.body.append(root);
     // The active-SLAM panel: its inputs sync and permalink like the robustness panel's.
-    const slam = paint.slamControls(h, this.schema, { change: (name, value) => this.changeSetting(name, value) });
+    const slam = controls.slamControls(h, this.schema, { change: (name, value) => this.changeSetting(name, value) });
     Object.assign(this.robustness.inputs, slam.inputs);
     Object.assign(this.robustness.outputs, slam.outputs);
     this.slamReadout = slam.readout;
@@ -230,7 +232,7 @@ export class FrontierChaser extends ChapterWidget {
   /** Dragging fires many inputs; replay once per frame, with the latest value. */
   queueWeight(w_c) {
     this.pendingWeight = w_c;
-    this.wcOut.textContent = w_c.toFixed(2);
+    this.wcOut.textContent = fixed(w_c, 2);
     this.weightFrame ||= requestAnimationFrame(() => {
       this.weightFrame = 0;
       this.changeSetting('w_c', this.pendingWeight);
@@ -294,7 +296,7 @@ export class FrontierChaser extends ChapterWidget {
     const { seed, policy, w_c } = this.settings;
     this.policySelect.value = policy;
     this.wcSlider.value = w_c;
-    this.wcOut.textContent = w_c.toFixed(2);
+    this.wcOut.textContent = fixed(w_c, 2);
     this.seedField.value = seed;
     this.stopLine.hidden = true;
     for (const [name, input] of Object.entries(this.robustness.inputs)) {
@@ -303,7 +305,7 @@ export class FrontierChaser extends ChapterWidget {
       else {
         input.value = v;
         const out = this.robustness.outputs[name];
-        if (out) out.textContent = paint.robustnessValueText(name, v, this.run.resolution);
+        if (out) out.textContent = controls.robustnessValueText(name, v, this.run.resolution);
       }
     }
     const slam = this.values.localization === 'slam';

@@ -1,8 +1,9 @@
 // Drawing for <disambiguation-detour>: pure functions of plain data and a builder (`svg`
 // or `h` from base.js in the page, a string or tree builder under node).
+import { bits, fixed, fixedZero, metres, percent, signedMetres } from '../format.js';
 
-/** Three decimals; a value that rounds to zero prints as 0.000, never -0.000. */
-export const fixed3 = (x) => (Math.abs(x) < 5e-4 ? 0 : x).toFixed(3);
+/** The figure's precision for bits, metres and utilities: three decimals, never a -0.000. */
+export const fixed3 = (x) => fixedZero(x, 3);
 
 /** A core name as prose: `alcove_detour` → "alcove detour", `forward_2` → "forward ×2". */
 export const prettyName = (name) => name.replace(/_/g, ' ').replace(/ (\d)$/, ' ×$1');
@@ -12,8 +13,6 @@ export const policyLabel = (policy) => (policy === 'pomcp' ? 'lookahead (POMCP)'
 
 /** A layout's label: `two_away` → "two-away". */
 export const layoutLabel = (layout) => layout.replace(/_/g, '-');
-
-const signedMetres = (x) => `${x > 0 ? '+' : x < 0 ? '−' : '±'}${Math.abs(x).toFixed(2)} m`;
 
 /** Runs of equal features along the corridor: [{ feature, from, to }] in cells, `to` exclusive. */
 export function featureRuns(features) {
@@ -100,7 +99,7 @@ export function corridorFigure(svg, { corridor: c, width: W, mapM, trueM, entrop
     const last = m + tick > len + 1e-9;
     layer.push(label(x(m), y(0) + 17, last ? `${m} m` : `${m}`, last ? 'end' : 'middle'));
   }
-  const summary = `Robot at ${trueM.toFixed(2)} m; MAP hypothesis ${mapM.toFixed(2)} m; H(bel) ${entropyBits.toFixed(3)} bits.`;
+  const summary = `Robot at ${metres(trueM, 2)}; MAP hypothesis ${metres(mapM, 2)}; H(bel) ${bits(entropyBits, 3)}.`;
   return { viewBox: `0 0 ${W} ${H}`, children: [svg('title', { text: summary }), ...layer] };
 }
 
@@ -143,21 +142,19 @@ export function candidateRows(h, list, argmax, choice, policy, lookahead = null)
   });
 }
 
-const pct = (r) => `${(100 * r).toFixed(1)} %`;
-
 /** The trial batch's rows, one per policy. */
 export const trialRows = (h, summary) => summary.policies.map((t) =>
   h('tr', { 'data-policy': t.policy },
     h('th', { scope: 'row', text: policyLabel(t.policy) }),
-    h('td', { 'data-field': 'success', text: pct(t.success_rate) }),
-    h('td', { text: t.mean_steps.toFixed(2) }),
+    h('td', { 'data-field': 'success', text: percent(t.success_rate) }),
+    h('td', { text: fixed(t.mean_steps, 2) }),
     h('td', { class: 'digest', 'data-field': 'digest', text: t.digest }),
-    h('td', { 'data-field': 'ms-per-decision', text: t.ms_per_decision == null ? '—' : t.ms_per_decision.toFixed(2) })));
+    h('td', { 'data-field': 'ms-per-decision', text: fixed(t.ms_per_decision, 2) })));
 
 /** The batch in one sentence: trials, noise, base seed and each policy's success rate. */
 export const trialsText = (summary) =>
-  `${summary.policies[0].trials} trials at noise ${summary.noise.toFixed(3)} from seed ${summary.base_seed}: ` +
-  summary.policies.map((t) => `${policyLabel(t.policy)} ${pct(t.success_rate)}`).join(', ');
+  `${summary.policies[0].trials} trials at noise ${fixed(summary.noise, 3)} from seed ${summary.base_seed}: ` +
+  summary.policies.map((t) => `${policyLabel(t.policy)} ${percent(t.success_rate)}`).join(', ');
 
 /** A root action's mean return and visits, or a dash where the search has no such action. */
 function lookaheadCell(h, v) {
@@ -170,7 +167,7 @@ function lookaheadCell(h, v) {
 export function outcomeText(o) {
   const verdict = o.success ? 'success' : 'failure';
   const where = o.arrived ? 'believes it is at the goal' : 'stopped by the step cap';
-  return `${verdict}: ${where}; truly ${o.distance_to_goal_m.toFixed(2)} m from the goal after ${o.steps} decisions.`;
+  return `${verdict}: ${where}; truly ${metres(o.distance_to_goal_m, 2)} from the goal after ${o.steps} decisions.`;
 }
 
 /** A table with a head row of `columns`, an empty body and, if `captioned`, an empty caption. */

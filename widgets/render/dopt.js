@@ -1,5 +1,6 @@
 // Drawing for <d-optimality>: pure functions of plain data (the core's views) and a
 // builder (`svg` or `h` from base.js in the page, a string or tree builder under node).
+import { fixed, signed } from '../format.js';
 
 export const BRANCH_SHORT = { push_on: 'push on', close_loop: 'close the loop' };
 // The ellipse magnification is a "nice" number so that the stated scale reads easily.
@@ -15,21 +16,11 @@ const METRICS = [
   { key: 'e_opt', label: 'E-opt', digits: 3 },
 ];
 
-export const fmt = (x, digits) => x.toFixed(digits);
-/** A change with its sign; one that rounds to zero is "±0", never a rounding-noise "−0". */
-export function signed(x, digits) {
-  const magnitude = Math.abs(x).toFixed(digits);
-  if (Number(magnitude) === 0) return `±${magnitude}`;
-  return `${x > 0 ? '+' : '−'}${magnitude}`;
-}
-/** Four decimals, or four significant digits for a value they would print as 0.0000. */
-export const fmtSmall = (x) => (x !== 0 && Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
-
 /** A branch's figures in one sentence (the live region's and the announcements'). */
 export const describe = (view) =>
   `${BRANCH_SHORT[view.branch]}: log det ${signed(view.delta_log_det, 2)} nats, ` +
-  `Dopt ${fmt(view.d_opt_before, 2)} to ${fmt(view.d_opt_after, 2)}, ` +
-  `trajectory error ${fmt(view.error_before_m, 2)} to ${fmt(view.error_after_m, 2)} m.`;
+  `Dopt ${fixed(view.d_opt_before, 2)} to ${fixed(view.d_opt_after, 2)}, ` +
+  `trajectory error ${fixed(view.error_before_m, 2)} to ${fixed(view.error_after_m, 2)} m.`;
 
 /** The largest nice magnification that keeps every graph's largest ellipse within bounds. */
 export function ellipseScale(graphs) {
@@ -109,7 +100,7 @@ function barRow(h, label, metric, cells, digits, shown) {
     h('span', { class: 'track' }, h('span', {
       class: `fill ${which}`, style: { width: `${top > 0 ? Math.max(0, (100 * value) / top) : 0}%` },
     })),
-    h('span', { class: `num ${which}`, 'data-value': value, text: fmt(value, digits) }));
+    h('span', { class: `num ${which}`, 'data-value': value, text: fixed(value, digits) }));
   return h('div', { class: `dopt-metric metric-${metric}`, role: 'group', 'aria-label': label },
     h('span', { class: 'metric-name', text: label }),
     ...cells.map((c) => h('div', { class: `dopt-cell ${c.branch}${shown === c.branch ? ' shown' : ''}`, 'data-branch': c.branch },
@@ -169,15 +160,15 @@ export function workedExample(h, w) {
   const table = h('table', { class: 'dopt-chains' },
     h('thead', {}, h('tr', {}, ...['graph', 'free nodes', 'factors', 'log det Ω', 'Dopt'].map((t) => h('th', { scope: 'col', text: t })))),
     h('tbody', {},
-      ...w.chains.map((c) => row(`${c.steps}-step chain`, c.free_nodes, c.factors, fmt(c.log_det, 2), fmt(c.d_opt, 2))),
-      row(`${lc.steps}-step chain + 1 loop closure`, lc.steps, lc.steps + 1, fmt(lc.log_det_after, 2), fmt(lc.d_opt_after, 2))));
+      ...w.chains.map((c) => row(`${c.steps}-step chain`, c.free_nodes, c.factors, fixed(c.log_det, 2), fixed(c.d_opt, 2))),
+      row(`${lc.steps}-step chain + 1 loop closure`, lc.steps, lc.steps + 1, fixed(lc.log_det_after, 2), fixed(lc.d_opt_after, 2))));
   return [
     h('summary', { text: 'The chain table, recomputed on our seeded chains' }),
-    h('p', { text: `Per factor, σ = (0.05 m, 0.05 m, 0.03 rad): log det Ω_e = ${fmt(w.per_edge_log_det, 3)} nats.` }),
+    h('p', { text: `Per factor, σ = (0.05 m, 0.05 m, 0.03 rad): log det Ω_e = ${fixed(w.per_edge_log_det, 3)} nats.` }),
     table,
     h('p', {
-      text: `Closing 0 → ${lc.steps} with σθ = 0.02 adds ${fmt(lc.increment, 3)} nats (determinant lemma: ` +
-        `${fmt(lc.closed_form, 3)}). The chapter's 8.675 came from its own random chain.`,
+      text: `Closing 0 → ${lc.steps} with σθ = 0.02 adds ${fixed(lc.increment, 3)} nats (determinant lemma: ` +
+        `${fixed(lc.closed_form, 3)}). The chapter's 8.675 came from its own random chain.`,
     }),
   ];
 }

@@ -1,0 +1,83 @@
+// Drawing for <ablation-table>: pure functions of plain data (the core's ablation table)
+// and a builder (`h` from base.js in the page, a tree builder under node).
+import { fixed, percentOf, seconds } from '../format.js';
+
+/** The settings that differ from the chapter's run (`defaults`), for the caption. */
+export function settingsText(o, defaults) {
+  const parts = [];
+  if (o.windows !== defaults.windows) parts.push(o.windows ? 'with windows' : 'without windows');
+  if (o.inflation !== defaults.inflation) parts.push(`inflation ${o.inflation}`);
+  if (o.blacklist !== defaults.blacklist) parts.push(o.blacklist ? 'blacklist on' : 'blacklist off');
+  if (o.d_min_m !== defaults.d_min_m) parts.push(`d_min ${o.d_min_m} m`);
+  if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits} bits`);
+  if (o.split_cells !== defaults.split_cells) parts.push(`regions split over ${o.split_cells} cells`);
+  if (o.localization === 'slam') parts.push(`SLAM with odometry drift, w_G = ${o.w_g} for utility`);
+  return parts.join(', ');
+}
+
+const w = (h, sub) => [h('var', {}, 'w'), h('sub', {}, sub)];
+const detail = (h, ...parts) => h('span', { class: 'long' }, ...parts);
+const LABELS = {
+  lawnmower: (h) => ['lawnmower', detail(h, ' (scripted sweep)')],
+  nearest: (h) => ['nearest', detail(h, ' frontier (', ...w(h, 'I'), ' = 0)')],
+  utility: (h, w_c) => ['utility', detail(h, ' (', ...w(h, 'I'), ' = 1, ', ...w(h, 'C'), ` = ${w_c})`)],
+};
+
+/**
+ * The table's cells for one row, in the chapter's column order: each a list of children.
+ * A number's unit is a span of its own, which moves to the heading on phone widths
+ * (ablation-table.css); a distance no run reached is a dash.
+ */
+export function rowCells(h, row) {
+  const withUnit = (text, unit) => [text, h('span', { class: 'unit' }, unit)];
+  const distance = (m) => (m == null ? ['—'] : withUnit(fixed(m), ' m'));
+  return [
+    [`${row.reached} / ${row.runs}`],
+    distance(row.median_distance_to_target_m),
+    distance(row.mean_total_distance_m),
+    withUnit(fixed(row.mean_final_entropy_bits, 0), ' b'),
+    withUnit(percentOf(row.mean_cells_resolved), '%'),
+    [fixed(row.mean_bits_per_metre)],
+  ];
+}
+
+/** One row per policy, in the table's order, headed by the policy's label at the table's w_C. */
+export const tableRows = (h, table) => table.rows.map((row) =>
+  h('tr', { 'data-policy': row.policy },
+    h('th', { scope: 'row' }, LABELS[row.policy](h, table.w_c)),
+    rowCells(h, row).map((c) => h('td', {}, ...c))));
+
+/** The caption's children: seeds per policy, the table's w_C and `settings` (settingsText) if any. */
+export const captionParts = (h, table, settings) => [
+  `${table.runs.length / table.rows.length} seeds per policy at `,
+  h('var', {}, 'w'), h('sub', {}, 'C'), ` = ${table.w_c}`, settings ? `, ${settings}` : '',
+];
+
+/** The status line once a table has landed: its runs, the wall-clock time and the workers. */
+export const statusText = (runs, wallMs, workers) =>
+  `${runs} runs computed in ${seconds(wallMs)} in ${workers} Web Worker${workers > 1 ? 's' : ''}`;
+
+/** The chapter's H(m), the map's entropy, as the heading writes it. */
+const hm = (h) => ['final ', h('var', {}, 'H'), '(', h('var', {}, 'm'), ')'];
+
+/**
+ * The table's frame, built with `h`: a scrolling box holding the table, its (empty)
+ * caption, its head and its (empty) body. Each heading has a long form and a short one
+ * for phone widths (ablation-table.css picks).
+ */
+export function tableView(h) {
+  const caption = h('caption', {});
+  const body = h('tbody', {});
+  const head = [
+    ['policy', 'policy'],
+    ['runs reaching 4000 of 4800 bits', 'reach 4000 b'],
+    ['median distance to 4000 bits', 'median m to 4000 b'],
+    ['total distance', 'total m'],
+    [hm(h), [...hm(h), ' b']],
+    ['cells resolved', 'cells %'],
+    ['bits per metre', 'b/m'],
+  ].map(([long, short]) => [h('span', { class: 'long' }, long), h('span', { class: 'short', 'aria-hidden': 'true' }, short)]);
+  const table = h('table', { class: 'at-table' }, caption,
+    h('thead', {}, h('tr', {}, head.map((c) => h('th', { scope: 'col' }, c)))), body);
+  return { root: h('div', { class: 'at-scroll', tabindex: '0' }, table), table, caption, body };
+}
