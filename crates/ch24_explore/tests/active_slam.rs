@@ -7,7 +7,7 @@ use ch24_explore::digest::parse_golden;
 use ch24_explore::explore::{
     map_error_cells, slam_comparison, Config, Explorer, Localization, Policy, World, W_G_DEFAULT,
 };
-use common::readme_row;
+use common::docs_row;
 
 fn slam_run(seed: u64, w_g: f64) -> Explorer {
     Explorer::new(
@@ -112,7 +112,7 @@ fn a_graph_weight_closes_more_loops_with_lower_errors_over_ten_seeds() {
     // What it costs: more driving, every run still mapping 4000 bits.
     assert!(weighted.mean_total_distance_m > zero.mean_total_distance_m);
     assert_eq!(weighted.reached, 10);
-    // The README's table states these figures as the core computes them.
+    // docs/frontier-chaser.md's table states these figures as the core computes them.
     for row in &t.rows {
         let expected = vec![
             row.loop_closures.to_string(),
@@ -122,12 +122,12 @@ fn a_graph_weight_closes_more_loops_with_lower_errors_over_ten_seeds() {
             format!("{}/{}", row.reached, row.runs),
         ];
         assert_eq!(
-            readme_row(
+            docs_row(
                 &format!("{} |", row.w_g),
                 "## Active SLAM in the Frontier Chaser"
             ),
             expected,
-            "README row w_G = {}",
+            "docs row w_G = {}",
             row.w_g
         );
     }

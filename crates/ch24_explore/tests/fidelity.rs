@@ -128,10 +128,10 @@ fn every_figure_that_holds_keeps_holding_and_the_others_are_named() {
         );
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
-    // The README's table is this one.
-    let readme = include_str!("../../../README.md");
+    // docs/fidelity.md's table is this one.
+    let doc = include_str!("../../../docs/fidelity.md");
     for f in &figs {
         let row = f.markdown_row();
-        assert!(readme.contains(&row), "README should have the row {row}");
+        assert!(doc.contains(&row), "fidelity.md lacks the row {row}");
     }
 }

@@ -1,11 +1,12 @@
-//! The figures the README sets beside the chapter's are the ones the core
+//! The figures the docs set beside the chapter's are the ones the core
 //! computes: the Frontier Chaser's ablation table (seeds 1–10, w_C = 0.35),
 //! stopping table (utility, seed 1) and w_C example; the Disambiguation
 //! Detour's success rates, digests, alcove gain and flip noise, and exercise
 //! 7's table (both layouts, entropy-greedy and POMCP); the
-//! D-optimality scenario rows and loop-closure check. Each is checked as the
-//! README rounds it, so a change that moves a figure fails here until the
-//! README says so.
+//! D-optimality scenario rows and loop-closure check. Each is checked as
+//! docs/frontier-chaser.md, docs/disambiguation-detour.md and
+//! docs/d-optimality.md round it, so a change that moves a figure fails here
+//! until the document says so.
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
@@ -14,7 +15,7 @@ use ch24_explore::explore::{ablation, ablation_configured, AblationRow};
 use ch24_explore::explore::{Config, Explorer};
 
 mod common;
-use common::{readme_row, README};
+use common::{docs_row, DOCS};
 
 fn row_cells(row: &AblationRow) -> Vec<String> {
     let median = row
@@ -39,14 +40,14 @@ fn the_ablation_table_is_the_one_the_core_computes() {
         .iter()
         .zip(["lawnmower", "nearest frontier", "utility"])
     {
-        assert_eq!(readme_row(label, header), row_cells(row), "{label}");
+        assert_eq!(docs_row(label, header), row_cells(row), "{label}");
     }
     // Nearest frontier's stall, as the paragraph under the table counts it.
     let nearest = &table.rows[1];
     let stall = format!("({} of its {} steps)", nearest.stall_steps, nearest.steps);
     assert!(
-        README.replace('\n', " ").contains(&stall),
-        "README should say: {stall}"
+        DOCS.replace('\n', " ").contains(&stall),
+        "the docs should say: {stall}"
     );
 }
 
@@ -62,17 +63,17 @@ fn the_stopping_table_is_the_one_the_core_computes() {
             format!("{:.1} m", s.remaining_m),
             format!("{:.1} %", 100.0 * s.remaining_share),
         ];
-        assert_eq!(readme_row(&format!("{eps} |"), header), want, "ε = {eps}");
+        assert_eq!(docs_row(&format!("{eps} |"), header), want, "ε = {eps}");
     }
     let full = format!(
         "the full run with the floor off drives\n{:.1} m, clears {:.0} bits",
         curve.total_distance_m, curve.full_cleared_bits
     );
-    assert!(README.contains(&full), "README should say: {full}");
+    assert!(DOCS.contains(&full), "the docs should say: {full}");
 }
 
 #[test]
-fn the_w_c_example_flips_where_the_readme_says() {
+fn the_w_c_example_flips_where_the_docs_say() {
     // Seed 1, step 35: the runs at w_C = 0.9 and 1.0 are identical up to this
     // decision, which each scores over the same candidates and settles differently.
     let decision_at = |w_c: f64| {
@@ -99,8 +100,8 @@ fn the_w_c_example_flips_where_the_readme_says() {
         far.info_bits, far.cost_m, cheap.info_bits, cheap.cost_m
     );
     assert!(
-        README.replace('\n', " ").contains(&text),
-        "README should say: {text}"
+        DOCS.replace('\n', " ").contains(&text),
+        "the docs should say: {text}"
     );
 }
 
@@ -120,7 +121,7 @@ fn the_detour_figures_are_the_ones_the_core_computes() {
             format!("`{}`", s.digest),
         ];
         assert_eq!(
-            readme_row(label, "| policy | success | digest |"),
+            docs_row(label, "| policy | success | digest |"),
             want,
             "{label}"
         );
@@ -135,7 +136,7 @@ fn the_detour_figures_are_the_ones_the_core_computes() {
         "The alcove detour is worth {:.3} bits at the start; above noise ≈ {flip:.4}",
         alcove.info_bits
     );
-    assert!(README.contains(&text), "README should say: {text}");
+    assert!(DOCS.contains(&text), "the docs should say: {text}");
 }
 
 #[test]
@@ -160,7 +161,7 @@ fn the_exercise_7_table_is_the_one_the_core_computes() {
             ];
             // The last cell, milliseconds, is this machine's and not checked.
             let row = format!("{layout_label} | {label} |");
-            assert_eq!(readme_row(&row, header)[..4], want[..], "{row}");
+            assert_eq!(docs_row(&row, header)[..4], want[..], "{row}");
         }
     }
 }
@@ -179,14 +180,14 @@ fn the_d_optimality_figures_are_the_ones_the_core_computes() {
             format!("{:.2} → {:.2}", b.d_opt_before, b.d_opt_after),
             format!("{:.2} → {:.2} m", b.error_before_m, b.error_after_m),
         ];
-        assert_eq!(readme_row("| ours", after)[1..], want, "{after}");
+        assert_eq!(docs_row("| ours", after)[1..], want, "{after}");
     }
     let closure = worked_example(CHAIN_SEED).unwrap().loop_closure;
     let text = format!(
         "{:.2} / {:.2} (**+{:.3}** nats; determinant lemma {:.3})",
         closure.log_det_after, closure.d_opt_after, closure.increment, closure.closed_form
     );
-    assert!(README.contains(&text), "README should say: {text}");
+    assert!(DOCS.contains(&text), "the docs should say: {text}");
 }
 
 #[test]
@@ -207,7 +208,7 @@ fn the_exercise_6_table_is_the_one_the_core_computes() {
                 format!("split over {split} cells")
             };
             let label = format!("{}, {remedy} |", row.policy.as_str());
-            assert_eq!(readme_row(&label, header), row_cells(row), "{label}");
+            assert_eq!(docs_row(&label, header), row_cells(row), "{label}");
         }
     }
 }
