@@ -12,7 +12,7 @@ wasm-pack build crates/ch24_wasm --release --target web --mode no-install \
   cat dist.build.log >&2; exit 1; }
 rm -f dist.build.log dist/pkg/.gitignore
 # Binaryen's optimizer, from npm (package.json pins it), where wasm-pack would download it:
-# a tenth smaller a module, as fast (README, Budgets), every digest the same (the e2e tests).
+# a tenth smaller a module, as fast (docs/performance.md), every digest the same (the e2e tests).
 [ -x node_modules/.bin/wasm-opt ] || { echo "no node_modules/.bin/wasm-opt: run bash scripts/setup.sh (or npm ci)" >&2; exit 1; }
 node_modules/.bin/wasm-opt -O3 dist/pkg/ch24_wasm_bg.wasm -o dist/pkg/ch24_wasm_bg.wasm
 mkdir -p dist/widgets

@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Property tests draw from a fixed seed, so a commit passes or fails the same way
-# every time; the README's hunting command draws fresh worlds instead.
+# every time; the hunting command in docs/testing.md draws fresh worlds instead.
 export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-24}"
 
 log=$(mktemp -d)

@@ -49,7 +49,7 @@ test('moving w_C re-scores the same candidates, and past the crossover the choic
   expect(base.length).toBeGreaterThan(1);
   const flip = crossover(base, 0.35);
   expect(flip, 'the cost weight tips this decision somewhere in 0–2').not.toBeNull();
-  // Our apartment's crossover sits higher than the chapter's "about 0.9" (README, ablation).
+  // Our apartment's crossover sits higher than the chapter's "about 0.9" (docs/frontier-chaser.md).
   expect(flip.w).toBeGreaterThan(0.9);
   expect(base.find((r) => r.chosen).target).toBe(flip.before);
 

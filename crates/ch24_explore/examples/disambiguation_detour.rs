@@ -13,8 +13,9 @@
 //! entropy_greedy, goal_greedy, pomcp; default: the two depth-1 policies),
 //! `--layout chapter|two_away` (default chapter), `--json`, `--golden`,
 //! `--exercise-7` (entropy-greedy and POMCP on both layouts, 50 trials, as
-//! the README's table). Each policy row carries its success rate, mean
-//! decisions per trial (`mean_steps`) and wall-clock milliseconds per decision.
+//! the table in docs/disambiguation-detour.md). Each policy row carries its
+//! success rate, mean decisions per trial (`mean_steps`) and wall-clock
+//! milliseconds per decision.
 
 use ch24_explore::detour::{
     flip_noise, run_trials, start_candidates, CandidateScore, DetourConfig, LayoutName, Policy,

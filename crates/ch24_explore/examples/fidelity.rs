@@ -5,7 +5,7 @@
 //! ```text
 //! cargo run --release -p ch24_explore --example fidelity
 //! cargo run --release -p ch24_explore --example fidelity -- --json
-//! cargo run --release -p ch24_explore --example fidelity -- --markdown  # the README's table
+//! cargo run --release -p ch24_explore --example fidelity -- --markdown  # the table in docs/fidelity.md
 //! ```
 
 use ch24_explore::fidelity::{figures, number, Figure, Model};
