@@ -13,6 +13,7 @@ import { ChapterWidget, h, svg } from './base.js';
 import { runInPool, warmPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/dopt.js';
+import { g2oView } from './controls/dopt.js';
 import { fixed, fixedSmall, metres } from './format.js';
 
 const { BRANCH_SHORT, describe } = paint;
@@ -269,7 +270,7 @@ export class DOptimality extends ChapterWidget {
   }
 
   buildG2o() {
-    const view = paint.g2oView(h, svg);
+    const view = g2oView(h, svg);
     Object.assign(this, { g2oOut: view.out, g2oShape: view.shape, g2oFigure: view.figure });
     // A file goes straight to the reader: laying out a 200 KB file in the text area
     // alone would hold the page for a quarter of a second.

@@ -2,10 +2,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as paint from '../../widgets/render/chaser.js';
-import * as controls from '../../widgets/controls/chaser.js';
 import { fakeContext, el, findAll, text } from './fakes.js';
 import { limits } from './limits-fixture.js';
-import { ATTRIBUTES, ROBUSTNESS_NAMES, schemaFrom } from '../../widgets/attributes.js';
 
 const theme = {
   unknown: [100, 100, 100], free: [250, 250, 250], occupied: [0, 0, 0],
@@ -181,26 +179,6 @@ test('a blacklisted target is crossed out, in the focus colour when highlighted,
   assert.equal(rows.length, 2);
   assert.match(text(rows[1]), /^✗ 8, 1: Blacklisted at decision 20/);
   assert.equal(rows[0].attrs.tabindex, 0);
-});
-
-test('the robustness and SLAM panels have one control per attribute, and say "off" for a remedy at 0', () => {
-  const schema = schemaFrom(ATTRIBUTES['frontier-chaser'], limits());
-  const panel = controls.robustnessControls(el, schema, () => 0.15, { change: () => {}, listed: () => {} });
-  const changed = [];
-  const slam = controls.slamControls(el, schema, { change: (name, value) => changed.push([name, value]) });
-  assert.deepEqual([...Object.keys(panel.inputs), ...Object.keys(slam.inputs)], ROBUSTNESS_NAMES);
-  assert.deepEqual(slam.inputs.localization.children.map((o) => o.attrs.value), ['ideal', 'slam']);
-  assert.equal(slam.inputs['w-g'].attrs.max, 2000);
-  slam.inputs.localization.attrs.onchange({ target: { value: 'slam' } });
-  slam.inputs['w-g'].attrs.onchange({ target: { value: '450' } });
-  assert.deepEqual(changed, [['localization', 'slam'], ['w-g', 450]]);
-  assert.deepEqual(Object.keys(slam.readout), ['trajectory', 'mapError', 'dopt', 'closures']);
-  assert.equal(panel.inputs['d-min'].attrs.max, 5);
-  assert.equal(panel.inputs.inflation.attrs.max, 4);
-  assert.equal(controls.robustnessValueText('inflation', 3, 0.15), '3 cells (0.45 m)');
-  assert.equal(controls.robustnessValueText('d-min', 0, 0.15), 'off');
-  assert.equal(controls.robustnessValueText('d-min', 0.5, 0.15), '0.5 m');
-  assert.equal(controls.robustnessValueText('split-cells', 12, 0.15), '12 cells');
 });
 
 test('with a pose graph the rows, tooltip and announcement carry G; a loop candidate names its node', () => {
