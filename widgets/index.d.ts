@@ -17,8 +17,25 @@ import type { BranchSummary } from './generated/BranchSummary';
 import type { Branch } from './generated/Branch';
 import type { SlamSummary } from './generated/SlamSummary';
 import type { Localization } from './generated/Localization';
+import type { Listed } from './generated/Listed';
+import type { TracePoint } from './generated/TracePoint';
+import type { StoppingChart } from './generated/StoppingChart';
+import type { Ablation } from './generated/Ablation';
+import type { AblationRow } from './generated/AblationRow';
+import type { AblationRun } from './generated/AblationRun';
+import type { StepRecord } from './generated/StepRecord';
+import type { Sigmas } from './generated/Sigmas';
+import type { Criteria } from './generated/Criteria';
+import type { Pose2 } from './generated/Pose2';
+import type { EdgeView } from './generated/EdgeView';
+import type { CovarianceEllipse } from './generated/CovarianceEllipse';
+import type { LoopClosure } from './generated/LoopClosure';
 
-export type { Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary, BranchSummary, Branch, SlamSummary, Localization };
+export type {
+  Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary,
+  BranchSummary, Branch, SlamSummary, Localization, Listed, TracePoint, StoppingChart, Ablation, AblationRow, AblationRun,
+  StepRecord, Sigmas, Criteria, Pose2, EdgeView, CovarianceEllipse, LoopClosure,
+};
 
 /** Events of `ChapterWidget`: name → event (listen with addEventListener). */
 export interface ChapterWidgetEvents {
@@ -53,6 +70,65 @@ export type FrontierCandidate = Candidate & { chosen: boolean };
 /** The current decision: the core's, with its candidates marked and its ordinal. */
 export type FrontierDecision = Omit<Decision, 'candidates'> & { candidates: FrontierCandidate[]; number: number };
 
+/**
+ * The pose graph under the chaser's map (`ExplorationRun.graph()`), in metres, flat for
+ * drawing: `[x, y, θ]` per node, `[from, to, kind]` per factor (kind 0 odometry, 1 loop closure).
+ */
+export interface ChaserGraph {
+  nodes: number[];
+  truth: number[];
+  factors: number[];
+  /** `[x, y]` of the true pose at every scan, flat. */
+  true_path: number[];
+  true_pose: [number, number, number];
+}
+
+/**
+ * The wasm handle of one exploration run (ch24_wasm's `ExplorationRun`): what a page
+ * script may read from it. Stepping it directly bypasses the widget's drawing.
+ */
+export interface ExplorationRun {
+  readonly width: number;
+  readonly height: number;
+  /** Cell edge, metres. */
+  readonly resolution: number;
+  readonly seed: number;
+  readonly policy: Policy;
+  readonly wC: number;
+  step(): boolean;
+  stepMany(n: number): number;
+  decide(): FrontierDecision | null;
+  lastDecision(): FrontierDecision | null;
+  runToEnd(): ExplorationSummary;
+  summary(): ExplorationSummary;
+  digest(): string;
+  slamReadouts(): SlamSummary | null;
+  graph(): ChaserGraph | null;
+  blacklisted(): Listed[];
+  /** Address of the log odds (f64, row-major `y * width + x`) in the module's memory. */
+  logOddsPtr(): number;
+  cellCount(): number;
+  /** The classification thresholds `[free_below, occupied_above]` on p. */
+  thresholds(): number[];
+  /** Metres and radians. */
+  pose(): { x: number; y: number; heading: number };
+  robotCell(): Uint32Array;
+  /** The remaining path, next cell first, flat `[x0, y0, x1, y1, …]`. */
+  path(): Uint32Array;
+  frontierCells(): Uint32Array;
+  frontierRegions(): Uint32Array;
+  traceFrom(start: number): TracePoint[];
+  traceLength(): number;
+  /** Undefined while running. */
+  stopReason(): StopReason | undefined;
+  isDone(): boolean;
+  distanceM(): number;
+  steps(): number;
+  decisions(): number;
+  stallSteps(): number;
+  initialEntropyBits(): number;
+}
+
 /** Events of `FrontierChaser`: name → event (listen with addEventListener). */
 export interface FrontierChaserEvents {
   decision: CustomEvent<{ candidates: FrontierCandidate[]; chosen: number | null }>;
@@ -72,22 +148,10 @@ export declare class FrontierChaser extends ChapterWidget {
   step(n?: number): Promise<number>;
   startRun(): void;
   /** The underlying wasm handle (read from it; stepping it directly bypasses the drawing). */
-  readonly run: unknown;
+  readonly run: ExplorationRun;
   /** The blacklisted targets of the current run, as drawn (empty when the blacklist is off). */
   readonly listed: Listed[];
 }
-
-/** A target the blacklist gave up, and why (the core's `Listed`). */
-export interface Listed {
-  target: [number, number];
-  /** The decision, counted from 1, that listed it. */
-  decision: number;
-  /** Decisions in a row it was chosen. */
-  choices: number;
-  /** Cells the known map grew by meanwhile (negative if it shrank). */
-  grew_cells: number;
-}
-
 
 /** Events of `StoppingCurve`: name → event (listen with addEventListener). */
 export interface StoppingCurveEvents {
@@ -98,14 +162,28 @@ export interface StoppingCurveEvents {
 export declare class StoppingCurve extends ChapterWidget {
   /** Where the gain-per-cost floor at the current ε stops the run. */
   readonly stop: StopPoint | null;
-  /** The core's stoppingCurve result: points, decisions, bands. */
-  readonly chart: unknown;
+  /** The core's stoppingCurve result: points, decisions, bands; null before it arrives. */
+  readonly chart: StoppingChart | null;
+}
+
+/** A table as the widget shows it: the core's, with the robustness settings it was computed at. */
+export type LiveAblation = Ablation & { options: Robustness };
+
+/** One computed table and its timings (the `computed` event's detail, what `nextTable` resolves). */
+export interface ComputedTable {
+  w_c: number;
+  options: Robustness;
+  /** The longest time one share of its runs took in its worker, in milliseconds. */
+  ms: number;
+  /** From the request to the table, in milliseconds. */
+  wallMs: number;
+  table: LiveAblation;
 }
 
 /** Events of `AblationTable`: name → event (listen with addEventListener). */
 export interface AblationTableEvents {
   computing: CustomEvent<{ w_c: number }>;
-  computed: CustomEvent<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
+  computed: CustomEvent<ComputedTable>;
 }
 
 /**
@@ -113,11 +191,10 @@ export interface AblationTableEvents {
  * w-c and robustness attributes (without `for`, its own `w-c`, `seeds` and robustness attributes).
  */
 export declare class AblationTable extends ChapterWidget {
-  /** Resolves with the next table to be computed. */
   /** The next table computed; with `w_c` (and `options`), the next one computed for those settings. */
-  nextTable(w_c?: number, options?: Partial<Robustness>): Promise<{ w_c: number; options: Robustness; ms: number; wallMs: number; table: unknown }>;
-  /** The last table: rows per policy and runs (each an ExplorationSummary with more fields). */
-  readonly table: { rows: unknown[]; runs: unknown[] } | null;
+  nextTable(w_c?: number, options?: Partial<Robustness>): Promise<ComputedTable>;
+  /** The last table: rows per policy and runs (each a run's summary and step counts). */
+  readonly table: LiveAblation | null;
   /** The longest time one share of the last table's runs took in its worker, in milliseconds. */
   readonly ms: number | null;
 }
@@ -135,7 +212,7 @@ export interface DetourTrials {
 
 /** Events of `DisambiguationDetour`: name → event (listen with addEventListener). */
 export interface DisambiguationDetourEvents {
-  step: CustomEvent<Record<string, unknown>>;
+  step: CustomEvent<StepRecord>;
   done: CustomEvent<{ success: boolean; distance_to_goal_m: number }>;
 }
 
@@ -148,17 +225,48 @@ export declare class DisambiguationDetour extends ChapterWidget {
 
 
 
+/** A pose-graph node for drawing: where the graph puts it and where it really was. */
+export interface DOptNode {
+  id: number;
+  estimate: Pose2;
+  truth: Pose2;
+  /** Before optimisation (a branch's nodes only). */
+  dead_reckoning?: Pose2;
+}
+
+/** A pose graph ready to draw: nodes, edges by kind, 1σ position ellipses (the gauge's unused). */
+export interface DOptGraph {
+  gauge: number;
+  nodes: DOptNode[];
+  edges: EdgeView[];
+  ellipses: CovarianceEllipse[];
+  criteria: Criteria;
+  /** RMS position error (m) of the estimates against the truth. */
+  error_m: number;
+}
+
+/** A branch as the widget previews or takes it: the example's summary, both criteria, the graph. */
+export type DOptBranchView = BranchSummary & {
+  branch: Branch;
+  before: Criteria;
+  after: Criteria;
+  loop_closure: LoopClosure | null;
+  optimizer_iterations: number;
+  graph: DOptGraph;
+};
+
 /** Events of `DOptimality`: name → event (listen with addEventListener). */
 export interface DOptimalityEvents {
-  branch: CustomEvent<{ branch: Branch | 'none'; view: unknown }>;
+  /** `view` is null back at the decision point. */
+  branch: CustomEvent<{ branch: Branch | 'none'; view: DOptBranchView | null }>;
 }
 
 /** `<d-optimality seed odometry-sigma odometry-sigma-theta loop-sigma loop-sigma-theta branch>` */
 export declare class DOptimality extends ChapterWidget {
-  preview(branch: Branch): BranchSummary;
-  take(branch: Branch | 'none'): BranchSummary | null;
+  preview(branch: Branch): DOptBranchView;
+  take(branch: Branch | 'none'): DOptBranchView | null;
   /** The native `d_optimality --json` scenario object. */
-  scenario(): { seed: number; odometry_sigma: unknown; loop_closure_sigma: unknown; push_on: BranchSummary; close_loop: BranchSummary };
+  scenario(): { seed: number; odometry_sigma: Sigmas; loop_closure_sigma: Sigmas; push_on: BranchSummary; close_loop: BranchSummary };
   /**
    * Draws a g2o pose graph and computes its criteria in a worker (the fields of
    * `d_optimality --g2o FILE --json`); null when the file is refused (the widget shows
@@ -167,15 +275,8 @@ export declare class DOptimality extends ChapterWidget {
   loadG2o(text: string, name?: string): Promise<G2oCriteria | null>;
 }
 
-/** The criteria of a g2o graph, gauge = its first vertex. */
-export interface G2oCriteria {
-  nodes: number;
-  edges: number;
-  log_det: number;
-  d_opt: number;
-  a_opt: number;
-  e_opt: number;
-}
+/** The criteria of a g2o graph, gauge = its first vertex, with its vertex and edge counts. */
+export type G2oCriteria = Omit<Criteria, 'dim'> & { nodes: number; edges: number };
 
 /** `<reference-run seed steps>`: the determinism harness's seeded run and its digest. */
 export declare class ReferenceRun extends ChapterWidget {
