@@ -1,26 +1,35 @@
-//! Shared by the integration tests: the property tests' case counts, and the
-//! figure documents' tables as the figure tests read them. (Each test crate
-//! uses part.)
+//! Shared by the integration tests: the property tests' case counts, the
+//! figure documents' tables as the figure tests read them, the golden files,
+//! and the fidelity check. (Each widget's test binary uses part.)
 #![allow(dead_code)]
 
-use proptest::test_runner::Config;
+use ch24_explore::fidelity::{figures_of, Groups, Model};
+use proptest::test_runner::{Config, FileFailurePersistence};
 
 /// `cases` cases unless `PROPTEST_CASES` says otherwise. The rest comes from
 /// proptest's defaults, which read the environment: `PROPTEST_RNG_SEED`
 /// fixes the draw (the test command sets it, so a commit passes or fails the
 /// same way every time), and hunting raises `PROPTEST_CASES` (see
 /// docs/testing.md).
+///
+/// Failures are kept beside the test's source file, in
+/// `NAME.proptest-regressions` (proptest's default would look for a `main.rs`
+/// above the file and find the widget's own, so every widget's `properties.rs`
+/// would share `tests/proptest-regressions/properties.txt`).
 pub fn cases(cases: u32) -> Config {
     let mut c = Config::default();
     if std::env::var_os("PROPTEST_CASES").is_none() {
         c.cases = cases;
     }
+    c.failure_persistence = Some(Box::new(FileFailurePersistence::WithSource(
+        "proptest-regressions",
+    )));
     c
 }
 
 /// The documents that set our figures beside the chapter's, one after the
-/// other, as the figure tests check them (the fidelity table is read by
-/// `tests/fidelity.rs` from docs/fidelity.md).
+/// other, as the figure tests check them (the fidelity table is read by each
+/// widget's `fidelity.rs` from docs/fidelity.md).
 pub const DOCS: &str = concat!(
     include_str!("../../../../docs/frontier-chaser.md"),
     include_str!("../../../../docs/disambiguation-detour.md"),
@@ -43,4 +52,77 @@ pub fn docs_row(label: &str, after: &str) -> Vec<String> {
         .skip(1)
         .map(|cell| cell.split(" (").next().unwrap().trim().to_string())
         .collect()
+}
+
+/// The `(name, digest)` entries of `tests/golden/{file}.txt` (the wasm build
+/// checks the same files).
+pub fn golden(file: &str) -> Vec<(String, String)> {
+    let path = format!(
+        "{}/../../tests/golden/{file}.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let entries = ch24_explore::digest::parse_golden(&text);
+    assert!(!entries.is_empty(), "no digests in {path}");
+    entries
+}
+
+/// The value of `key` (written with its `=`) in a golden entry's name such as
+/// `detour/policy=entropy_greedy/trials=200/noise=0.1`; `None` when absent.
+pub fn maybe_field<'a>(name: &'a str, key: &str) -> Option<&'a str> {
+    name.split('/').find_map(|part| part.strip_prefix(key))
+}
+
+/// [`maybe_field`] for a field the entry must have.
+pub fn field<'a>(name: &'a str, key: &str) -> &'a str {
+    maybe_field(name, key).unwrap_or_else(|| panic!("{name} has no {key}"))
+}
+
+/// No group of the fidelity table: switch on a widget's with `..NO_GROUPS`.
+pub const NO_GROUPS: Groups = Groups {
+    ablation: false,
+    crossover: false,
+    stopping: false,
+    completeness: false,
+    detour: false,
+    d_opt: false,
+};
+
+/// The fidelity table's figures of `groups` as an exact regression test: the
+/// runs are seeded, so every figure that holds must keep holding, the ones
+/// that do not are exactly those `not_holding` names (each name must be a
+/// figure), and `document` carries every row as the table prints it.
+pub fn check_fidelity(groups: Groups, not_holding: &[&str], document: &str) {
+    let figs = figures_of(&Model::default(), groups).unwrap();
+    assert!(!figs.is_empty(), "no figures in {groups:?}");
+    let mut wrong = Vec::new();
+    for f in &figs {
+        let listed = not_holding.contains(&f.figure.as_str());
+        if f.holds == listed {
+            wrong.push(format!(
+                "{}: chapter {}, ours {}, band [{}, {}], holds {} but listed as {}",
+                f.figure,
+                f.chapter,
+                f.ours,
+                f.low,
+                f.high,
+                f.holds,
+                if listed { "not holding" } else { "holding" }
+            ));
+        }
+    }
+    for name in not_holding {
+        assert!(
+            figs.iter().any(|f| f.figure == *name),
+            "no figure named {name:?}"
+        );
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    for f in &figs {
+        let row = f.markdown_row();
+        assert!(
+            document.contains(&row),
+            "the document should have the row {row}"
+        );
+    }
 }

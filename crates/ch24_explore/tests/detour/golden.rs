@@ -1,24 +1,12 @@
 //! The seeded trial batches reproduce the digests in `tests/golden/detour.txt`
 //! (the wasm build is checked against the same file).
 
+use crate::common::{field, golden, maybe_field};
 use ch24_explore::detour::{run_trials, DetourConfig, LayoutName, Policy, DEFAULT_BASE_SEED};
-use ch24_explore::digest::parse_golden;
-
-/// Reads a `key=value` field out of a name like
-/// `detour/policy=entropy_greedy/trials=200/noise=0.1`; `None` when absent.
-fn maybe_field<'a>(name: &'a str, key: &str) -> Option<&'a str> {
-    name.split('/').find_map(|part| part.strip_prefix(key))
-}
-
-fn field<'a>(name: &'a str, key: &str) -> &'a str {
-    maybe_field(name, key).unwrap_or_else(|| panic!("{name} has no {key}"))
-}
 
 #[test]
 fn detour_batches_match_the_golden_digests() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/golden/detour.txt");
-    let text = std::fs::read_to_string(path).expect("tests/golden/detour.txt");
-    let entries = parse_golden(&text);
+    let entries = golden("detour");
     assert_eq!(
         entries.len(),
         7,

@@ -1,14 +1,12 @@
 //! Property tests of the active-localization scorer: mutual information is
 //! never negative, whatever the belief and the detector noise.
 
-mod common;
-
 use ch24_explore::detour::Belief;
 use ch24_explore::detour::{score_candidates, DetourConfig, Model};
 use proptest::prelude::*;
 
 proptest! {
-    #![proptest_config(common::cases(64))]
+    #![proptest_config(crate::common::cases(64))]
 
     #[test]
     fn information_is_never_negative_at_any_noise(noise in 0.0f64..=0.5) {
@@ -36,7 +34,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(common::cases(64))]
+    #![proptest_config(crate::common::cases(64))]
 
     #[test]
     fn prediction_away_from_the_walls_never_sharpens_the_belief(

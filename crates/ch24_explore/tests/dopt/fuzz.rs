@@ -2,8 +2,6 @@
 //! answer with a value or an error, never a panic. (The Frontier Chaser's parsers
 //! and explorer configuration have their own property tests beside the engine.)
 
-mod common;
-
 use ch24_explore::detour::{run_trials, DetourConfig, Policy};
 use ch24_explore::detour::{Corridor, CorridorLayout};
 use ch24_explore::dopt::criteria;
@@ -42,7 +40,7 @@ fn g2o_text() -> impl Strategy<Value = String> {
 }
 
 proptest! {
-    #![proptest_config(common::cases(200))]
+    #![proptest_config(crate::common::cases(200))]
 
     #[test]
     fn g2o_reader_never_panics(text in g2o_text()) {

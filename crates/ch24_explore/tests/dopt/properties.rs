@@ -1,7 +1,5 @@
 //! Property tests of the pose graph's information matrix and criteria.
 
-mod common;
-
 use ch24_explore::dopt::Pose2;
 use ch24_explore::dopt::{a_opt_from, e_opt_from, information_factor_with, FactorMethod};
 use ch24_explore::dopt::{approximate_minimum_degree, factor_blocks};
@@ -62,7 +60,7 @@ fn random_graph(seed: u64, free: usize, extra: usize) -> PoseGraph {
 }
 
 proptest! {
-    #![proptest_config(common::cases(32))]
+    #![proptest_config(crate::common::cases(32))]
 
     #[test]
     fn tree_identity_holds_for_random_trees(seed in any::<u64>(), free in 1usize..25) {

@@ -1,13 +1,10 @@
 //! Active SLAM in the Frontier Chaser: drift, the pose graph under the map,
 //! the graph term `w_G·Δ`, and what it buys over seeds 1–10.
 
-mod common;
-
-use ch24_explore::digest::parse_golden;
+use crate::common::{docs_row, field, golden};
 use ch24_explore::explore::{
     map_error_cells, slam_comparison, Config, Explorer, Localization, Policy, World, W_G_DEFAULT,
 };
-use common::docs_row;
 
 fn slam_run(seed: u64, w_g: f64) -> Explorer {
     Explorer::new(
@@ -135,22 +132,15 @@ fn a_graph_weight_closes_more_loops_with_lower_errors_over_ten_seeds() {
 
 #[test]
 fn slam_runs_match_golden_digests() {
-    let path = format!("{}/../../tests/golden/slam.txt", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let entries = parse_golden(&text);
+    let entries = golden("slam");
     assert_eq!(entries.len(), 4, "seeds 1–2 × w_G ∈ {{0, default}}");
     for (name, expected) in entries {
-        let field = |k: &str| {
-            name.split('/')
-                .find_map(|p| p.strip_prefix(k))
-                .unwrap_or_else(|| panic!("{name}: no {k}"))
-        };
         assert_eq!(
-            Localization::parse(field("localization=")),
+            Localization::parse(field(&name, "localization=")),
             Ok(Localization::Slam)
         );
-        let seed: u64 = field("seed=").parse().unwrap();
-        let w_g: f64 = field("w_g=").parse().unwrap();
+        let seed: u64 = field(&name, "seed=").parse().unwrap();
+        let w_g: f64 = field(&name, "w_g=").parse().unwrap();
         assert_eq!(slam_run(seed, w_g).run_to_end().digest, expected, "{name}");
     }
 }

@@ -1,12 +1,20 @@
-//! The fidelity table (`examples/fidelity.rs`) as an exact regression test:
-//! the runs are seeded, so every figure that holds must keep holding, and the
-//! figures that do not hold are named here, each with the reason in one
-//! sentence. A change that makes one of them hold fails too, until it is
-//! taken off the list.
+//! The fidelity table's Frontier Chaser rows (`examples/fidelity.rs`) as an
+//! exact regression test: the runs are seeded, so every figure that holds must
+//! keep holding, and the figures that do not hold are named here, each with
+//! the reason in one sentence. A change that makes one of them hold fails too,
+//! until it is taken off the list.
 
+use crate::common::check_fidelity;
 use ch24_explore::explore::Config;
 use ch24_explore::explore::Policy;
-use ch24_explore::fidelity::{figures, Model, W_C};
+use ch24_explore::fidelity::{Groups, Model, W_C};
+
+/// The Frontier Chaser's groups of the table.
+const EXPLORE: Groups = Groups {
+    detour: false,
+    d_opt: false,
+    ..Groups::ALL
+};
 
 /// The figures our model does not reproduce, and why.
 const NOT_HOLDING: [(&str, &str); 18] = [
@@ -103,35 +111,15 @@ fn the_fidelity_runs_are_the_widgets_runs() {
 
 #[test]
 fn every_figure_that_holds_keeps_holding_and_the_others_are_named() {
-    let figs = figures(&Model::default()).unwrap();
-    let mut wrong = Vec::new();
-    for f in &figs {
-        let listed = NOT_HOLDING.iter().any(|(name, _)| *name == f.figure)
-            || ALSO_NOT_HOLDING.contains(&f.figure.as_str());
-        if f.holds == listed {
-            wrong.push(format!(
-                "{}: chapter {}, ours {}, band [{}, {}], holds {} but listed as {}",
-                f.figure,
-                f.chapter,
-                f.ours,
-                f.low,
-                f.high,
-                f.holds,
-                if listed { "not holding" } else { "holding" }
-            ));
-        }
-    }
-    for (name, _) in NOT_HOLDING {
-        assert!(
-            figs.iter().any(|f| f.figure == name),
-            "no figure named {name:?}"
-        );
-    }
-    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    let not_holding: Vec<&str> = NOT_HOLDING
+        .iter()
+        .map(|(name, _)| *name)
+        .chain(ALSO_NOT_HOLDING)
+        .collect();
     // docs/fidelity.md's table is this one.
-    let doc = include_str!("../../../docs/fidelity.md");
-    for f in &figs {
-        let row = f.markdown_row();
-        assert!(doc.contains(&row), "fidelity.md lacks the row {row}");
-    }
+    check_fidelity(
+        EXPLORE,
+        &not_holding,
+        include_str!("../../../../docs/fidelity.md"),
+    );
 }

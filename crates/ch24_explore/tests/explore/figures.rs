@@ -1,12 +1,8 @@
-//! The figures the docs set beside the chapter's are the ones the core
-//! computes: the Frontier Chaser's ablation table (seeds 1–10, w_C = 0.35),
-//! stopping table (utility, seed 1) and w_C example; the Disambiguation
-//! Detour's success rates, digests, alcove gain and flip noise, and exercise
-//! 7's table (both layouts, entropy-greedy and POMCP); the
-//! D-optimality scenario rows and loop-closure check. Each is checked as
-//! docs/frontier-chaser.md, docs/disambiguation-detour.md and
-//! docs/d-optimality.md round it, so a change that moves a figure fails here
-//! until the document says so.
+//! The Frontier Chaser's figures docs/frontier-chaser.md sets beside the
+//! chapter's are the ones the core computes: the ablation table (seeds 1–10,
+//! w_C = 0.35), the stopping table (utility, seed 1), the w_C example and
+//! exercise 6's table. Each is checked as the document rounds it, so a change
+//! that moves a figure fails here until the document says so.
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
@@ -14,8 +10,7 @@ use ch24_explore::explore::World;
 use ch24_explore::explore::{ablation, ablation_configured, AblationRow};
 use ch24_explore::explore::{Config, Explorer};
 
-mod common;
-use common::{docs_row, DOCS};
+use crate::common::{docs_row, DOCS};
 
 fn row_cells(row: &AblationRow) -> Vec<String> {
     let median = row
@@ -103,91 +98,6 @@ fn the_w_c_example_flips_where_the_docs_say() {
         DOCS.replace('\n', " ").contains(&text),
         "the docs should say: {text}"
     );
-}
-
-#[test]
-fn the_detour_figures_are_the_ones_the_core_computes() {
-    use ch24_explore::detour::{
-        flip_noise, run_trials, start_candidates, DetourConfig, Policy, DEFAULT_BASE_SEED,
-    };
-    let config = DetourConfig::with_noise(0.1);
-    for (policy, label) in [
-        (Policy::EntropyGreedy, "entropy-greedy"),
-        (Policy::GoalGreedy, "goal-greedy"),
-    ] {
-        let s = run_trials(&config, 200, policy, DEFAULT_BASE_SEED).unwrap();
-        let want = vec![
-            format!("{:.1} %", 100.0 * s.success_rate),
-            format!("`{}`", s.digest),
-        ];
-        assert_eq!(
-            docs_row(label, "| policy | success | digest |"),
-            want,
-            "{label}"
-        );
-    }
-    let alcove = start_candidates(&config)
-        .unwrap()
-        .into_iter()
-        .find(|c| c.name == "alcove_detour")
-        .unwrap();
-    let flip = flip_noise(&config).unwrap().unwrap();
-    let text = format!(
-        "The alcove detour is worth {:.3} bits at the start; above noise ≈ {flip:.4}",
-        alcove.info_bits
-    );
-    assert!(DOCS.contains(&text), "the docs should say: {text}");
-}
-
-#[test]
-fn the_exercise_7_table_is_the_one_the_core_computes() {
-    use ch24_explore::detour::{run_trials, DetourConfig, LayoutName, Policy, DEFAULT_BASE_SEED};
-    let header = "| layout | policy | success | decisions per trial | digest |";
-    for (layout, layout_label) in [
-        (LayoutName::Chapter, "chapter"),
-        (LayoutName::TwoAway, "two-away"),
-    ] {
-        for (policy, label) in [
-            (Policy::EntropyGreedy, "entropy-greedy"),
-            (Policy::Pomcp, "POMCP"),
-        ] {
-            let config = DetourConfig::with_layout(layout, 0.1);
-            let s = run_trials(&config, 50, policy, DEFAULT_BASE_SEED).unwrap();
-            let want = [
-                label.to_string(),
-                format!("{:.1} %", 100.0 * s.success_rate),
-                format!("{:.2}", s.mean_steps),
-                format!("`{}`", s.digest),
-            ];
-            // The last cell, milliseconds, is this machine's and not checked.
-            let row = format!("{layout_label} | {label} |");
-            assert_eq!(docs_row(&row, header)[..4], want[..], "{row}");
-        }
-    }
-}
-
-#[test]
-fn the_d_optimality_figures_are_the_ones_the_core_computes() {
-    use ch24_explore::dopt::{worked_example, Scenario, ScenarioConfig, CHAIN_SEED};
-    let s = Scenario::run(&ScenarioConfig::default()).unwrap();
-    for (branch, after) in [
-        (&s.push_on, "| push on |"),
-        (&s.close_loop, "| close the loop |"),
-    ] {
-        let b = branch.summary();
-        let want = [
-            format!("+{:.2}", b.delta_log_det),
-            format!("{:.2} → {:.2}", b.d_opt_before, b.d_opt_after),
-            format!("{:.2} → {:.2} m", b.error_before_m, b.error_after_m),
-        ];
-        assert_eq!(docs_row("| ours", after)[1..], want, "{after}");
-    }
-    let closure = worked_example(CHAIN_SEED).unwrap().loop_closure;
-    let text = format!(
-        "{:.2} / {:.2} (**+{:.3}** nats; determinant lemma {:.3})",
-        closure.log_det_after, closure.d_opt_after, closure.increment, closure.closed_form
-    );
-    assert!(DOCS.contains(&text), "the docs should say: {text}");
 }
 
 #[test]

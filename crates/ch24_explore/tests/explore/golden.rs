@@ -1,25 +1,14 @@
 //! The Frontier Chaser's seeded runs reproduce the digests in
 //! `tests/golden/explore.txt` (the wasm build checks the same file).
 
-use ch24_explore::digest::parse_golden;
+use crate::common::{field, golden};
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
 use ch24_explore::explore::{Config, Explorer, Robustness};
 
-fn field<'a>(name: &'a str, key: &str) -> &'a str {
-    name.split('/')
-        .find_map(|p| p.strip_prefix(key))
-        .unwrap_or_else(|| panic!("{name}: no {key}"))
-}
-
 #[test]
 fn explore_runs_match_golden_digests() {
-    let path = format!(
-        "{}/../../tests/golden/explore.txt",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let entries = parse_golden(&text);
+    let entries = golden("explore");
     assert_eq!(entries.len(), 9, "three policies × seeds 1–3");
     for (name, expected) in entries {
         let policy = Policy::parse(field(&name, "policy=")).unwrap();
@@ -34,12 +23,7 @@ fn explore_runs_match_golden_digests() {
 
 #[test]
 fn failure_mode_and_remedy_runs_match_golden_digests() {
-    let path = format!(
-        "{}/../../tests/golden/robustness.txt",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let entries = parse_golden(&text);
+    let entries = golden("robustness");
     assert_eq!(
         entries.len(),
         7,

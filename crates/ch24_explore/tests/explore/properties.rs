@@ -1,8 +1,6 @@
 //! Property tests on random floorplans, and the completeness argument with an
 //! ideal sensor.
 
-mod common;
-
 use ch24_explore::explore::detect_frontiers;
 use ch24_explore::explore::NavField;
 use ch24_explore::explore::Policy;
@@ -71,7 +69,7 @@ fn ideal(policy: Policy) -> Config {
 }
 
 proptest! {
-    #![proptest_config(common::cases(32))]
+    #![proptest_config(crate::common::cases(32))]
 
     #[test]
     fn random_floorplans_never_panic_and_frontiers_are_frontiers(
