@@ -4,7 +4,10 @@
 #![allow(dead_code)]
 
 use ch24_explore::fidelity::{figures_of, Groups, Model};
-use proptest::test_runner::{Config, FileFailurePersistence};
+use proptest::strategy::Strategy;
+use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
+use std::cell::RefCell;
+use std::collections::BTreeMap;
 
 /// `cases` cases unless `PROPTEST_CASES` says otherwise. The rest comes from
 /// proptest's defaults, which read the environment: `PROPTEST_RNG_SEED`
@@ -124,5 +127,91 @@ pub fn check_fidelity(groups: Groups, not_holding: &[&str], document: &str) {
             document.contains(&row),
             "the document should have the row {row}"
         );
+    }
+}
+
+/// Runs `test` on `cases` values drawn from `strategy` (drawn as [`cases`]
+/// says) and fails with proptest's shrunk report if one fails. For the tests
+/// that count, across their cases, which path each input took.
+pub fn check<S: Strategy>(
+    cases_: u32,
+    strategy: S,
+    test: impl Fn(S::Value) -> Result<(), TestCaseError>,
+) {
+    let mut config = cases(cases_);
+    config.failure_persistence = None;
+    if let Err(e) = TestRunner::new(config).run(&strategy, test) {
+        panic!("{e}");
+    }
+}
+
+/// How many inputs of each kind were accepted and how many refused.
+#[derive(Default)]
+pub struct Tally(RefCell<BTreeMap<&'static str, [usize; 2]>>);
+
+impl Tally {
+    /// Counts one input of `kind`, accepted or not, and passes `accepted` on.
+    pub fn count(&self, kind: &'static str, accepted: bool) -> bool {
+        self.0.borrow_mut().entry(kind).or_default()[usize::from(!accepted)] += 1;
+        accepted
+    }
+
+    /// `[accepted, refused]` for `kind`.
+    pub fn of(&self, kind: &str) -> [usize; 2] {
+        self.0.borrow().get(kind).copied().unwrap_or_default()
+    }
+
+    /// Asserts that more than `share` of the `kind` inputs were accepted.
+    pub fn assert_mostly_accepted(&self, kind: &str, share: f64) {
+        let [ok, refused] = self.of(kind);
+        assert!(
+            ok as f64 > share * (ok + refused) as f64,
+            "{kind}: {ok} accepted, {refused} refused"
+        );
+    }
+
+    /// Asserts that every `kind` input was refused (and that there were some).
+    pub fn assert_all_refused(&self, kind: &str) {
+        let [ok, refused] = self.of(kind);
+        assert!(
+            ok == 0 && refused > 0,
+            "{kind}: {ok} accepted, {refused} refused"
+        );
+    }
+
+    /// Counts a `kind` input that must be refused: its error, or a failed case
+    /// naming `input` when it was accepted.
+    pub fn refused<T, E>(
+        &self,
+        kind: &'static str,
+        result: Result<T, E>,
+        input: &dyn std::fmt::Debug,
+    ) -> Result<E, TestCaseError> {
+        self.count(kind, result.is_ok());
+        result
+            .err()
+            .ok_or_else(|| TestCaseError::fail(format!("{kind}: accepted {input:?}")))
+    }
+
+    /// Prints the counts and asserts both paths: more than 99 % of the valid
+    /// inputs accepted, and every input of every mutation kind refused.
+    pub fn assert_paths(&self, mutations: &[&str]) {
+        println!("{}", self.report());
+        self.assert_mostly_accepted("valid", 0.99);
+        for kind in mutations {
+            self.assert_all_refused(kind);
+        }
+    }
+
+    /// One line per kind: accepted and refused, and the refused share.
+    pub fn report(&self) -> String {
+        self.0
+            .borrow()
+            .iter()
+            .map(|(kind, [ok, refused])| {
+                let share = 100.0 * *refused as f64 / (ok + refused) as f64;
+                format!("{kind}: {ok} accepted, {refused} refused ({share:.0} % refused)\n")
+            })
+            .collect()
     }
 }

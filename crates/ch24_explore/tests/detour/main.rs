@@ -9,6 +9,8 @@ mod claims;
 mod fidelity;
 /// docs/disambiguation-detour.md's success rates, digests and exercise 7's table.
 mod figures;
+/// Structured fuzzing of the corridor and the settings.
+mod fuzz;
 /// The golden digests of the seeded trial batches.
 mod golden;
 /// What the lookahead (POMCP) adds over depth one.

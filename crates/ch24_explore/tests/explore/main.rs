@@ -15,6 +15,8 @@ mod failure_modes;
 mod fidelity;
 /// docs/frontier-chaser.md's tables, as the core computes them.
 mod figures;
+/// Structured fuzzing of floorplans, PGM maps and settings.
+mod fuzz;
 /// The golden digests of the seeded runs.
 mod golden;
 /// Property tests on random floorplans.
