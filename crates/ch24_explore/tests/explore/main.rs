@@ -19,5 +19,7 @@ mod figures;
 mod fuzz;
 /// The golden digests of the seeded runs.
 mod golden;
+/// The information of a scan at its edges, and its estimator's memo.
+mod info_gain;
 /// Property tests on random floorplans.
 mod properties;
