@@ -47,6 +47,14 @@ fn alcove_detour_is_the_only_informative_move() {
             "noise {noise}: {}",
             detour.info_bits
         );
+        // Every other move is a whole number of door spacings, worth nothing.
+        for c in scores
+            .iter()
+            .filter(|c| c.kind != CandidateKind::AlcoveDetour)
+        {
+            assert!(c.whole_spacings, "{} at noise {noise}", c.name);
+            assert!(c.info_bits.abs() < 1e-12, "{} at noise {noise}", c.name);
+        }
     }
 }
 
@@ -178,10 +186,14 @@ fn stepping_a_session_matches_running_it() {
 fn out_of_range_noise_is_refused_with_a_message() {
     for noise in [-0.01, 0.51, f64::NAN, f64::INFINITY] {
         let err = Detour::new(DetourConfig::with_noise(noise), 1).unwrap_err();
-        assert!(matches!(err, DetourError::NoiseOutOfRange(_)));
+        let same = |e: DetourError| matches!(e, DetourError::NoiseOutOfRange(v) if v.to_bits() == noise.to_bits());
+        assert!(same(err.clone()), "{err:?}");
         assert!(err.to_string().contains("0..=0.5"));
-        assert!(start_candidates(&DetourConfig::with_noise(noise)).is_err());
-        assert!(run_trials(&DetourConfig::with_noise(noise), 5, Policy::GoalGreedy, 1).is_err());
+        let config = DetourConfig::with_noise(noise);
+        assert!(same(start_candidates(&config).unwrap_err()));
+        assert!(same(
+            run_trials(&config, 5, Policy::GoalGreedy, 1).unwrap_err()
+        ));
     }
 }
 
@@ -194,7 +206,11 @@ fn zero_trials_is_refused() {
 #[test]
 fn slider_refuses_nan_and_keeps_the_old_noise() {
     let mut d = Detour::new(DetourConfig::default(), 3).unwrap();
-    assert!(d.set_noise(f64::NAN).is_err());
+    let err = d.set_noise(f64::NAN).unwrap_err();
+    assert!(
+        matches!(err, DetourError::NoiseOutOfRange(v) if v.is_nan()),
+        "{err:?}"
+    );
     assert_eq!(d.config().noise, DEFAULT_NOISE);
     assert!(d.set_noise(0.5).is_ok());
     assert_eq!(d.config().noise, 0.5);
@@ -206,7 +222,13 @@ fn chosen_start_is_honoured_and_a_missing_one_refused() {
     assert_eq!(d.true_position_m(), 10.0);
     assert_eq!(d.start_index(), 1);
     let err = Detour::with_start(DetourConfig::default(), 5, 2).unwrap_err();
-    assert!(matches!(err, DetourError::StartOutOfRange { .. }));
+    assert_eq!(
+        err,
+        DetourError::StartOutOfRange {
+            index: 2,
+            hypotheses: 2
+        }
+    );
 }
 
 #[test]

@@ -165,6 +165,7 @@ fn bad_search_parameters_are_refused_with_a_message() {
                 ..PomcpParams::default()
             },
             DetourError::PomcpSimulations(0),
+            "simulations per decision must be in 1..=",
         ),
         (
             PomcpParams {
@@ -172,6 +173,7 @@ fn bad_search_parameters_are_refused_with_a_message() {
                 ..PomcpParams::default()
             },
             DetourError::PomcpSimulations(MAX_SIMULATIONS + 1),
+            "simulations per decision must be in 1..=",
         ),
         (
             PomcpParams {
@@ -179,6 +181,7 @@ fn bad_search_parameters_are_refused_with_a_message() {
                 ..PomcpParams::default()
             },
             DetourError::PomcpDepth(0),
+            "search depth must be in 1..=",
         ),
         (
             PomcpParams {
@@ -186,6 +189,7 @@ fn bad_search_parameters_are_refused_with_a_message() {
                 ..PomcpParams::default()
             },
             DetourError::PomcpDepth(MAX_DEPTH + 1),
+            "search depth must be in 1..=",
         ),
         (
             PomcpParams {
@@ -193,9 +197,10 @@ fn bad_search_parameters_are_refused_with_a_message() {
                 ..PomcpParams::default()
             },
             DetourError::PomcpExploration(-1.0),
+            "exploration constant must be finite and non-negative",
         ),
     ];
-    for (params, expected) in cases {
+    for (params, expected, words) in cases {
         let config = DetourConfig {
             pomcp: params,
             ..DetourConfig::default()
@@ -205,7 +210,8 @@ fn bad_search_parameters_are_refused_with_a_message() {
             run_trials(&config, 1, Policy::Pomcp, 1).unwrap_err(),
             expected
         );
-        assert!(!expected.to_string().is_empty());
+        let message = expected.to_string();
+        assert!(message.contains(words), "{message}");
     }
     let nan = DetourConfig {
         pomcp: PomcpParams {

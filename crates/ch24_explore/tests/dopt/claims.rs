@@ -1,8 +1,9 @@
 //! The chapter's worked numbers and the scenario's phenomenon.
 
-use ch24_explore::dopt::{criteria, factor_log_det, graph_log_det};
+use ch24_explore::dopt::{criteria, factor_log_det, graph_log_det, loop_closure_increment};
 use ch24_explore::dopt::{information_from_sigmas, random_odometry_chain, Sigmas};
 use ch24_explore::dopt::{worked_example, BranchKind, Scenario, ScenarioConfig, CHAIN_SEED};
+use ch24_explore::dopt::{FactorKind, PoseGraph};
 use ch24_explore::rng::SeededRng;
 
 #[test]
@@ -121,15 +122,56 @@ fn closing_the_loop_lowers_the_error_on_average_and_always_raises_d_opt() {
 
 #[test]
 fn determinant_lemma_predicts_the_scenario_closure() {
-    let s = run(24);
-    let lc = s
-        .close_loop
-        .loop_closure
-        .expect("the close-loop branch has a closure");
-    assert!(lc.predicted_increment > 0.0);
-    assert!(lc.from < lc.to);
-    let kind = s.close_loop.graph.factors().last().unwrap().kind;
-    assert_eq!(kind, ch24_explore::dopt::FactorKind::LoopClosure);
+    for seed in [1, 24, 2026] {
+        let s = run(seed);
+        let lc = s
+            .close_loop
+            .loop_closure
+            .expect("the close-loop branch has a closure");
+        assert!(lc.predicted_increment > 0.0);
+        assert!(lc.from < lc.to);
+        let factors = s.close_loop.graph.factors();
+        let (closure, odometry) = factors.split_last().unwrap();
+        assert_eq!(closure.kind, FactorKind::LoopClosure);
+        assert_eq!((closure.from, closure.to), (lc.from, lc.to));
+        // The prediction was made on the odometry-only graph at dead reckoning
+        // (the branch's estimates have been optimised since): rebuild that graph
+        // from the odometry factors, which compose into the same estimates.
+        let mut before = PoseGraph::new(s.close_loop.graph.nodes()[0].estimate);
+        for f in odometry {
+            assert_eq!(f.kind, FactorKind::Odometry);
+            before.add_odometry(f.measurement, f.information()).unwrap();
+        }
+        assert_eq!(before.node_count(), s.close_loop.graph.node_count());
+        let omega_c = closure.information();
+        let predicted = loop_closure_increment(&before, lc.from, lc.to, &omega_c).unwrap();
+        assert_eq!(
+            predicted.to_bits(),
+            lc.predicted_increment.to_bits(),
+            "seed {seed}"
+        );
+        let mut after = before.clone();
+        after
+            .add_factor(
+                lc.from,
+                lc.to,
+                closure.measurement,
+                omega_c,
+                FactorKind::LoopClosure,
+            )
+            .unwrap();
+        let actual = graph_log_det(&after).unwrap() - graph_log_det(&before).unwrap();
+        // The actual rise is the difference of two log-determinants of about
+        // 1 120 nats, each a sum of 3n pivot logarithms: rounding leaves it a
+        // few 1e-12 nats from exact (under 2.3e-12 on these seeds), while the
+        // lemma's 3×3 determinant is exact to a few ulps of its 12.7 nats.
+        // 1e-9 nats is some 400 times that, and 1e-10 of the increment.
+        assert!(
+            (actual - lc.predicted_increment).abs() < 1e-9,
+            "seed {seed}: log det rose by {actual}, the lemma predicted {}",
+            lc.predicted_increment
+        );
+    }
 }
 
 #[test]

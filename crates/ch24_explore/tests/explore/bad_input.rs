@@ -29,17 +29,34 @@ fn start_inside_a_wall_is_an_error() {
 }
 
 #[test]
-fn malformed_pgm_is_an_error() {
-    for bad in [
-        &b""[..],
-        b"P7 1 1 255 0",
-        b"P2 2 2 255 0 0 0",
-        b"P5 2 2 255\n\x00",
+fn malformed_pgm_is_an_error_naming_the_problem() {
+    for (bad, message) in [
+        (&b""[..], "the PGM file is empty"),
+        (b"  \n", "missing PGM magic"),
+        (
+            b"P7 1 1 255 0",
+            "not a PGM: magic \"P7\", expected \"P2\" or \"P5\"",
+        ),
+        (b"P2 2", "PGM header ends before the height"),
+        (b"P2 2 2 255 0 0 0", "P2 data ends after 3 of 4 pixels"),
+        (
+            b"P2 1 1 9 10",
+            "P2 pixel #0 \"10\" is not a number in 0..=9",
+        ),
+        (
+            b"P5 2 2 255\n\x00",
+            "P5 raster has 1 bytes, 4 needed for 2 × 2",
+        ),
     ] {
         let e = belief_from_pgm(bad, 0.05).unwrap_err();
-        assert!(!e.to_string().is_empty());
+        assert_eq!(e.message, message, "{:?}", String::from_utf8_lossy(bad));
+        assert_eq!((e.line, e.column), (None, None));
     }
-    assert!(belief_from_pgm(b"P2 1 1 255 0", f64::NAN).is_err());
+    let e = belief_from_pgm(b"P2 1 1 255 0", f64::NAN).unwrap_err();
+    assert_eq!(
+        e.message,
+        "resolution must be a positive number of metres (got NaN)"
+    );
 }
 
 #[test]
