@@ -6,8 +6,6 @@
 
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
 fn golden(text: &str) -> Vec<(String, String)> {
     let entries = ch24_explore::digest::parse_golden(text);
     assert!(!entries.is_empty(), "golden file has no digests");
@@ -71,7 +69,7 @@ fn the_square_root_instruction_is_libms_bit_for_bit() {
 
 #[wasm_bindgen_test]
 fn reference_walk_digests_match_native() {
-    for (name, expected) in golden(include_str!("../../../tests/golden/foundation.txt")) {
+    for (name, expected) in golden(include_str!("../../../../tests/golden/foundation.txt")) {
         let seed: f64 = field(&name, "seed").parse().unwrap();
         let steps: u32 = field(&name, "steps").parse().unwrap();
         let walk =

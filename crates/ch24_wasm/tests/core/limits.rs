@@ -7,8 +7,6 @@ use ch24_wasm::{d_opt_limits, widget_limits};
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
 #[derive(Deserialize)]
 struct Range {
     #[serde(rename = "type")]

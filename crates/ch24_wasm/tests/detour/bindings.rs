@@ -8,9 +8,7 @@ use ch24_wasm::{detour_flip_noise, detour_start_candidates, detour_trials, Detou
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
-const GOLDEN: &str = include_str!("../../../tests/golden/detour.txt");
+const GOLDEN: &str = include_str!("../../../../tests/golden/detour.txt");
 const BASE_SEED: f64 = 24.0;
 
 /// The value of `key=` in a golden name such as `detour/policy=goal_greedy/trials=200/noise=0.1`.

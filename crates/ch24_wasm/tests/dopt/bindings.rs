@@ -9,8 +9,6 @@ use serde::Deserialize;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
 /// The example's default noise (`ScenarioConfig::default()`).
 const ODOMETRY: (f64, f64) = (0.029, 0.025);
 const LOOP: (f64, f64) = (0.05, 0.02);
@@ -61,7 +59,7 @@ fn field<'a>(name: &'a str, key: &str) -> &'a str {
 #[wasm_bindgen_test]
 fn every_golden_branch_digest_is_reproduced_through_the_bindings() {
     let entries =
-        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/dopt.txt"));
+        ch24_explore::digest::parse_golden(include_str!("../../../../tests/golden/dopt.txt"));
     assert_eq!(
         entries.len(),
         6,
@@ -116,7 +114,8 @@ fn decision_graph_and_summary_are_plain_objects() {
     let summary: Summary = from_js(s.summary().unwrap());
     assert_eq!(summary.seed, 24);
     // The summary carries the golden digests of both branches (one owner: the golden file).
-    let golden = ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/dopt.txt"));
+    let golden =
+        ch24_explore::digest::parse_golden(include_str!("../../../../tests/golden/dopt.txt"));
     let want = |branch: &str| {
         let name = format!("dopt/scenario/branch={branch}/seed=24");
         golden

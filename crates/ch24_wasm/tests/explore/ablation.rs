@@ -9,8 +9,6 @@ use js_sys::{Array, Reflect};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
 fn get(v: &JsValue, key: &str) -> JsValue {
     Reflect::get(v, &JsValue::from_str(key)).unwrap_or_else(|_| panic!("no {key}"))
 }
@@ -39,7 +37,7 @@ fn items(v: &JsValue, key: &str) -> Vec<JsValue> {
 #[wasm_bindgen_test]
 fn ablation_runs_match_the_native_golden_digests() {
     let golden =
-        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/explore.txt"));
+        ch24_explore::digest::parse_golden(include_str!("../../../../tests/golden/explore.txt"));
     assert_eq!(golden.len(), 9, "three policies × seeds 1–3");
     let table = ch24_wasm::ablation_table(0.35, 3.0).expect("the table computes");
     let runs = items(&table, "runs");

@@ -5,8 +5,6 @@ use ch24_wasm::{live_heap_bytes, ExplorationRun};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
 #[wasm_bindgen_test]
 fn counts_allocations_reallocations_and_frees() {
     let start = live_heap_bytes();

@@ -10,8 +10,6 @@ use ch24_wasm::ExplorationRun;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
-wasm_bindgen_test_configure!(run_in_browser);
-
 fn field<'a>(name: &'a str, key: &str) -> &'a str {
     name.split('/')
         .find_map(|p| p.strip_prefix(key).and_then(|r| r.strip_prefix('=')))
@@ -20,7 +18,7 @@ fn field<'a>(name: &'a str, key: &str) -> &'a str {
 
 fn golden() -> Vec<(String, String)> {
     let entries =
-        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/explore.txt"));
+        ch24_explore::digest::parse_golden(include_str!("../../../../tests/golden/explore.txt"));
     assert_eq!(entries.len(), 9, "three policies × seeds 1–3");
     entries
 }
@@ -184,7 +182,7 @@ fn options_of(r: &Robustness) -> JsValue {
 #[wasm_bindgen_test]
 fn slam_runs_reproduce_their_native_golden_digests() {
     let entries =
-        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/slam.txt"));
+        ch24_explore::digest::parse_golden(include_str!("../../../../tests/golden/slam.txt"));
     assert_eq!(entries.len(), 4);
     for (name, expected) in entries {
         let r = Robustness::from_description(&name).unwrap();
@@ -238,7 +236,7 @@ fn a_slam_decision_carries_graph_gains_equal_to_the_native_ones() {
 #[wasm_bindgen_test]
 fn failure_mode_and_remedy_runs_reproduce_their_native_golden_digests() {
     let entries =
-        ch24_explore::digest::parse_golden(include_str!("../../../tests/golden/robustness.txt"));
+        ch24_explore::digest::parse_golden(include_str!("../../../../tests/golden/robustness.txt"));
     assert_eq!(entries.len(), 7);
     for (name, expected) in entries {
         let r = Robustness::from_description(&name).unwrap();
