@@ -2,6 +2,7 @@
 //! the graph term `w_G·Δ`, and what it buys over seeds 1–10.
 
 use crate::common::{docs_row, field, golden};
+use ch24_explore::explore::Robustness;
 use ch24_explore::explore::{
     map_error_cells, slam_comparison, Config, Explorer, Localization, Policy, World, W_G_DEFAULT,
 };
@@ -143,4 +144,49 @@ fn slam_runs_match_golden_digests() {
         let w_g: f64 = field(&name, "w_g=").parse().unwrap();
         assert_eq!(slam_run(seed, w_g).run_to_end().digest, expected, "{name}");
     }
+}
+
+/// Where the native graph gains of [`slam_decision_after_150_steps`] are kept
+/// for the wasm build to check its own against (`explore_browser.rs`).
+const NATIVE_GRAPH_GAINS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/explore/slam_graph_gains.txt"
+);
+
+/// The decision a SLAM run of the utility policy (seed 1, w_C = 0.35) takes
+/// after 150 steps, as the widget's handle is driven in its wasm test.
+fn slam_decision_after_150_steps() -> ch24_explore::explore::Decision {
+    let r = Robustness {
+        localization: Localization::Slam,
+        ..Robustness::default()
+    };
+    let config = r.config(Policy::Utility, 0.35).unwrap();
+    let mut e = Explorer::new(r.world(), config, 1).unwrap();
+    for _ in 0..150 {
+        e.step();
+    }
+    e.decide().clone()
+}
+
+#[test]
+fn the_native_graph_gains_of_a_slam_decision_are_the_file_the_wasm_build_checks() {
+    let d = slam_decision_after_150_steps();
+    let mut text = String::from(
+        "# The graph gains Δ of the decision a SLAM run of the utility policy (seed 1,\n\
+         # w_C = 0.35) takes after 150 steps, computed natively by\n\
+         # crates/ch24_explore/tests/explore/active_slam.rs (CH24_WRITE_NATIVE=1 rewrites\n\
+         # this file); the wasm build checks its own against these bits.\n\
+         # candidate, f64 bits, value\n",
+    );
+    for (k, c) in d.candidates.iter().enumerate() {
+        let g = c.graph_gain.expect("a SLAM candidate has a graph gain");
+        text.push_str(&format!("{k} {:016x} {g}\n", g.to_bits()));
+    }
+    assert!(d.candidates.iter().any(|c| c.graph_gain != Some(0.0)));
+    if std::env::var_os("CH24_WRITE_NATIVE").is_some() {
+        std::fs::write(NATIVE_GRAPH_GAINS, &text).unwrap();
+    }
+    let kept = std::fs::read_to_string(NATIVE_GRAPH_GAINS)
+        .unwrap_or_else(|e| panic!("{NATIVE_GRAPH_GAINS}: {e} (CH24_WRITE_NATIVE=1 writes it)"));
+    assert_eq!(kept, text, "{NATIVE_GRAPH_GAINS}");
 }

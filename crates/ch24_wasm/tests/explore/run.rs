@@ -193,35 +193,40 @@ fn slam_runs_reproduce_their_native_golden_digests() {
     }
 }
 
+/// The graph gains of the SLAM decision the native test
+/// `the_native_graph_gains_of_a_slam_decision_are_the_file_the_wasm_build_checks`
+/// computes (utility, w_C = 0.35, seed 1, after 150 steps), as `f64` bits.
+fn native_graph_gains() -> Vec<u64> {
+    include_str!("../../../ch24_explore/tests/explore/slam_graph_gains.txt")
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .enumerate()
+        .map(|(k, l)| {
+            let mut cells = l.split(' ');
+            assert_eq!(cells.next(), Some(k.to_string().as_str()), "{l}");
+            u64::from_str_radix(cells.next().unwrap(), 16).unwrap()
+        })
+        .collect()
+}
+
 #[wasm_bindgen_test]
 fn a_slam_decision_carries_graph_gains_equal_to_the_native_ones() {
     let r = Robustness {
         localization: ch24_explore::explore::Localization::Slam,
         ..Robustness::default()
     };
-    let config = r
-        .config(ch24_explore::explore::Policy::Utility, 0.35)
-        .unwrap();
-    let mut native = ch24_explore::explore::Explorer::new(r.world(), config, 1).unwrap();
     let mut run = ExplorationRun::new(1.0, "utility", 0.35, options_of(&r)).unwrap();
     run.step_many(150);
-    for _ in 0..150 {
-        native.step();
-    }
     let d = run.decide().unwrap();
-    let expected = native.decide().clone();
+    let expected = native_graph_gains();
     let candidates: js_sys::Array = get(&d, "candidates").into();
-    assert_eq!(candidates.length() as usize, expected.candidates.len());
+    assert_eq!(candidates.length() as usize, expected.len());
     let mut nonzero = 0;
-    for (k, c) in expected.candidates.iter().enumerate() {
+    for (k, bits) in expected.iter().enumerate() {
         let g = get(&candidates.get(k as u32), "graph_gain")
             .as_f64()
             .unwrap();
-        assert_eq!(
-            g.to_bits(),
-            c.graph_gain.unwrap().to_bits(),
-            "candidate {k}"
-        );
+        assert_eq!(g.to_bits(), *bits, "candidate {k}");
         nonzero += usize::from(g != 0.0);
     }
     assert!(nonzero > 0);
