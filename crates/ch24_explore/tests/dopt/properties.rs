@@ -360,7 +360,7 @@ fn sparse_criteria_match_dense_eigenvalues_past_the_dense_cut_off() {
     }
 }
 
-/// crates/ch24_wasm/tests/dopt_browser.rs checks the same bits in wasm32.
+/// crates/ch24_wasm/tests/dopt/bindings.rs checks the same bits in wasm32.
 #[test]
 fn a_street_grid_s_sparse_criteria_are_pinned_to_their_bits() {
     let g = manhattan_world(400, 600, 2).unwrap();

@@ -147,7 +147,7 @@ fn slam_runs_match_golden_digests() {
 }
 
 /// Where the native graph gains of [`slam_decision_after_150_steps`] are kept
-/// for the wasm build to check its own against (`explore_browser.rs`).
+/// for the wasm build to check its own against (`crates/ch24_wasm/tests/explore/run.rs`).
 const NATIVE_GRAPH_GAINS: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/tests/explore/slam_graph_gains.txt"

@@ -162,7 +162,7 @@ fn a_window_in_an_ascii_floorplan_is_glass() {
 }
 
 #[test]
-fn the_readme_counts_of_the_window_runs_hold() {
+fn the_window_runs_end_as_docs_frontier_chaser_md_counts_them() {
     let stops = |blacklist: bool| {
         let table = ablation_configured(
             &World::apartment_with_windows(),

@@ -240,7 +240,7 @@ fn a_g2o_graph_is_drawn_from_its_estimates_with_edges_by_kind() {
 }
 
 /// The native criteria of `manhattan_world(400, 600, 2)`, which the entry point factors
-/// sparsely (tests/dopt_properties.rs pins the same values natively).
+/// sparsely (crates/ch24_explore/tests/dopt/properties.rs pins the same values natively).
 const STREET_GRID: [f64; 4] = [
     8633.800103655254,
     1356.7746533597094,
