@@ -13,6 +13,7 @@ use crate::explore::{Config, Explorer, Summary, World};
 /// step counts the table's stall column needs. It reads back from its JSON
 /// (the page's workers send their shares of a table's runs to [`table_of`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct AblationRun {
     #[serde(flatten)]
     pub summary: Summary,
