@@ -201,7 +201,7 @@ fn manhattan(nodes: Option<&String>, edges: Option<&String>) -> Result<(), Strin
 }
 
 fn golden() -> Result<(), String> {
-    println!("# Digests of the D-optimality scenario's branches (active_slam::Scenario,");
+    println!("# Digests of the D-optimality scenario's branches (dopt::Scenario,");
     println!("# default noise, over the branch's optimised estimates and criteria).");
     println!("# Regenerate: cargo run --release -p ch24_explore --example d_optimality -- --golden > tests/golden/dopt.txt");
     for seed in GOLDEN_SEEDS {

@@ -14,14 +14,14 @@ mod panic;
 mod convert;
 
 mod ablation;
-mod active_slam;
 mod detour;
+mod dopt;
 mod explorer;
 mod limits;
 
-pub use active_slam::{d_opt_limits, d_opt_worked_example, g2o_criteria, g2o_graph, DOptScenario};
 pub use allocation_meter::live_heap_bytes;
 pub use detour::{detour_flip_noise, detour_start_candidates, detour_trials, DetourSession};
+pub use dopt::{d_opt_limits, d_opt_worked_example, g2o_criteria, g2o_graph, DOptScenario};
 pub use explorer::ExplorationRun;
 pub use limits::widget_limits;
 

@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 
-use crate::dopt::information::dot;
+use crate::dopt::envelope::dot;
 
 /// Relative bound on the Ritz residual at which Lanczos stops.
 pub const LANCZOS_TOLERANCE: f64 = 1e-12;

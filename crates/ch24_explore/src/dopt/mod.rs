@@ -2,7 +2,7 @@
 //! active SLAM. The pose graph lists factors; `information` owns Ω (assembly,
 //! envelope or sparse factor); `optimality` computes the criteria from it.
 
-mod active_slam;
+mod envelope;
 mod g2o;
 mod graph_optimizer;
 mod information;
@@ -10,27 +10,24 @@ mod lanczos;
 mod optimality;
 mod ordering;
 mod pose_graph;
+mod scenario;
 mod se2;
 mod selected_inverse;
 mod simulate;
 mod sparse_cholesky;
+mod trajectory;
 mod worked_example;
 
-pub use self::active_slam::{
-    edge_views, Branch, BranchKind, BranchSummary, EdgeView, LoopClosure, Scenario, ScenarioConfig,
-    APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
-    ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
-};
+pub use self::envelope::{envelope_entries, Envelope, EnvelopeFactor, MAX_ENVELOPE_ENTRIES};
 pub use self::g2o::{read_g2o, write_g2o, G2oError};
 pub use self::graph_optimizer::{
     chi2, error_jacobians, factor_error, optimize, rms_position_error, GaussNewton,
     OptimizationReport,
 };
 pub use self::information::{
-    envelope_entries, envelope_information_factor, factor_entries, factor_envelope,
-    information_factor, information_factor_with, prefers_envelope, sparse_information_factor,
-    Envelope, EnvelopeFactor, FactorMethod, InformationFactor, ENVELOPE_ROW_AVERAGE,
-    MAX_ENVELOPE_ENTRIES, MAX_FACTOR_ENTRIES,
+    envelope_information_factor, factor_entries, factor_envelope, information_factor,
+    information_factor_with, prefers_envelope, sparse_information_factor, FactorMethod,
+    InformationFactor, ENVELOPE_ROW_AVERAGE, MAX_FACTOR_ENTRIES,
 };
 pub use self::lanczos::{
     smallest_eigenvalue, SmallestEigenvalue, LANCZOS_MAX_STEPS, LANCZOS_TOLERANCE,
@@ -45,6 +42,11 @@ pub use self::ordering::approximate_minimum_degree;
 pub use self::pose_graph::{
     information_from_sigmas, is_spd, Factor, FactorKind, GraphError, Information, Node, PoseGraph,
     Sigmas,
+};
+pub use self::scenario::{
+    edge_views, Branch, BranchKind, BranchSummary, EdgeView, LoopClosure, Scenario, ScenarioConfig,
+    APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
+    ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
 };
 pub use self::se2::{wrap_angle, Pose2};
 pub use self::selected_inverse::SelectedInverse;

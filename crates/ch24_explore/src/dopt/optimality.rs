@@ -17,7 +17,7 @@
 use nalgebra::{DMatrix, Matrix2, Matrix3, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
-use crate::dopt::information::dot;
+use crate::dopt::envelope::dot;
 use crate::dopt::lanczos;
 use crate::dopt::{
     information_factor, EnvelopeFactor, GraphError, Information, InformationFactor, PoseGraph,

@@ -11,7 +11,7 @@ use crate::explore::{Config, Explorer, Summary, World};
 
 /// One run of the ablation: its summary (the `--json` line) and the two
 /// step counts the table's stall column needs. It reads back from its JSON
-/// (the page's workers send their shares of a table's runs to [`table_of`]).
+/// (the page's workers send their shares of a table's runs to [`table_of`](crate::explore::table_of)).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct AblationRun {

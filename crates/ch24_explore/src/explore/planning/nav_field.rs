@@ -272,7 +272,9 @@ impl NavField {
     /// cells (Euclidean, in cells) of `goal`; ties go to the cell nearer
     /// `goal`, then the lower index. Returns the cell and its path cost.
     ///
-    /// This is the chapter's target rule: when the robot already stands
+    /// This is the chapter's target rule, which its listing names
+    /// `nearest_reachable` and describes as the cheapest reachable cell; here
+    /// the name says which of the two queries it is. When the robot already stands
     /// within `radius` of a frontier's representative, the target is the
     /// robot's own cell and its cost is 0.
     pub fn cheapest_reachable(&self, goal: (usize, usize), radius: usize) -> Option<(usize, f64)> {

@@ -5,6 +5,10 @@ use serde::Serialize;
 use crate::explore::OccGrid;
 
 /// Where the robot is and which way it faces (metres, radians from +x to +y).
+///
+/// A plain pose on the map, what a scan is cast from and a widget draws; the
+/// pose graph's [`Pose2`](crate::dopt::Pose2) is the same three numbers with
+/// SE(2)'s composition, and the localization converts between them.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Pose {
     pub x: f64,

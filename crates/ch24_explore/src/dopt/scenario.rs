@@ -30,6 +30,8 @@ use crate::dopt::{noisy_measurement, FactorKind, GraphError, PoseGraph, Sigmas};
 use crate::dopt::{optimize, rms_position_error, GaussNewton};
 use crate::rng::SeededRng;
 
+use super::trajectory::{continue_from, drive, drive_from, resample, steps_for};
+
 /// Slider limits the core accepts (the widget should use the same).
 pub const ODOMETRY_SIGMA_XY_MAX: f64 = 0.5;
 pub const ODOMETRY_SIGMA_THETA_MAX: f64 = 0.2;
@@ -43,7 +45,7 @@ pub const APARTMENT_HEIGHT: f64 = 9.0;
 /// Distance the robot covers per odometry step on the way to the decision:
 /// 0.65 m makes the 14.5 m route 22 steps (23 nodes), the size of graph the
 /// chapter's close-the-loop figures imply.
-const STEP_M: f64 = 0.65;
+pub(super) const STEP_M: f64 = 0.65;
 /// Odometry steps in each branch (the same for both, so raw log det mostly
 /// counts them and only the normalised criterion tells the branches apart):
 /// the chapter's 646 nats of pushing on are 30 factors of 21.54 nats.
@@ -411,75 +413,6 @@ fn nearest_early_node(truth: &[Pose2], last: usize) -> usize {
             da.total_cmp(&db)
         })
         .unwrap_or(0)
-}
-
-/// Number of steps so that each is close to `STEP_M`.
-fn steps_for(path: &[(f64, f64)]) -> usize {
-    let length: f64 = path
-        .windows(2)
-        .map(|w| libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1))
-        .sum();
-    (f64::round(length / STEP_M) as usize).max(1)
-}
-
-/// `steps + 1` poses at equal arc length along a polyline, each heading along
-/// the segment it lies on (the next segment at a corner).
-fn resample(path: &[(f64, f64)], steps: usize) -> Vec<Pose2> {
-    let segs: Vec<(f64, f64, f64, f64)> = path
-        .windows(2)
-        .map(|w| {
-            let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
-            (w[0].0, w[0].1, libm::hypot(dx, dy), libm::atan2(dy, dx))
-        })
-        .collect();
-    let total: f64 = segs.iter().map(|s| s.2).sum();
-    (0..=steps)
-        .map(|k| {
-            let mut s = total * k as f64 / steps as f64;
-            for (i, &(x, y, len, heading)) in segs.iter().enumerate() {
-                if s < len || i == segs.len() - 1 {
-                    let (c, sn) = (libm::cos(heading), libm::sin(heading));
-                    return Pose2::new(x + s * c, y + s * sn, heading);
-                }
-                s -= len;
-            }
-            unreachable!("a path has at least one segment")
-        })
-        .collect()
-}
-
-/// The branch's true poses, starting at the decision pose (its heading kept).
-fn continue_from(start: Pose2, path: &[(f64, f64)], steps: usize) -> Vec<Pose2> {
-    let mut poses = resample(path, steps);
-    poses[0] = start;
-    poses
-}
-
-/// Dead reckoning along `truth` from its first pose.
-fn drive(
-    graph: &mut PoseGraph,
-    truth: &[Pose2],
-    sigmas: &Sigmas,
-    omega: &nalgebra::Matrix3<f64>,
-    rng: &mut SeededRng,
-) -> Result<(), GraphError> {
-    drive_from(graph, truth, 0, sigmas, omega, rng)
-}
-
-/// Adds one noisy odometry factor per true step after index `from`.
-fn drive_from(
-    graph: &mut PoseGraph,
-    truth: &[Pose2],
-    from: usize,
-    sigmas: &Sigmas,
-    omega: &nalgebra::Matrix3<f64>,
-    rng: &mut SeededRng,
-) -> Result<(), GraphError> {
-    for w in truth[from..].windows(2) {
-        let z = noisy_measurement(&w[0].between(&w[1]), sigmas, rng);
-        graph.add_odometry(z, *omega)?;
-    }
-    Ok(())
 }
 
 #[cfg(test)]

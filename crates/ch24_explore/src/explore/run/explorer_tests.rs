@@ -1,0 +1,87 @@
+//! Unit tests of `explorer`.
+
+use super::*;
+
+#[test]
+fn bad_weights_and_epsilon_are_refused() {
+    let world = World::apartment();
+    for (w_c, eps) in [
+        (-0.1, 1.0),
+        (f64::NAN, 1.0),
+        (2.5, 1.0),
+        (0.35, -1.0),
+        (0.35, f64::NAN),
+    ] {
+        let cfg = Config::new(Policy::Utility).with_w_c(w_c).with_epsilon(eps);
+        let e = Explorer::new(world.clone(), cfg, 1).unwrap_err();
+        assert!(e.contains("w_C") || e.contains('ε'), "{e}");
+    }
+}
+
+/// The grid keeps its classes under the run's own thresholds: were they
+/// to differ, every decision would classify the whole map afresh.
+#[test]
+fn the_grid_keeps_its_classes_under_the_runs_thresholds() {
+    use crate::explore::{CellClass, ClassThresholds};
+    let other = ClassThresholds {
+        free_below: 0.2,
+        occupied_above: 0.8,
+    };
+    for th in [ClassThresholds::default(), other] {
+        let mut cfg = Config::new(Policy::Utility);
+        cfg.thresholds = th;
+        let mut e = Explorer::new(World::apartment(), cfg, 1).unwrap();
+        for _ in 0..40 {
+            e.step();
+        }
+        assert_eq!(e.grid().thresholds(), &th);
+        let resolved = (0..e.grid().len())
+            .filter(|&i| e.grid().classify(i, &th) != CellClass::Unknown)
+            .count();
+        assert_eq!(e.grid().resolved_count(&th), resolved);
+        assert!(resolved > 100, "{resolved}");
+    }
+}
+
+#[test]
+fn a_graph_weight_is_refused_without_a_pose_graph_and_no_candidate_has_a_graph_gain() {
+    for w_g in [0.5, -1.0, f64::NAN] {
+        let mut cfg = Config::new(Policy::Utility);
+        cfg.weights.w_g = w_g;
+        let e = Explorer::new(World::apartment(), cfg, 1).unwrap_err();
+        assert!(e.contains("w_G must be 0"), "{e}");
+    }
+    for w_g in [-1.0, f64::NAN, crate::explore::W_G_MAX * 2.0] {
+        let cfg = Config::new(Policy::Utility).with_slam(w_g);
+        let e = Explorer::new(World::apartment(), cfg, 1).unwrap_err();
+        assert!(e.contains("w_G must be a number"), "{e}");
+    }
+    let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
+    let d = e.decide();
+    assert!(!d.candidates.is_empty());
+    assert!(d.candidates.iter().all(|c| c.graph_gain.is_none()));
+}
+
+#[test]
+fn first_scan_is_traced_at_zero_distance() {
+    let e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 1).unwrap();
+    assert_eq!(e.trace().len(), 1);
+    assert_eq!(e.trace()[0].distance_m, 0.0);
+    assert!(e.trace()[0].entropy_bits < 4800.0);
+}
+
+#[test]
+fn decide_returns_candidates_and_a_path_mid_run() {
+    let mut e = Explorer::new(World::apartment(), Config::new(Policy::Utility), 2).unwrap();
+    for _ in 0..20 {
+        e.step();
+    }
+    let d = e.decide().clone();
+    assert!(!d.candidates.is_empty());
+    assert_eq!(d.chosen, Some(0));
+    assert!(d
+        .candidates
+        .windows(2)
+        .all(|w| w[0].utility >= w[1].utility));
+    assert_eq!(d.path, e.path());
+}
