@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test: installs what is missing, then
-#   1. formatting and lints (cargo fmt, clippy with the determinism guard);
+#   1. formatting, lints and docs (cargo fmt, clippy with the determinism guard, cargo doc);
 #   2. native tests of the core and bindings, including the golden digests;
 #   3. the bindings' tests compiled to wasm32, in Chromium, Firefox and WebKit (same golden digests);
 #   4. the widgets' pure-JS unit tests (node --test);
@@ -34,6 +34,8 @@ bash scripts/setup.sh
 stage "format and lint"
 cargo fmt --all -- --check
 cargo clippy -q --workspace --all-targets -- -D warnings
+# The API docs a Rust reader browses: every intra-doc link resolves.
+RUSTDOCFLAGS="-D warnings" cargo doc -q --no-deps --workspace
 # The widgets' TypeScript declarations must type-check.
 npx tsc --noEmit --strict --lib es2022,dom widgets/index.d.ts
 # The core must stay free of browser crates: the bindings are the only bridge.

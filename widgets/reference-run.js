@@ -1,5 +1,5 @@
 // <reference-run>: the determinism harness made visible. It runs the core's seeded
-// reference walk in wasm and prints its digest, which the README's determinism check
+// reference walk in wasm and prints its digest, which the determinism check in docs/determinism.md
 // compares with the native `reference_walk` example and tests/golden/foundation.txt.
 import { ChapterWidget, h } from './base.js';
 import { ATTRIBUTES } from './attributes.js';

@@ -3,7 +3,7 @@
 //! ```text
 //! cargo bench -p ch24_explore --bench explore -- --warm-up-time 1 --measurement-time 3
 //! ```
-//! Targets (the README's budgets): one mid-run decision on the apartment
+//! Targets (`docs/performance.md`): one mid-run decision on the apartment
 //! ≤ 60 µs; a `slam` decision with `Δ` for every candidate ≤ 1 ms; the 3 × 10
 //! ablation ≤ 150 ms; the 10-seed `slam` runs ≤ 2 s; a frontier pass over a
 //! 1000 × 1000 grid ≤ 10 ms.

@@ -81,7 +81,7 @@ impl Figure {
         Self::new(figure, 1.0, if holds { 1.0 } else { 0.0 }, 1.0, 1.0)
     }
 
-    /// The figure as a row of the README's fidelity table.
+    /// The figure as a row of the fidelity table (`docs/fidelity.md`).
     pub fn markdown_row(&self) -> String {
         format!(
             "| {} | {} | {} | {} – {} | {} |",

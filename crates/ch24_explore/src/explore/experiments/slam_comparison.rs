@@ -2,7 +2,7 @@
 //! and with `w_G > 0`, over the same seeds, side by side.
 //!
 //! The example `autonomous_explore --localization slam` prints this table and
-//! a test holds its claims, so the README's sentence and the numbers cannot drift apart.
+//! a test holds its claims, so the sentence in `docs/frontier-chaser.md` and the numbers cannot drift apart.
 
 use serde::Serialize;
 

@@ -59,7 +59,7 @@ impl fmt::Display for Localization {
 pub const W_G_MIN: f64 = 0.0;
 /// The most `w_G` a SLAM run accepts.
 pub const W_G_MAX: f64 = 2000.0;
-/// The `w_G` a SLAM run uses unless told otherwise (see the README for what it buys).
+/// The `w_G` a SLAM run uses unless told otherwise (`docs/frontier-chaser.md` says what it buys).
 pub const W_G_DEFAULT: f64 = 300.0;
 /// The `w_G` slider's step.
 pub const W_G_STEP: f64 = 50.0;
