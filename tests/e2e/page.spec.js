@@ -1,8 +1,10 @@
 // Page-wide rules: every widget on the chapter page starts, nothing breaks the
 // Content-Security-Policy the server sends, and no request leaves the page's origin.
 import { test, expect } from '@playwright/test';
+import { LIMITS } from './limits.js';
 
-const WIDGETS = ['frontier-chaser', 'stopping-curve', 'disambiguation-detour', 'd-optimality', 'reference-run'];
+// Every widget the chapter page holds (web/index.html), in page order.
+const WIDGETS = ['frontier-chaser', 'ablation-table', 'stopping-curve', 'disambiguation-detour', 'd-optimality', 'reference-run'];
 
 test.beforeEach(async ({ page }) => {
   await page.addInitScript(() => {
@@ -26,7 +28,7 @@ test('the page makes no request but to its own files, and breaks no CSP rule', a
   // Scroll through the whole chapter so that every widget starts.
   for (const tag of WIDGETS) {
     const el = page.locator(tag).first();
-    if ((await el.count()) === 0) continue;
+    expect(await el.count(), `<${tag}> on the page`).toBeGreaterThan(0);
     await el.scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);
   }
@@ -38,22 +40,35 @@ test('the page makes no request but to its own files, and breaks no CSP rule', a
 
 test('every widget on the page is defined and starts without failing', async ({ page }) => {
   await page.goto('/');
-  const states = await page.evaluate(async (tags) => {
-    const out = {};
-    for (const tag of tags) {
-      const el = document.querySelector(tag);
-      if (!el || !customElements.get(tag)) continue;
+  // Every custom element in the document (a name with a hyphen), each of them, not only those
+  // that happen to be defined: an undefined tag or one that does not start fails the test.
+  const found = await page.evaluate(async () => {
+    const elements = [...document.querySelectorAll('*')].filter((el) => el.localName.includes('-'));
+    const within = (p, what) => Promise.race([p, new Promise((_, reject) => setTimeout(() => reject(new Error(`not ${what} within 10 s`)), 10_000))]);
+    return Promise.all(elements.map(async (el) => {
+      const tag = el.localName;
       try {
-        await el.whenReady();
-        out[tag] = el.state;
+        await within(customElements.whenDefined(tag), 'defined');
+        await within(el.whenReady(), 'started');
+        return { tag, id: el.id, state: el.state };
       } catch (e) {
-        out[tag] = `failed: ${e.message}`;
+        return { tag, id: el.id, state: `failed: ${e.message}` };
       }
-    }
-    return out;
-  }, WIDGETS);
-  for (const [tag, state] of Object.entries(states)) expect(state, tag).toBe('ready');
-  expect(Object.keys(states).length).toBeGreaterThan(0);
+    }));
+  });
+  expect(found.map((w) => w.tag)).toEqual(WIDGETS);
+  for (const w of found) expect(w.state, `<${w.tag} id="${w.id}">`).toBe('ready');
+});
+
+test("the built module's widgetLimits() is the generated limits.json the unit tests read", async ({ page }) => {
+  // cargo test writes tests/unit/generated/limits.json from the core; the JS unit tests read it
+  // in place of the module, so it must be what the module built from the same core returns.
+  await page.goto('/');
+  const fromModule = await page.evaluate(async () => {
+    const { loadCore } = await import('/widgets/core.js');
+    return (await loadCore()).widgetLimits();
+  });
+  expect(fromModule).toEqual(LIMITS);
 });
 
 test('without JavaScript every figure still says something', async ({ browser, baseURL }) => {
