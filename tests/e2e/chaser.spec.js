@@ -1,12 +1,16 @@
 // <frontier-chaser> on the served chapter page: it plays by itself, w_C re-scores the
 // candidates and tips the choice past its crossover, nearest-frontier chooses the frontier
 // under its wheels, runToEnd() is the native run bit for bit, bad attributes are
-// reported, and a frame stays inside 4 ms.
+// reported, and the median frame stays inside 4 ms.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { golden, field } from './golden.js';
-import { chaser, shadow, fresh, timeFrames } from './chaser-page.js';
+import { chaser, shadow, fresh, timeFrames, mapPixels } from './chaser-page.js';
+import { expectPicture } from './picture.js';
+import { LIMITS } from './limits.js';
+
+const { w_c: wc, policy: policies, robustness } = LIMITS.chaser;
 
 const rows = (page) =>
   page.evaluate(() =>
@@ -31,7 +35,7 @@ test('the default run plays by itself: the distance readout grows', async ({ pag
 function crossover(rows, from) {
   const best = (w) => rows.reduce((b, r, i) => (r.I - w * r.C > rows[b].I - w * rows[b].C ? i : b), 0);
   const winner = best(from);
-  for (let w = from; w <= 2 + 1e-9; w += 0.05) {
+  for (let w = from; w <= wc.max + 1e-9; w += wc.step) {
     const x = Math.round(w * 100) / 100;
     if (best(x) !== winner) return { w: x, before: rows[winner].target, after: rows[best(x)].target };
   }
@@ -172,13 +176,13 @@ test('the done and decision events carry the summary and the candidates', async 
 });
 
 for (const [attr, value, expected] of [
-  ['w-c', 'abc', 'w-c="abc" is not a number; using 0.35'],
-  ['w-c', '-3', 'w-c="-3" is outside 0–2; clamped to 0'],
+  ['w-c', 'abc', `w-c="abc" is not a number; using ${wc.default}`],
+  ['w-c', '-3', `w-c="-3" is outside ${wc.min}–${wc.max}; clamped to ${wc.min}`],
   ['seed', '1e99', 'seed="1e99" is outside'],
-  ['policy', 'random', 'policy="random" is not one of lawnmower, nearest, utility'],
-  ['inflation', '9', 'inflation="9" is outside 0–4; clamped to 4'],
-  ['d-min', 'far', 'd-min="far" is not a number; using 0'],
-  ['split-cells', '2.5', 'split-cells="2.5" is not a whole number; using 0'],
+  ['policy', 'random', `policy="random" is not one of ${policies.values.join(', ')}`],
+  ['inflation', '9', `inflation="9" is outside ${robustness.inflation.min}–${robustness.inflation.max}; clamped to ${robustness.inflation.max}`],
+  ['d-min', 'far', `d-min="far" is not a number; using ${robustness.d_min.default}`],
+  ['split-cells', '2.5', `split-cells="2.5" is not a whole number; using ${robustness.split_cells.default}`],
 ]) {
   test(`bad input ${attr}="${value}" gives a visible message and a working widget`, async ({ page }) => {
     await page.goto('/');
@@ -253,7 +257,7 @@ test('hovering a candidate target on the map shows its I, C, U', async ({ page }
 // cores, so the frames are timed once it has (the page's responsiveness while it computes
 // is measured in stopping.spec.js).
 for (const speed of [60, 200]) {
-  test(`a frame (steps + draw) at ${speed} steps/s takes at most 4 ms`, async ({ page }) => {
+  test(`the median frame (steps + draw) at ${speed} steps/s takes at most 4 ms`, async ({ page }) => {
     await page.goto('/');
     await chaser(page).scrollIntoViewIfNeeded();
     const stats = await timeFrames(page, { speed });
@@ -265,28 +269,44 @@ for (const speed of [60, 200]) {
   });
 }
 
-test('one mid-run decision in wasm (timing for the closing note)', async ({ page }) => {
+// The budget itself (wasm ÷ native) is measured by scripts/budgets.mjs, where nothing else
+// shares the cores; this test checks that the state it times is a fair one to time.
+test('the timed mid-run decision, decided again and again, decides the same and leaves the run as it was', async ({ page }) => {
   await page.goto('/');
   const ms = await page.evaluate(async () => {
     const { loadCore } = await import('/widgets/core.js');
     const core = await loadCore();
-    // The same state as the native criterion bench: seed 1, utility, 150 steps.
+    // The state scripts/budgets.mjs and the native bench time: seed 1, utility, 150 steps.
     const run = new core.ExplorationRun(1, 'utility', 0.35);
-    for (let i = 0; i < 150; i++) run.step();
-    const n = run.decideCount();
-    for (let i = 0; i < 50; i++) run.decideCount();
+    run.stepMany(150);
+    const before = { digest: run.digest(), steps: run.steps(), distance: run.distanceM() };
+    const decided = run.decide();
+    const counts = new Set();
+    counts.add(run.decideCount());
+    for (let i = 0; i < 50; i++) counts.add(run.decideCount());
     const samples = [];
     for (let k = 0; k < 15; k++) {
       const t0 = performance.now();
-      for (let i = 0; i < 100; i++) run.decideCount();
+      for (let i = 0; i < 100; i++) counts.add(run.decideCount());
       samples.push((performance.now() - t0) / 100);
     }
+    const after = { digest: run.digest(), steps: run.steps(), distance: run.distanceM() };
+    const again = run.decide();
     run.free();
     samples.sort((a, b) => a - b);
-    return { candidates: n, median: samples[samples.length >> 1], min: samples[0] };
+    return {
+      before, after, counts: [...counts], candidates: decided.candidates.length,
+      first: decided.candidates, last: again.candidates,
+      median: samples[samples.length >> 1], min: samples[0],
+    };
   });
   console.log(`[chaser] wasm decision mid-run (${ms.candidates} candidates): median ${(ms.median * 1000).toFixed(1)} µs, min ${(ms.min * 1000).toFixed(1)} µs`);
-  expect(ms.candidates).toBeGreaterThan(0);
+  expect(ms.candidates).toBeGreaterThan(1);
+  // 1,551 decisions on the one state: every one counts the first decision's candidates ...
+  expect(ms.counts).toEqual([ms.candidates]);
+  // ... none of them moved the run, and the last is the first, candidate for candidate.
+  expect(ms.after).toEqual(ms.before);
+  expect(ms.last).toEqual(ms.first);
 });
 
 test('with reduced motion it does not play by itself but shows the first decision', async ({ page }) => {
@@ -327,7 +347,7 @@ test('the map view is rebuilt after wasm memory grows', async ({ page }) => {
 
 for (const width of [1200, 390]) {
   for (const scheme of ['light', 'dark']) {
-    test(`screenshot ${width} px ${scheme}`, async ({ page }) => {
+    test(`at ${width} px in the ${scheme} palette the map and the focused row's tooltip are drawn (screenshot kept)`, async ({ page }) => {
       await page.setViewportSize({ width, height: 1100 });
       await page.emulateMedia({ colorScheme: scheme });
       await page.goto('/');
@@ -336,6 +356,23 @@ for (const width of [1200, 390]) {
       await chaser(page).scrollIntoViewIfNeeded();
       // Point at the chosen target so the tooltip shows in the picture too.
       await shadow(page, 'tbody tr').first().focus();
+      await expect(shadow(page, '.tooltip')).toBeVisible();
+      await expect(shadow(page, '.tooltip')).toContainText(/I = .* bits · C = .* m · U = /);
+      await expectPicture(page, '#chaser', scheme);
+      const tip = await shadow(page, '.tooltip').boundingBox();
+      const map = await shadow(page, 'canvas.map').boundingBox();
+      expect(tip.x).toBeGreaterThanOrEqual(0);
+      expect(tip.x + tip.width).toBeLessThanOrEqual(width);
+      expect(map.x + map.width).toBeLessThanOrEqual(width);
+      // The map's pixels: unknown cells in the palette's unknown colour, free cells lighter than
+      // them in the light palette and darker in the dark one, the robot's disc in its colour.
+      const shown = await mapPixels(page);
+      expect(shown.cells.unknown).toBeGreaterThan(100);
+      expect(shown.cells.free).toBeGreaterThan(100);
+      expect(shown.unknown).toBeGreaterThan(0.9);
+      if (scheme === 'dark') expect(shown.freeLum).toBeLessThan(shown.unknownLum);
+      else expect(shown.freeLum).toBeGreaterThan(shown.unknownLum);
+      expect(shown.robot).toBe(1);
       mkdirSync('/tmp/shots', { recursive: true });
       await chaser(page).screenshot({ path: `/tmp/shots/chaser-${width}-${scheme}.png` });
     });

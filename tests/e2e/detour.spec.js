@@ -4,6 +4,8 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { golden, field } from './golden.js';
+import { expectInside, expectPalette, expectPicture } from './picture.js';
+import { LIMITS } from './limits.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const SHOTS = '/tmp/shots';
@@ -197,18 +199,20 @@ test('Run animates the episode one decision at a time until done', async ({ page
 
 test('bad attributes give a clamp note or a clear message and still a working widget', async ({ page }) => {
   await openDetour(page);
+  const { noise, policy, trials } = LIMITS.detour;
+  const shown = (x) => x.toFixed(3);
   const cases = [
-    [{ noise: 'abc' }, 'noise="abc" is not a number; using 0.1', '0.100'],
-    [{ noise: '-3' }, 'clamped to 0', '0.000'],
-    [{ noise: 'NaN' }, 'noise="NaN" is not a number', '0.100'],
-    [{ policy: 'random' }, 'policy="random" is not one of entropy_greedy, goal_greedy', '0.100'],
-    [{ trials: '0' }, 'trials="0" is outside 1–10000; clamped to 1', '0.100'],
+    [{ noise: 'abc' }, `noise="abc" is not a number; using ${noise.default}`, shown(noise.default)],
+    [{ noise: '-3' }, `clamped to ${noise.min}`, shown(noise.min)],
+    [{ noise: 'NaN' }, 'noise="NaN" is not a number', shown(noise.default)],
+    [{ policy: 'random' }, `policy="random" is not one of ${policy.values.join(', ')}`, shown(noise.default)],
+    [{ trials: '0' }, `trials="0" is outside ${trials.min}–${trials.max}; clamped to ${trials.min}`, shown(noise.default)],
   ];
-  for (const [attrs, message, noise] of cases) {
+  for (const [attrs, message, noiseShown] of cases) {
     const r = await mount(page, attrs);
     expect(r.failed, JSON.stringify(attrs)).toBe(false);
     expect(r.messages).toContain(message);
-    expect(r.noise).toBe(noise);
+    expect(r.noise).toBe(noiseShown);
     expect(r.candidates).toBeGreaterThan(0);
     expect(r.steps).toBe('1');
   }
@@ -218,22 +222,65 @@ test('bad attributes give a clamp note or a clear message and still a working wi
   expect(err).toContain('a trial batch needs at least one trial');
 });
 
+/** The belief histogram as drawn (its bars' heights) beside the session's belief. */
+const beliefDrawn = (el) => el.evaluate((e) => {
+  const bars = [...e.shadowRoot.querySelectorAll('g.belief rect')].map((r) => Number(r.getAttribute('height')));
+  const belief = Array.from(e.session.belief());
+  return { bars, shown: belief.filter((p) => p >= 1e-4) };
+});
+
+/** The drawn bars are the belief's cells above 1e-4, each as tall as its probability. */
+function expectBeliefDrawn({ bars, shown }) {
+  expect(bars.length).toBe(shown.length);
+  expect(bars.length).toBeGreaterThan(1);
+  const scale = bars[0] / shown[0]; // the histogram's height for p = 1
+  bars.forEach((b, i) => expect(b).toBeCloseTo(shown[i] * scale, 6));
+}
+
 for (const width of [1200, 390]) {
   for (const scheme of ['light', 'dark']) {
-    test(`screenshot at ${width} px, ${scheme}`, async ({ page }) => {
+    test(`at ${width} px in the ${scheme} palette the belief, a step and a trial batch are drawn (screenshots kept)`, async ({ page }) => {
       mkdirSync(SHOTS, { recursive: true });
       await page.setViewportSize({ width, height: 1000 });
       await page.emulateMedia({ colorScheme: scheme });
-      const { el } = await openDetour(page);
+      const { el, errors } = await openDetour(page);
+      await expectPicture(page, '#detour', scheme);
+      const start = await beliefDrawn(el);
+      expectBeliefDrawn(start);
       await page.locator('#detour-figure').screenshot({ path: `${SHOTS}/detour-${width}-${scheme}-start.png` });
       await el.getByRole('button', { name: 'Step' }).click();
-      await el.evaluate((e) => e.runTrials(200));
+      await expect(el.locator('[data-readout="steps"]')).toHaveText('1');
+      const stepped = await beliefDrawn(el);
+      expectBeliefDrawn(stepped);
+      expect(stepped.shown).not.toEqual(start.shown); // the step's observation reshaped it
+      const summary = await el.evaluate((e) => e.runTrials(200));
       await el.locator('table.trials').waitFor();
+      const policies = summary.policies.map((p) => p.policy);
+      expect(policies.length).toBeGreaterThan(1);
+      await expect(el.locator('table.trials tbody tr')).toHaveCount(policies.length);
       await el.getByRole('button', { name: 'Step' }).focus();
+      expect(await el.evaluate((e) => e.shadowRoot.activeElement?.textContent)).toBe('Step');
+      await expectPalette(page, '#detour', scheme);
+      // At 390 px the trial table does not fit yet: the test below.
+      if (width > 390) await expectInside(page, '#detour');
+      expect(errors).toEqual([]);
       await page.locator('#detour-figure').screenshot({ path: `${SHOTS}/detour-${width}-${scheme}.png` });
     });
   }
 }
+
+test('at 390 px the trial batch\'s table stays inside the widget\'s frame', async ({ page }) => {
+  // Known: the five-column table (its digest column) is about 90 px wider than the frame at
+  // 390 px and widens the page; the candidates table scrolls inside the frame at that width,
+  // this one does not yet (widgets/disambiguation-detour.css). Expected to fail until it does.
+  test.fail(true, 'the trial table spills out of the frame at 390 px');
+  await page.setViewportSize({ width: 390, height: 1000 });
+  const { el } = await openDetour(page);
+  await expectInside(page, '#detour');
+  await el.evaluate((e) => e.runTrials(20));
+  await el.locator('table.trials').waitFor();
+  await expectInside(page, '#detour');
+});
 
 test('on the two-away corridor runTrials(50) gives the lookahead golden digests and the native example', async ({ page }) => {
   test.setTimeout(300_000);

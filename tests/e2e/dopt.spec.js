@@ -3,6 +3,7 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { golden, field } from './golden.js';
+import { expectPicture } from './picture.js';
 
 const SUMMARY_KEYS = [
   'delta_log_det', 'd_opt_before', 'd_opt_after', 'a_opt_after', 'e_opt_after',
@@ -365,7 +366,7 @@ test('the newest g2o wins: a small graph pasted while a large one computes is th
   expect(final).toContain('small.g2o: 2 nodes, 1 edges · log det Ω 18.996 nats');
 });
 
-test('screenshots at 1200 and 390 px, light and dark', async ({ page }) => {
+test('at 1200 and 390 px, light and dark, hovering close-loop previews its edge, inside the figure (screenshots kept)', async ({ page }) => {
   mkdirSync('/tmp/shots', { recursive: true });
   for (const scheme of ['light', 'dark']) {
     for (const width of [1200, 390]) {
@@ -374,6 +375,7 @@ test('screenshots at 1200 and 390 px, light and dark', async ({ page }) => {
       const el = await openWidget(page);
       await el.locator('button.branch.close_loop').hover();
       await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(1);
+      await expectPicture(page, '#dopt', scheme);
       await el.screenshot({ path: `/tmp/shots/dopt-${width}-${scheme}.png` });
     }
   }
@@ -409,7 +411,7 @@ test('every slider at either end of its range still computes both branches', asy
   expect(problems).toEqual([]);
 });
 
-test('screenshot: pushing on taken, the chain table and a g2o error', async ({ page }) => {
+test('pushing on taken, the chain table and a g2o error naming its line are shown (screenshot kept)', async ({ page }) => {
   mkdirSync('/tmp/shots', { recursive: true });
   await page.setViewportSize({ width: 1200, height: 900 });
   const el = await openWidget(page);

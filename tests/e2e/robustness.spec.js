@@ -7,7 +7,8 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { golden, field, robustnessAttributes } from './golden.js';
-import { shadow, fresh } from './chaser-page.js';
+import { shadow, fresh, mapPixels } from './chaser-page.js';
+import { LIMITS } from './limits.js';
 
 const digestOf = (wanted) => golden('robustness.txt').find((g) => g.name === wanted).digest;
 
@@ -65,10 +66,14 @@ test('the reader ticks windows and the blacklist: the pane is crossed out, its r
     return el.listed.map(({ target: [x, y] }) => cells.some(([cx, cy]) => (cx - x) ** 2 + (cy - y) ** 2 <= 4 ** 2));
   });
   expect(near).toContain(true);
+  // Each listed target is crossed out on the map (its centre in the cross's colour).
+  expect((await mapPixels(page)).crossed).toBe(1);
   await rows.first().focus();
   const tooltip = shadow(page, '.tooltip');
   await expect(tooltip).toBeVisible();
-  await expect(tooltip).toHaveText(/^Blacklisted at decision \d+: chosen 5 decisions in a row while the known map grew by \d+ cells? \(the rule asks for 10 within 5\)\.$/);
+  const rule = LIMITS.chaser.robustness.blacklist_rule;
+  await expect(tooltip).toHaveText(new RegExp(`^Blacklisted at decision \\d+: chosen ${rule.patience} decisions in a row while the known map `
+    + `grew by \\d+ cells? \\(the rule asks for ${rule.min_growth_cells} within ${rule.patience}\\)\\.$`));
   mkdirSync('test-results', { recursive: true });
   await page.locator('#chaser').screenshot({ path: 'test-results/chaser-blacklist.png' });
   // The link carries the panel's settings to a fresh page.

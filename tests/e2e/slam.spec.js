@@ -5,7 +5,7 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { golden, field, robustnessAttributes } from './golden.js';
-import { chaser, shadow, fresh, timeFrames } from './chaser-page.js';
+import { chaser, shadow, fresh, timeFrames, mapPixels } from './chaser-page.js';
 
 test('slam runs reproduce their golden digests in the page, with the readouts in the summary', async ({ page }) => {
   await page.goto('/');
@@ -49,6 +49,7 @@ test('the panel switches to SLAM: readouts, G column and the graph overlay', asy
   await expect(panel.locator('input[name="w-g"]')).toBeDisabled();
   await expect(panel.locator('output.trajectory')).toHaveText('—');
   await expect(shadow(page, 'th.graph')).toBeHidden(); // no pose graph, no G column
+  expect((await mapPixels(page)).graph).toBeNull(); // and no overlay
   await panel.locator('select[name="localization"]').selectOption('slam');
   await expect(chaser(page)).toHaveAttribute('localization', 'slam');
   await expect(panel.locator('input[name="w-g"]')).toBeEnabled();
@@ -60,17 +61,27 @@ test('the panel switches to SLAM: readouts, G column and the graph overlay', asy
   expect(g.length).toBeGreaterThan(0);
   expect(g.every((t) => /^-?\d+\.\d{3}$/.test(t))).toBe(true);
   await expect(shadow(page, 'th.graph')).toBeVisible();
+  // The overlay as drawn on the map: the pose graph's nodes in its colour.
+  const drawn = (await mapPixels(page)).graph;
+  expect(drawn.nodes).toBeGreaterThan(20);
+  expect(drawn.drawn).toBeGreaterThan(0.9);
   // The w_G slider is an attribute, kept in the link.
   await panel.locator('input[name="w-g"]').fill('800');
   await expect(chaser(page)).toHaveAttribute('w-g', '800');
   const readouts = await page.evaluate(() => document.querySelector('#chaser').slamReadouts());
   expect(readouts.w_g).toBe(800);
-  mkdirSync('test-results', { recursive: true });
+  // Further on, with loop closures: they are drawn too, thick in the truth's colour.
   await page.evaluate(() => document.querySelector('#chaser').step(150));
+  const later = (await mapPixels(page)).graph;
+  expect(later.nodes).toBeGreaterThan(drawn.nodes);
+  expect(later.drawn).toBeGreaterThan(0.9);
+  expect(later.loops).toBeGreaterThan(0);
+  expect(later.loopsDrawn).toBeGreaterThan(0.9);
+  mkdirSync('test-results', { recursive: true });
   await chaser(page).screenshot({ path: 'test-results/chaser-slam.png' });
 });
 
-test('a SLAM frame (steps, readouts, graph overlay) at 60 steps/s', async ({ page }) => {
+test('the median SLAM frame (steps, readouts, graph overlay) at 60 steps/s takes at most 4 ms', async ({ page }) => {
   await page.goto('/');
   await chaser(page).scrollIntoViewIfNeeded();
   const stats = await timeFrames(page, { speed: 60, attrs: { localization: 'slam' }, frames: 400 });

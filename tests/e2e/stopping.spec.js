@@ -3,6 +3,8 @@ import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { expectPicture } from './picture.js';
+import { LIMITS } from './limits.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const SHOTS = '/tmp/shots';
@@ -105,11 +107,12 @@ test.describe('stopping curve', () => {
   });
 
   test('bad attributes get a clamp note or a clear message, never a blank figure', async ({ page }) => {
+    const { epsilon, seed } = LIMITS.chaser;
     await page.goto('/');
     for (const [attrs, expected] of [
-      [{ epsilon: 'abc' }, 'epsilon="abc" is not a number; using 4.'],
-      [{ epsilon: '-3' }, 'epsilon="-3" is outside 0–30; clamped to 0.'],
-      [{ seed: '1e99' }, 'seed="1e99" is outside 0–9007199254740991; clamped to 9007199254740991.'],
+      [{ epsilon: 'abc' }, `epsilon="abc" is not a number; using ${epsilon.default}.`],
+      [{ epsilon: '-3' }, `epsilon="-3" is outside ${epsilon.min}–${epsilon.max}; clamped to ${epsilon.min}.`],
+      [{ seed: '1e99' }, `seed="1e99" is outside ${seed.min}–${seed.max}; clamped to ${seed.max}.`],
     ]) {
       const got = await page.evaluate(async (a) => {
         const el = document.createElement('stopping-curve');
@@ -330,14 +333,16 @@ test.describe('live ablation table', () => {
   });
 });
 
-test('screenshots at desktop and phone widths, light and dark', async ({ page }) => {
+test('at desktop and phone widths, light and dark, the curve, its stop and the table are drawn inside the figure (screenshots kept)', async ({ page }) => {
   mkdirSync(SHOTS, { recursive: true });
+  const policies = LIMITS.chaser.policy.values;
   for (const scheme of ['light', 'dark']) {
     for (const width of [1200, 390]) {
+      const where = `${width} px ${scheme}`;
       await page.emulateMedia({ colorScheme: scheme });
       await page.setViewportSize({ width, height: 900 });
       await page.goto('/');
-      await page.evaluate(async () => {
+      const drawn = await page.evaluate(async () => {
         const table = document.querySelector('ablation-table');
         const curve = document.getElementById('stopping');
         await Promise.all([curve.whenReady(), table.whenReady()]);
@@ -345,7 +350,32 @@ test('screenshots at desktop and phone widths, light and dark', async ({ page })
           table.table ? null : table.nextTable(),
           curve.chart ? null : new Promise((r) => curve.addEventListener('stop', r, { once: true })),
         ]);
+        const root = curve.shadowRoot;
+        const [, , w, h] = root.querySelector('svg.sc-chart').getAttribute('viewBox').split(/\s+/).map(Number);
+        const d = ['path.sc-curve', 'path.sc-curve-rest'].map((css) => root.querySelector(css).getAttribute('d')).join(' ');
+        const stop = root.querySelector('circle.sc-stop');
+        return {
+          w, h, d, stop: stop && [Number(stop.getAttribute('cx')), Number(stop.getAttribute('cy'))],
+          rows: [...table.shadowRoot.querySelectorAll('tbody tr')].map((r) => r.dataset.policy),
+        };
       });
+      // The curve (to the stop, and the rest): many points, every one inside the chart; the stop too.
+      expect(drawn.d, where).toMatch(/^M[\d.]+,[\d.]+L/);
+      const xy = drawn.d.match(/-?[\d.]+/g).map(Number);
+      expect(xy.length, where).toBeGreaterThan(20);
+      for (let k = 0; k < xy.length; k += 2) {
+        expect(xy[k], where).toBeGreaterThanOrEqual(0);
+        expect(xy[k], where).toBeLessThanOrEqual(drawn.w);
+        expect(xy[k + 1], where).toBeGreaterThanOrEqual(0);
+        expect(xy[k + 1], where).toBeLessThanOrEqual(drawn.h);
+      }
+      expect(drawn.stop, where).not.toBeNull();
+      expect(drawn.stop[0], where).toBeLessThanOrEqual(drawn.w);
+      expect(drawn.stop[1], where).toBeLessThanOrEqual(drawn.h);
+      // The table: one row per policy, in the core's order.
+      expect(drawn.rows, where).toEqual(policies);
+      await expectPicture(page, '#stopping', scheme);
+      await expectPicture(page, 'ablation-table', scheme);
       await page.locator('#stopping-curve-figure').screenshot({ path: `${SHOTS}/stopping-curve-${width}-${scheme}.png` });
       await page.locator('ablation-table').screenshot({ path: `${SHOTS}/stopping-table-${width}-${scheme}.png` });
     }
