@@ -51,8 +51,11 @@ test('Tab reaches a control in every widget, each with a visible focus ring', as
     hosts.add(f.host);
     expect(f.outline, `${f.host} ${f.tag} ${f.name || f.text}`).not.toMatch(/^none/);
   }
+  // The widgets with controls (the ablation table and the reference run have none); each is on
+  // the page, and Tab reaches it.
   for (const tag of ['frontier-chaser', 'stopping-curve', 'disambiguation-detour', 'd-optimality']) {
-    if (await page.locator(tag).count()) expect([...hosts]).toContain(tag);
+    expect(await page.locator(tag).count(), `<${tag}> on the page`).toBeGreaterThan(0);
+    expect([...hosts]).toContain(tag);
   }
 });
 

@@ -53,5 +53,12 @@ test('with reduced motion nothing animates by itself', async ({ page }) => {
   const first = await steps();
   await page.waitForTimeout(1500);
   expect(await steps()).toBe(first);
-  expect(await page.evaluate(() => document.querySelector('#chaser').playing)).toBe(false);
+  // Every widget, not only the one that would autoplay: none plays, none has a frame loop.
+  const loops = await page.evaluate(async (sel) => {
+    const els = [...document.querySelectorAll(sel)];
+    await Promise.all(els.map((el) => el.whenReady()));
+    return els.map((el) => ({ tag: el.localName, playing: el.playing, loop: el.frameRequest !== 0 }));
+  }, WIDGETS);
+  expect(loops.length).toBe(WIDGETS.split(', ').length);
+  for (const w of loops) expect(w, w.tag).toEqual({ tag: w.tag, playing: false, loop: false });
 });
