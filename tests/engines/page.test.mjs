@@ -1,6 +1,7 @@
 // The served page in another engine than Chromium (CH24_ENGINE = firefox | webkit), over W3C
 // WebDriver: each widget's seeded JS API gives the native example's figures and the golden
-// digests, a permalink restores, nothing is logged as an error, and a screenshot is kept for a
+// digests, the module's widgetLimits() is the generated limits.json the JS unit tests read, a
+// permalink restores, nothing is logged as an error, and a screenshot is kept for a
 // person to look at (test-results/engines/ENGINE.png). With CH24_SITE the same checks run on
 // another build of the page: the npm package bundled into an author's app.
 //
@@ -115,8 +116,16 @@ test('<frontier-chaser> runToEnd() is the native run, golden digests included', 
     }, seed, policy, wc);
     assert.equal(summary.digest, digest, name);
     const row = rows.find((r) => r.policy === policy && r.seed === Number(seed) && String(r.w_c) === wc);
-    if (row) assert.deepEqual(summary, row, name);
+    assert.ok(row, `the native example printed no row for ${name}`);
+    assert.deepEqual(summary, row, name);
   }
+});
+
+test("the module's widgetLimits() is the generated limits.json the unit tests read", async () => {
+  const generated = JSON.parse(readFileSync(`${ROOT}tests/unit/generated/limits.json`, 'utf8'));
+  await open();
+  const fromModule = await browser.run(() => document.querySelector('#chaser').core.widgetLimits());
+  assert.deepEqual(fromModule, generated);
 });
 
 test('<frontier-chaser> under every failure mode and remedy gives its golden digest', async () => {
