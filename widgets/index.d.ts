@@ -1,7 +1,9 @@
 // Type declarations for the chapter's widgets, as an author or a page script sees them.
 // Import `widgets/index.js` once; every element below is then defined.
 // The shapes of the core's results are generated from its Rust types (widgets/generated/,
-// written by `cargo test`); this file declares the elements around them.
+// written by `cargo test`); this file declares the elements around them, and the few
+// shapes the bindings (ch24_wasm) assemble from those parts: the run handle, the chaser's
+// flat pose graph, the D-optimality branch view.
 
 import type { Summary } from './generated/Summary';
 import type { Robustness } from './generated/Robustness';
