@@ -1,6 +1,7 @@
 // Keyboard alone: every control of every widget is reached with Tab, shows a visible
 // focus ring, and does its job with the keys a reader would press.
 import { test, expect } from '@playwright/test';
+import { LIMITS } from './limits.js';
 
 /** The focused element, looking through shadow roots: `{ host, tag, name, text, outline }`. */
 async function focused(page) {
@@ -71,9 +72,11 @@ test('the detour steps with Enter on its Step button', async ({ page }) => {
 test('the chaser w_C slider moves with the arrow keys', async ({ page }) => {
   const f = await tabTo(page, (x) => x.host === 'frontier-chaser' && x.tag === 'input' && x.name === 'w-c');
   expect(f).not.toBeNull();
+  const from = Number(await page.locator('#chaser').getAttribute('w-c'));
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowRight');
-  await expect.poll(() => page.locator('#chaser').getAttribute('w-c')).toBe('0.45');
+  const { step } = LIMITS.chaser.w_c; // two of the core's notches up from the page's w-c
+  await expect.poll(() => page.locator('#chaser').getAttribute('w-c')).toBe(String(Math.round((from + 2 * step) * 1e9) / 1e9));
 });
 
 test('the stopping-curve ε slider moves with the arrow keys', async ({ page }) => {
