@@ -261,8 +261,7 @@ for (const width of [1200, 390]) {
       await el.getByRole('button', { name: 'Step' }).focus();
       expect(await el.evaluate((e) => e.shadowRoot.activeElement?.textContent)).toBe('Step');
       await expectPalette(page, '#detour', scheme);
-      // At 390 px the trial table does not fit yet: the test below.
-      if (width > 390) await expectInside(page, '#detour');
+      await expectInside(page, '#detour');
       expect(errors).toEqual([]);
       await page.locator('#detour-figure').screenshot({ path: `${SHOTS}/detour-${width}-${scheme}.png` });
     });
@@ -270,10 +269,8 @@ for (const width of [1200, 390]) {
 }
 
 test('at 390 px the trial batch\'s table stays inside the widget\'s frame', async ({ page }) => {
-  // Known: the five-column table (its digest column) is about 90 px wider than the frame at
-  // 390 px and widens the page; the candidates table scrolls inside the frame at that width,
-  // this one does not yet (widgets/disambiguation-detour.css). Expected to fail until it does.
-  test.fail(true, 'the trial table spills out of the frame at 390 px');
+  // The five-column table (its digest column) is wider than the frame at 390 px: it scrolls
+  // inside the frame, as the candidates table does, and never widens the page.
   await page.setViewportSize({ width: 390, height: 1000 });
   const { el } = await openDetour(page);
   await expectInside(page, '#detour');

@@ -5,7 +5,7 @@ import type { StopReason } from "./StopReason";
 /**
  * One run of the ablation: its summary (the `--json` line) and the two
  * step counts the table's stall column needs. It reads back from its JSON
- * (the page's workers send their shares of a table's runs to [`table_of`]).
+ * (the page's workers send their shares of a table's runs to [`table_of`](crate::explore::table_of)).
  */
 export type AblationRun = { 
 /**
