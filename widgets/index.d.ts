@@ -1,9 +1,8 @@
 // Type declarations for the chapter's widgets, as an author or a page script sees them.
 // Import `widgets/index.js` once; every element below is then defined.
-// The shapes of the core's results are generated from its Rust types (widgets/generated/,
-// written by `cargo test`); this file declares the elements around them, and the few
-// shapes the bindings (ch24_wasm) assemble from those parts: the run handle, the chaser's
-// flat pose graph, the D-optimality branch view.
+// The shapes of the core's results, and of those the bindings (ch24_wasm) assemble from
+// them, are generated from their Rust types (widgets/generated/, written by `cargo test`);
+// this file declares the elements around them and the run handle.
 
 import type { Summary } from './generated/Summary';
 import type { Robustness } from './generated/Robustness';
@@ -32,11 +31,20 @@ import type { Pose2 } from './generated/Pose2';
 import type { EdgeView } from './generated/EdgeView';
 import type { CovarianceEllipse } from './generated/CovarianceEllipse';
 import type { LoopClosure } from './generated/LoopClosure';
+import type { FrontierCandidate } from './generated/FrontierCandidate';
+import type { FrontierDecision } from './generated/FrontierDecision';
+import type { ChaserGraph } from './generated/ChaserGraph';
+import type { DOptNode } from './generated/DOptNode';
+import type { DOptGraph } from './generated/DOptGraph';
+import type { DOptBranchView } from './generated/DOptBranchView';
+import type { DOptScenarioSummary } from './generated/DOptScenarioSummary';
+import type { G2oCriteria } from './generated/G2oCriteria';
 
 export type {
   Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary,
   BranchSummary, Branch, SlamSummary, Localization, Listed, TracePoint, StoppingChart, Ablation, AblationRow, AblationRun,
-  StepRecord, Sigmas, Criteria, Pose2, EdgeView, CovarianceEllipse, LoopClosure,
+  StepRecord, Sigmas, Criteria, Pose2, EdgeView, CovarianceEllipse, LoopClosure, FrontierCandidate, FrontierDecision,
+  ChaserGraph, DOptNode, DOptGraph, DOptBranchView, DOptScenarioSummary, G2oCriteria,
 };
 
 /** Events of `ChapterWidget`: name → event (listen with addEventListener). */
@@ -65,25 +73,6 @@ export declare class ChapterWidget extends HTMLElement {
  * A run with SLAM localization also carries the SLAM readouts.
  */
 export type ExplorationSummary = Summary & Partial<SlamSummary>;
-
-/** A candidate as the widget hands it out: the core's, and whether it was chosen. */
-export type FrontierCandidate = Candidate & { chosen: boolean };
-
-/** The current decision: the core's, with its candidates marked and its ordinal. */
-export type FrontierDecision = Omit<Decision, 'candidates'> & { candidates: FrontierCandidate[]; number: number };
-
-/**
- * The pose graph under the chaser's map (`ExplorationRun.graph()`), in metres, flat for
- * drawing: `[x, y, θ]` per node, `[from, to, kind]` per factor (kind 0 odometry, 1 loop closure).
- */
-export interface ChaserGraph {
-  nodes: number[];
-  truth: number[];
-  factors: number[];
-  /** `[x, y]` of the true pose at every scan, flat. */
-  true_path: number[];
-  true_pose: [number, number, number];
-}
 
 /**
  * The wasm handle of one exploration run (ch24_wasm's `ExplorationRun`): what a page
@@ -227,36 +216,6 @@ export declare class DisambiguationDetour extends ChapterWidget {
 
 
 
-/** A pose-graph node for drawing: where the graph puts it and where it really was. */
-export interface DOptNode {
-  id: number;
-  estimate: Pose2;
-  truth: Pose2;
-  /** Before optimisation (a branch's nodes only). */
-  dead_reckoning?: Pose2;
-}
-
-/** A pose graph ready to draw: nodes, edges by kind, 1σ position ellipses (the gauge's unused). */
-export interface DOptGraph {
-  gauge: number;
-  nodes: DOptNode[];
-  edges: EdgeView[];
-  ellipses: CovarianceEllipse[];
-  criteria: Criteria;
-  /** RMS position error (m) of the estimates against the truth. */
-  error_m: number;
-}
-
-/** A branch as the widget previews or takes it: the example's summary, both criteria, the graph. */
-export type DOptBranchView = BranchSummary & {
-  branch: Branch;
-  before: Criteria;
-  after: Criteria;
-  loop_closure: LoopClosure | null;
-  optimizer_iterations: number;
-  graph: DOptGraph;
-};
-
 /** Events of `DOptimality`: name → event (listen with addEventListener). */
 export interface DOptimalityEvents {
   /** `view` is null back at the decision point. */
@@ -268,7 +227,7 @@ export declare class DOptimality extends ChapterWidget {
   preview(branch: Branch): DOptBranchView;
   take(branch: Branch | 'none'): DOptBranchView | null;
   /** The native `d_optimality --json` scenario object. */
-  scenario(): { seed: number; odometry_sigma: Sigmas; loop_closure_sigma: Sigmas; push_on: BranchSummary; close_loop: BranchSummary };
+  scenario(): DOptScenarioSummary;
   /**
    * Draws a g2o pose graph and computes its criteria in a worker (the fields of
    * `d_optimality --g2o FILE --json`); null when the file is refused (the widget shows
@@ -276,9 +235,6 @@ export declare class DOptimality extends ChapterWidget {
    */
   loadG2o(text: string, name?: string): Promise<G2oCriteria | null>;
 }
-
-/** The criteria of a g2o graph, gauge = its first vertex, with its vertex and edge counts. */
-export type G2oCriteria = Omit<Criteria, 'dim'> & { nodes: number; edges: number };
 
 /** `<reference-run seed steps>`: the determinism harness's seeded run and its digest. */
 export declare class ReferenceRun extends ChapterWidget {

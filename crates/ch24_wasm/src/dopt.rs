@@ -22,22 +22,58 @@ use crate::convert::{seed_from_js, to_js, to_js_error};
 
 /// One node for drawing: where the graph puts it and where it really was.
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "DOptNode")
+)]
 struct NodeView {
+    #[cfg_attr(all(test, not(target_arch = "wasm32")), ts(type = "number"))]
     id: u64,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Pose2")
+    )]
     estimate: Pose2,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Pose2")
+    )]
     truth: Pose2,
     /// Before optimisation (branches only; at the decision it equals `estimate`).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "Option<crate::core_types::Pose2>", optional)
+    )]
     dead_reckoning: Option<Pose2>,
 }
 
-/// A graph ready to draw: nodes, edges by kind, 1-σ position ellipses.
+/// A graph ready to draw: nodes, edges by kind, 1-σ position ellipses (the
+/// gauge's unused).
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "DOptGraph")
+)]
 struct GraphView<'a> {
     gauge: usize,
     nodes: Vec<NodeView>,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "Vec<crate::core_types::EdgeView>")
+    )]
     edges: Vec<EdgeView>,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "Vec<crate::core_types::CovarianceEllipse>")
+    )]
     ellipses: &'a [CovarianceEllipse],
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Criteria")
+    )]
     criteria: Criteria,
     /// RMS position error (m) of `estimate` against `truth`.
     error_m: f64,
@@ -77,7 +113,16 @@ fn graph_view<'a>(
 /// A branch as the widget previews or takes it: the example's summary fields
 /// (flattened, same names), both criteria and the graph to draw.
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "DOptBranchView")
+)]
 struct BranchView<'a> {
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Branch")
+    )]
     branch: &'static str,
     delta_log_det: f64,
     d_opt_before: f64,
@@ -87,8 +132,20 @@ struct BranchView<'a> {
     error_before_m: f64,
     error_after_m: f64,
     digest: String,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Criteria")
+    )]
     before: Criteria,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Criteria")
+    )]
     after: Criteria,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "Option<crate::core_types::LoopClosure>")
+    )]
     loop_closure: Option<LoopClosure>,
     optimizer_iterations: usize,
     graph: GraphView<'a>,
@@ -217,12 +274,35 @@ impl DOptScenario {
     }
 }
 
+/// The scenario object of `d_optimality --json`.
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "DOptScenarioSummary")
+)]
 struct ScenarioSummary {
+    #[cfg_attr(all(test, not(target_arch = "wasm32")), ts(type = "number"))]
     seed: u64,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Sigmas")
+    )]
     odometry_sigma: Sigmas,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::Sigmas")
+    )]
     loop_closure_sigma: Sigmas,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::BranchSummary")
+    )]
     push_on: ch24_explore::dopt::BranchSummary,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "crate::core_types::BranchSummary")
+    )]
     close_loop: ch24_explore::dopt::BranchSummary,
 }
 
@@ -259,7 +339,10 @@ pub fn d_opt_worked_example() -> Result<JsValue, JsError> {
     to_js(&worked_example(CHAIN_SEED).map_err(to_js_error)?)
 }
 
+/// The criteria of a g2o graph, gauge = its first vertex, with its vertex and
+/// edge counts (`d_optimality --g2o FILE --json`).
 #[derive(Serialize)]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS), ts(export))]
 struct G2oCriteria {
     nodes: usize,
     edges: usize,

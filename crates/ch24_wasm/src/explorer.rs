@@ -31,21 +31,42 @@ fn to_js_nullable<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
     value.serialize(&serializer).map_err(to_js_error)
 }
 
+/// The core's candidate, borrowed; it serialises as the candidate itself (its
+/// own type so that the declarations can name the core's, see `core_types`).
+#[derive(Serialize)]
+#[serde(transparent)]
+pub(crate) struct CoreCandidate<'a>(&'a Candidate);
+
 /// A candidate as the widget lists it: the core's fields plus whether it won.
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "FrontierCandidate")
+)]
 struct CandidateView<'a> {
     #[serde(flatten)]
-    candidate: &'a Candidate,
+    candidate: CoreCandidate<'a>,
     chosen: bool,
 }
 
+/// The current decision: the core's, with its candidates marked and its ordinal.
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "FrontierDecision")
+)]
 struct DecisionView<'a> {
     candidates: Vec<CandidateView<'a>>,
     chosen: Option<usize>,
     target: Option<[usize; 2]>,
     path: &'a [[usize; 2]],
     best_rate: Option<f64>,
+    #[cfg_attr(
+        all(test, not(target_arch = "wasm32")),
+        ts(as = "Option<crate::core_types::StopReason>")
+    )]
     stop: Option<&'static str>,
     /// The chapter's `CloseLoop { node }`: the node the chosen candidate revisits.
     close_loop: Option<usize>,
@@ -53,8 +74,14 @@ struct DecisionView<'a> {
     number: usize,
 }
 
-/// The pose graph under the map, in metres, for the overlay.
+/// The pose graph under the chaser's map (`ExplorationRun.graph()`), in
+/// metres, flat for drawing.
 #[derive(Serialize)]
+#[cfg_attr(
+    all(test, not(target_arch = "wasm32")),
+    derive(ts_rs::TS),
+    ts(export, rename = "ChaserGraph")
+)]
 struct GraphView {
     /// `[x, y, θ]` of each node's estimate, flat.
     nodes: Vec<f64>,
@@ -166,7 +193,7 @@ impl ExplorationRun {
                 .iter()
                 .enumerate()
                 .map(|(k, candidate)| CandidateView {
-                    candidate,
+                    candidate: CoreCandidate(candidate),
                     chosen: d.chosen == Some(k),
                 })
                 .collect(),

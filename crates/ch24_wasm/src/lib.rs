@@ -12,6 +12,8 @@ mod allocation_meter;
 mod panic;
 
 mod convert;
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod core_types;
 
 mod ablation;
 mod detour;
