@@ -20,6 +20,7 @@ import type { SlamSummary } from './generated/SlamSummary';
 import type { Localization } from './generated/Localization';
 import type { Listed } from './generated/Listed';
 import type { TracePoint } from './generated/TracePoint';
+import type { Pose } from './generated/Pose';
 import type { StoppingChart } from './generated/StoppingChart';
 import type { Ablation } from './generated/Ablation';
 import type { AblationRow } from './generated/AblationRow';
@@ -42,7 +43,7 @@ import type { G2oCriteria } from './generated/G2oCriteria';
 
 export type {
   Summary, Robustness, Policy, StopReason, Candidate, Decision, StopPoint, DetourPolicy, CandidateScore, TrialSummary,
-  BranchSummary, Branch, SlamSummary, Localization, Listed, TracePoint, StoppingChart, Ablation, AblationRow, AblationRun,
+  BranchSummary, Branch, SlamSummary, Localization, Listed, TracePoint, Pose, StoppingChart, Ablation, AblationRow, AblationRun,
   StepRecord, Sigmas, Criteria, Pose2, EdgeView, CovarianceEllipse, LoopClosure, FrontierCandidate, FrontierDecision,
   ChaserGraph, DOptNode, DOptGraph, DOptBranchView, DOptScenarioSummary, G2oCriteria,
 };
@@ -102,7 +103,7 @@ export interface ExplorationRun {
   /** The classification thresholds `[free_below, occupied_above]` on p. */
   thresholds(): number[];
   /** Metres and radians. */
-  pose(): { x: number; y: number; heading: number };
+  pose(): Pose;
   robotCell(): Uint32Array;
   /** The remaining path, next cell first, flat `[x0, y0, x1, y1, …]`. */
   path(): Uint32Array;

@@ -10,6 +10,7 @@ use crate::explore::OccGrid;
 /// pose graph's [`Pose2`](crate::dopt::Pose2) is the same three numbers with
 /// SE(2)'s composition, and the localization converts between them.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct Pose {
     pub x: f64,
     pub y: f64,
