@@ -77,6 +77,8 @@ wasm_in GECKODRIVER="$(command -v geckodriver)" | tee "$log/wasm-firefox.txt"
 #   module then starts in JSC's older interpreter and goes to the same compilers.
 # With the module built with simd128, 1 run of the page tests in 25 went wrong: the allocator's own
 # check (dlmalloc's `psize >= size + min_overhead`) found its heap corrupted in the detour batch.
+# The wasm tests once hit "Out of bounds memory access" in the square-root test's long loop (the
+# `core` binary), then passed 15 runs in a row on the same build.
 # A run that still goes wrong fails: nothing is retried.
 export JSC_useWasmIPInt=0 JSC_useWasmOSR=0
 stage "wasm tests in WebKit (WebKitGTK, under Xvfb)"
