@@ -62,21 +62,22 @@ impl UnionFind {
 ///
 /// The oracle of [`crate::explore::detect_frontiers`].
 pub fn detect_frontiers(grid: &OccGrid, th: &ClassThresholds, min_size: usize) -> Vec<Frontier> {
-    let marked = frontier_cells(grid, th);
-    let n = grid.len();
-    let mut uf = UnionFind::new(n);
-    for i in (0..n).filter(|&i| marked[i]) {
+    // Mark the cells, then join the marked neighbours into regions.
+    let on_frontier = frontier_cells(grid, th);
+    let len = grid.len();
+    let mut uf = UnionFind::new(len);
+    for i in (0..len).filter(|&i| on_frontier[i]) {
         for j in grid.neighbours8(i) {
-            if marked[j] {
+            if on_frontier[j] {
                 uf.union(i, j);
             }
         }
     }
     // Region number of each root, given the first time a root's cell is met
     // in row-major order: regions come out ordered by their first cell.
-    let mut region_of_root = vec![usize::MAX; n];
+    let mut region_of_root = vec![usize::MAX; len];
     let mut regions: Vec<Vec<[usize; 2]>> = Vec::new();
-    for i in (0..n).filter(|&i| marked[i]) {
+    for i in (0..len).filter(|&i| on_frontier[i]) {
         let root = uf.find(i);
         if region_of_root[root] == usize::MAX {
             region_of_root[root] = regions.len();

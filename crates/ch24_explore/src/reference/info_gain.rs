@@ -24,16 +24,22 @@ pub fn cell_mutual_information(p: f64, q: f64) -> f64 {
     if !(p > 0.0 && p < 1.0 && (0.0..=1.0).contains(&q)) {
         return 0.0;
     }
-    let p_occ = p * q + (1.0 - p) * (1.0 - q);
-    let p_free = 1.0 - p_occ;
-    let post_occ = if p_occ > 0.0 { p * q / p_occ } else { 0.0 };
-    let post_free = if p_free > 0.0 {
-        p * (1.0 - q) / p_free
-    } else {
-        0.0
-    };
-    let expected = p_occ * binary_entropy(post_occ) + p_free * binary_entropy(post_free);
-    (binary_entropy(p) - expected).max(0.0)
+    // The two readings the channel can give, each as (how likely the reading
+    // is, how likely "occupied and this reading" is): Bayes' rule divides the
+    // second by the first.
+    let reads_occupied = q * p + (1.0 - q) * (1.0 - p);
+    let readings = [
+        (reads_occupied, q * p),
+        (1.0 - reads_occupied, (1.0 - q) * p),
+    ];
+    let after: f64 = readings
+        .iter()
+        .map(|&(likely, joint)| {
+            let belief = if likely > 0.0 { joint / likely } else { 0.0 };
+            likely * binary_entropy(belief)
+        })
+        .sum();
+    (binary_entropy(p) - after).max(0.0)
 }
 
 /// Expected entropy reduction, bits, of one scan from `pose`: over the beams
@@ -43,33 +49,30 @@ pub fn cell_mutual_information(p: f64, q: f64) -> f64 {
 ///
 /// The oracle of [`crate::explore::InfoGainEstimator::expected_gain`].
 pub fn expected_gain(grid: &OccGrid, pose: &Pose, sensor: &SensingParams) -> f64 {
-    let origin = grid.world_to_cell([pose.x, pose.y]);
-    let mut visited = vec![false; grid.len()];
-    let mut total = 0.0;
+    let from = grid.world_to_cell([pose.x, pose.y]);
+    let mut counted = vec![false; grid.len()];
+    let mut bits = 0.0;
     for k in 0..sensor.n_beams {
-        let theta = pose.heading + beam_bearing(k, sensor.n_beams, sensor.fov);
-        let end = grid.world_to_cell([
-            pose.x + sensor.max_range * libm::cos(theta),
-            pose.y + sensor.max_range * libm::sin(theta),
+        let bearing = pose.heading + beam_bearing(k, sensor.n_beams, sensor.fov);
+        let far = grid.world_to_cell([
+            pose.x + sensor.max_range * libm::cos(bearing),
+            pose.y + sensor.max_range * libm::sin(bearing),
         ]);
-        let mut reach = 1.0;
-        for (x, y) in bresenham(origin, end) {
-            if reach < MIN_REACH {
+        // P(the beam gets this far): every cell it has crossed was empty.
+        let mut unblocked = 1.0;
+        for i in bresenham(from, far).map_while(|(x, y)| grid.index_checked(x, y)) {
+            if unblocked < MIN_REACH {
                 break;
             }
-            let Some(i) = grid.index_checked(x, y) else {
-                break;
-            };
             let p = probability(grid.log_odds()[i]);
-            if !visited[i] {
-                visited[i] = true;
-                total += reach * cell_mutual_information(p, sensor.q);
+            if !std::mem::replace(&mut counted[i], true) {
+                bits += unblocked * cell_mutual_information(p, sensor.q);
             }
-            // Scored or not, the cell still stands in the beam's way.
-            reach *= 1.0 - p;
+            // A cell an earlier beam counted blocks this one all the same.
+            unblocked *= 1.0 - p;
         }
     }
-    total
+    bits
 }
 
 #[cfg(test)]
