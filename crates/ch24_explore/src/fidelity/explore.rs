@@ -26,10 +26,14 @@ fn run(model: &Model, policy: Policy, seed: u64, w_c: f64) -> Result<Run, String
 }
 
 /// Share of the utility policy's decisions (with more than one candidate)
-/// whose choice is the least-cost candidate, over seeds `1..=seeds`.
-pub fn cheapest_share(model: &Model, w_c: f64, seeds: u64) -> Result<f64, String> {
+/// whose choice is the least-cost candidate, over `seeds`.
+pub fn cheapest_share(
+    model: &Model,
+    w_c: f64,
+    seeds: std::ops::RangeInclusive<u64>,
+) -> Result<f64, String> {
     let (mut agree, mut total) = (0usize, 0usize);
-    for seed in 1..=seeds {
+    for seed in seeds {
         let mut e = Explorer::new(
             model.world.clone(),
             model.config(Policy::Utility, w_c),
@@ -61,11 +65,15 @@ pub fn cheapest_share(model: &Model, w_c: f64, seeds: u64) -> Result<f64, String
 
 /// The first `w_C` of the grid `0, step, 2·step, …, 2` at which the share of
 /// cheapest choices reaches ½ (`None`: not below 2).
-pub fn crossover(model: &Model, seeds: u64, step: f64) -> Result<Option<f64>, String> {
+pub fn crossover(
+    model: &Model,
+    seeds: std::ops::RangeInclusive<u64>,
+    step: f64,
+) -> Result<Option<f64>, String> {
     let n = f64::round(2.0 / step) as usize;
     for k in 0..=n {
         let w_c = k as f64 * step;
-        if cheapest_share(model, w_c, seeds)? >= 0.5 {
+        if cheapest_share(model, w_c, seeds.clone())? >= 0.5 {
             return Ok(Some(w_c));
         }
     }
@@ -93,7 +101,7 @@ pub(super) fn ablation_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(),
     let mut nearest_failures = (0usize, 0usize);
     for (i, (policy, chapter)) in CHAPTER_TABLE.iter().enumerate() {
         let mut runs = Vec::new();
-        for seed in 1..=SEEDS {
+        for seed in model.seeds.clone() {
             let r = run(model, *policy, seed, W_C)?;
             if *policy == Policy::Nearest && !r.run.summary.reached_target {
                 nearest_failures.0 += 1;
@@ -104,12 +112,17 @@ pub(super) fn ablation_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(),
         let row = aggregate(*policy, &runs);
         let t = TOLERANCES[i];
         let p = policy.as_str();
-        f.push(Figure::abs(
-            format!("{p}: runs reaching 4000 b"),
-            chapter[0],
-            row.reached as f64,
-            t[0],
-        ));
+        // Out of ten, as the chapter counts them, whatever the number of seeds.
+        let per_ten = 10.0 * row.reached as f64 / runs.len().max(1) as f64;
+        f.push(
+            Figure::abs(
+                format!("{p}: runs reaching 4000 b"),
+                chapter[0],
+                per_ten,
+                t[0],
+            )
+            .sentence(),
+        );
         f.push(Figure::rel(
             format!("{p}: median distance to 4000 b (m)"),
             chapter[1],
@@ -150,13 +163,16 @@ pub(super) fn ablation_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(),
         (Some(l), Some(u)) if l > 0.0 => 100.0 * (1.0 - u / l),
         _ => f64::NAN,
     };
-    f.push(Figure::new(
-        "utility's median to 4000 b below the lawnmower's (%)",
-        27.0,
-        less,
-        22.0,
-        32.0,
-    ));
+    f.push(
+        Figure::new(
+            "utility's median to 4000 b below the lawnmower's (%)",
+            27.0,
+            less,
+            22.0,
+            32.0,
+        )
+        .sentence(),
+    );
     f.push(Figure::claim(
         "bits per metre: nearest > utility > lawnmower",
         near.mean_bits_per_metre > util.mean_bits_per_metre
@@ -175,8 +191,8 @@ pub(super) fn ablation_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(),
 }
 
 pub(super) fn crossover_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(), String> {
-    let low = cheapest_share(model, 0.7, SEEDS)?;
-    let high = cheapest_share(model, 1.1, SEEDS)?;
+    let low = cheapest_share(model, 0.7, model.seeds.clone())?;
+    let high = cheapest_share(model, 1.1, model.seeds.clone())?;
     f.push(Figure::new(
         "share of cheapest choices at w_C = 0.7 (%)",
         50.0,
@@ -191,14 +207,17 @@ pub(super) fn crossover_figures(model: &Model, f: &mut Vec<Figure>) -> Result<()
         75.0,
         100.0,
     ));
-    let w = crossover(model, SEEDS, CROSSOVER_STEP)?;
-    f.push(Figure::new(
-        "w_C at which the share crosses 1/2",
-        0.9,
-        w.unwrap_or(f64::INFINITY),
-        0.8,
-        1.0,
-    ));
+    let w = crossover(model, model.seeds.clone(), CROSSOVER_STEP)?;
+    f.push(
+        Figure::new(
+            "w_C at which the share crosses 1/2",
+            0.9,
+            w.unwrap_or(f64::INFINITY),
+            0.8,
+            1.0,
+        )
+        .sentence(),
+    );
     Ok(())
 }
 
@@ -228,7 +247,7 @@ pub(super) fn stopping_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(),
             10.0,
         ),
     ];
-    f.extend(rows.map(|(n, c, o, l, h)| Figure::new(n, c, o, l, h)));
+    f.extend(rows.map(|(n, c, o, l, h)| Figure::new(n, c, o, l, h).sentence()));
     Ok(())
 }
 
@@ -242,13 +261,16 @@ pub(super) fn completeness_figures(model: &Model, f: &mut Vec<Figure>) -> Result
     config.inflation = closing_inflation();
     let mut e = Explorer::new(model.world.clone(), config, STOPPING_SEED)?;
     let s = e.run_to_end();
-    f.push(Figure::new(
-        "doorways closed by inflation: completion reported at (% of cells)",
-        60.0,
-        100.0 * s.cells_resolved,
-        50.0,
-        70.0,
-    ));
+    f.push(
+        Figure::new(
+            "doorways closed by inflation: completion reported at (% of cells)",
+            60.0,
+            100.0 * s.cells_resolved,
+            50.0,
+            70.0,
+        )
+        .sentence(),
+    );
     f.push(Figure::claim(
         "doorways closed by inflation: the run reports completion",
         s.stop_reason == StopReason::NoFrontiers,

@@ -30,7 +30,10 @@ use self::explore::{ablation_figures, completeness_figures, crossover_figures, s
 pub use self::explore::{cheapest_share, crossover};
 
 /// Seeds of the ablation and the crossover (the chapter's "ten seeded runs").
-pub const SEEDS: u64 = 10;
+pub const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
+/// The seeds the calibration never sees: the adopted model's rows on them
+/// show it is not fitted to [`SEEDS`].
+pub const HELD_OUT_SEEDS: std::ops::RangeInclusive<u64> = 11..=30;
 /// The widget's default cost weight.
 pub const W_C: f64 = 0.35;
 /// The stopping-curve widget's default seed.
@@ -51,6 +54,9 @@ pub struct Figure {
     pub low: f64,
     pub high: f64,
     pub holds: bool,
+    /// One of the chapter's sentences (a count, an order or a claim the text
+    /// states in words): the calibration weighs these first.
+    pub sentence: bool,
 }
 
 impl Figure {
@@ -62,7 +68,14 @@ impl Figure {
             low,
             high,
             holds: ours.is_finite() && low <= ours && ours <= high,
+            sentence: false,
         }
+    }
+
+    /// Marks the figure as one of the chapter's sentences.
+    fn sentence(mut self) -> Self {
+        self.sentence = true;
+        self
     }
 
     /// `chapter ± rel` (a fraction of the chapter's value).
@@ -78,7 +91,7 @@ impl Figure {
 
     /// A sentence of the chapter: 1 when it holds of our runs, 0 when not.
     fn claim(figure: impl Into<String>, holds: bool) -> Self {
-        Self::new(figure, 1.0, if holds { 1.0 } else { 0.0 }, 1.0, 1.0)
+        Self::new(figure, 1.0, if holds { 1.0 } else { 0.0 }, 1.0, 1.0).sentence()
     }
 
     /// The figure as a row of the fidelity table (`docs/fidelity.md`).
@@ -136,6 +149,8 @@ pub struct Model {
     pub explore: Config,
     pub detour: DetourConfig,
     pub scenario: ScenarioConfig,
+    /// The seeds of the ablation and the crossover ([`SEEDS`] by default).
+    pub seeds: std::ops::RangeInclusive<u64>,
 }
 
 impl Default for Model {
@@ -146,6 +161,7 @@ impl Default for Model {
             explore: Config::new(Policy::Utility),
             detour: DetourConfig::default(),
             scenario: ScenarioConfig::default(),
+            seeds: SEEDS,
         }
     }
 }

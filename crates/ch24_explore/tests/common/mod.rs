@@ -3,7 +3,7 @@
 //! and the fidelity check. (Each widget's test binary uses part.)
 #![allow(dead_code)]
 
-use ch24_explore::fidelity::{figures_of, Groups, Model};
+use ch24_explore::fidelity::{figures_of, Figure, Groups, Model};
 use proptest::strategy::Strategy;
 use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
 use std::cell::RefCell;
@@ -95,7 +95,7 @@ pub const NO_GROUPS: Groups = Groups {
 /// runs are seeded, so every figure that holds must keep holding, the ones
 /// that do not are exactly those `not_holding` names (each name must be a
 /// figure), and `document` carries every row as the table prints it.
-pub fn check_fidelity(groups: Groups, not_holding: &[&str], document: &str) {
+pub fn check_fidelity(groups: Groups, not_holding: &[&str], document: &str) -> Vec<Figure> {
     let figs = figures_of(&Model::default(), groups).unwrap();
     assert!(!figs.is_empty(), "no figures in {groups:?}");
     let mut wrong = Vec::new();
@@ -128,6 +128,7 @@ pub fn check_fidelity(groups: Groups, not_holding: &[&str], document: &str) {
             "the document should have the row {row}"
         );
     }
+    figs
 }
 
 /// Runs `test` on `cases` values drawn from `strategy` (drawn as [`cases`]

@@ -147,7 +147,7 @@ fn nearest_stalls_with_frontiers_still_on_the_map() {
 #[test]
 fn high_cost_weight_makes_utility_choose_like_nearest() {
     // Share of decisions whose choice is also the cheapest candidate.
-    let agreement = |w_c: f64| cheapest_share(&Model::default(), w_c, 10).unwrap();
+    let agreement = |w_c: f64| cheapest_share(&Model::default(), w_c, 1..=10).unwrap();
     let (low, high, top) = (agreement(0.35), agreement(1.5), agreement(2.0));
     // At w_C = 1.5 the cheapest candidate wins most decisions: the
     // information term has been priced out of the argmax.

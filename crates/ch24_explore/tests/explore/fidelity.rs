@@ -117,9 +117,40 @@ fn every_figure_that_holds_keeps_holding_and_the_others_are_named() {
         .chain(ALSO_NOT_HOLDING)
         .collect();
     // docs/fidelity.md's table is this one.
-    check_fidelity(
+    let figs = check_fidelity(
         EXPLORE,
         &not_holding,
         include_str!("../../../../docs/fidelity.md"),
     );
+    let sentences: Vec<&str> = figs
+        .iter()
+        .filter(|f| f.sentence)
+        .map(|f| f.figure.as_str())
+        .collect();
+    assert_eq!(
+        sentences, SENTENCES,
+        "the rows the calibration weighs first"
+    );
 }
+
+/// The rows that are sentences of the chapter (a count it says in words, an
+/// order, a claim, the stopping curve's sentence): the calibration weighs
+/// them first.
+const SENTENCES: [&str; 16] = [
+    "lawnmower: runs reaching 4000 b",
+    "nearest: runs reaching 4000 b",
+    "utility: runs reaching 4000 b",
+    "utility's median to 4000 b below the lawnmower's (%)",
+    "bits per metre: nearest > utility > lawnmower",
+    "utility ends with the lowest final H(m)",
+    "most of nearest's failing runs end with frontiers on the map",
+    "w_C at which the share crosses 1/2",
+    "ε = 15: stops after (m)",
+    "ε = 15: holds (%)",
+    "ε = 4: stops after (m)",
+    "ε = 4: holds (%)",
+    "ε = 4: the rest of the run (m)",
+    "ε = 4: the rest buys (%)",
+    "doorways closed by inflation: completion reported at (% of cells)",
+    "doorways closed by inflation: the run reports completion",
+];
