@@ -16,8 +16,9 @@
 //! w_C = 0.7, 0.9 and 1.1.
 //!
 //! `--search N` draws N sets at random over [`search::SPACE`], refines the
-//! best `--refine K` (default 4) along each axis for `--rounds R` (default
-//! 4), halving the step each round, and prints what it scored, how long it
+//! best `--refine K` (default 4) and the defaults by a pattern search of
+//! `--rounds R` rounds each (default 4; a round moves to the best neighbour
+//! along one axis, or halves the step), and prints what it scored, how long it
 //! took, the front ([`front`]) and its knees, and the rows that pull against
 //! each other. Every set scored is appended to `--log FILE` (default
 //! `target/calibrate-search.jsonl`) as one JSON line.
@@ -275,9 +276,10 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
         "sampled {sampled} of {n} sets in {:.0} s",
         started.elapsed().as_secs_f64()
     );
-    // Refinement: from the defaults and the best K, one axis at a time,
-    // keeping a move that ranks better; the step halves each round. A set
-    // that keeps the defaults' sentences ranks above one that does not.
+    // Refinement: from the defaults and the best K, a pattern search: each
+    // round scores the neighbours along every axis and moves to the best one
+    // that ranks above the current set, or halves the step when none does.
+    // A set that keeps the defaults' sentences ranks above one that does not.
     let better = |x: &Scored, y: &Scored| ranks_above(&x.figures, &y.figures, &defaults.figures);
     let mut order: Vec<usize> = (0..all.len()).collect();
     order.sort_by(|&x, &y| {
@@ -301,15 +303,23 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
                 .iter()
                 .map(set_of)
                 .collect();
-            let scored = score_all(base, &cands, a.threads, &log);
-            for s in scored.into_iter().flatten() {
+            let mut moved = false;
+            for s in score_all(base, &cands, a.threads, &log)
+                .into_iter()
+                .flatten()
+            {
                 if better(&s, &best) {
-                    point = point_of(&s.set).ok_or("a search set parses back")?;
                     best = s.clone();
+                    moved = true;
                 }
                 all.push(s);
             }
-            scale /= 2.0;
+            // Move to the best neighbour; where none is better, look closer.
+            if moved {
+                point = point_of(&best.set).ok_or("a search set parses back")?;
+            } else {
+                scale /= 2.0;
+            }
         }
         refined.push(best);
     }
