@@ -265,7 +265,7 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
         }
     }
     let earlier = all.len();
-    let sets: Vec<String> = random_points(a.seed, n).iter().map(set_of).collect();
+    let sets = search::sets_of(&random_points(a.seed, n));
     all.extend(
         score_all(base, &sets, a.threads, &log)
             .into_iter()
@@ -292,17 +292,25 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
         set: set_of(&search::DEFAULTS),
         ..defaults.clone()
     }];
-    starts.extend(order.iter().take(a.refine).map(|&i| all[i].clone()));
+    // Earlier logs may hold sets off the log-odds grid: their starts are put
+    // on it and scored again.
+    let picked: Vec<search::Point> = order
+        .iter()
+        .take(a.refine)
+        .filter_map(|&i| point_of(&all[i].set))
+        .collect();
+    starts.extend(
+        score_all(base, &search::sets_of(&picked), a.threads, &log)
+            .into_iter()
+            .flatten(),
+    );
     let mut refined = Vec::new();
     for start in starts {
         let mut best = start;
         let mut point = point_of(&best.set).ok_or("a search set parses back")?;
         let mut scale = 0.08;
         for _ in 0..a.rounds {
-            let cands: Vec<String> = neighbours(&point, scale, &mut rng)
-                .iter()
-                .map(set_of)
-                .collect();
+            let cands = search::sets_of(&neighbours(&point, scale, &mut rng));
             let mut moved = false;
             for s in score_all(base, &cands, a.threads, &log)
                 .into_iter()

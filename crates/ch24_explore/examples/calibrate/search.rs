@@ -23,6 +23,21 @@ pub struct Axis {
     pub whole: bool,
 }
 
+/// The inverse model's increments move on a grid of eighths: sums of them
+/// stay exact in binary, so a map holds few distinct log-odds values (and
+/// each keeps its own memo slot).
+const LOG_ODDS_GRID: f64 = 0.125;
+
+/// Puts the inverse model's increments of `p` on [`LOG_ODDS_GRID`].
+pub fn snap(mut p: Point) -> Point {
+    for (v, a) in p.iter_mut().zip(&SPACE) {
+        if a.key == "lfree" || a.key == "locc" {
+            *v = ((*v / LOG_ODDS_GRID).round() * LOG_ODDS_GRID).clamp(a.low, a.high);
+        }
+    }
+    p
+}
+
 const fn axis(key: &'static str, low: f64, high: f64, whole: bool) -> Axis {
     Axis {
         key,
@@ -87,7 +102,7 @@ fn draw(rng: &mut SeededRng) -> Point {
     if rng.uniform() < 0.5 {
         p[14] = 0.0;
     }
-    p
+    snap(p)
 }
 
 /// A scored set.
@@ -186,11 +201,19 @@ pub fn neighbours(p: &Point, scale: f64, rng: &mut SeededRng) -> Vec<Point> {
             out.push(q);
             continue;
         }
-        let step = (scale * (a.high - a.low)).max(if a.whole { 1.0 } else { 0.0 });
+        let least = if a.whole {
+            1.0
+        } else if a.key == "lfree" || a.key == "locc" {
+            LOG_ODDS_GRID
+        } else {
+            0.0
+        };
+        let step = (scale * (a.high - a.low)).max(least);
         for dir in [-1.0, 1.0] {
             let mut q = *p;
             let v = (p[k] + dir * step).clamp(a.low, a.high);
             q[k] = if a.whole { v.round() } else { v };
+            let q = snap(q);
             if q[k] != p[k] {
                 out.push(q);
             }
@@ -212,6 +235,11 @@ pub fn point_of(set: &str) -> Option<Point> {
     (seen == SPACE.len()).then_some(p)
 }
 
+/// The sets of `points` as [`set_of`] writes them, on the grid.
+pub fn sets_of(points: &[Point]) -> Vec<String> {
+    points.iter().map(|p| set_of(&snap(*p))).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -227,6 +255,10 @@ mod tests {
                 assert!(!axis.whole || v.fract() == 0.0, "{} = {v}", axis.key);
             }
         }
+        assert!(
+            a.iter().all(|p| snap(*p) == *p),
+            "draws are on the log-odds grid"
+        );
         // Both floorplans are drawn: the shipped one and door placements.
         assert!(a.iter().any(|p| p[14] == 0.0) && a.iter().any(|p| p[14] > 0.0));
     }
@@ -246,6 +278,7 @@ mod tests {
                 for (v, axis) in q.iter().zip(&SPACE) {
                     assert!((axis.low..=axis.high).contains(v), "{} = {v}", axis.key);
                 }
+                assert_eq!(snap(q), q, "neighbours are on the log-odds grid");
             }
         }
         assert_eq!(point_of("beams=3"), None, "a set must name every axis");
