@@ -6,6 +6,7 @@
 //! cargo run --release -p ch24_explore --example calibrate -- --base pbeams=24,lfree=-1 --only pbeams,q
 //! cargo run --release -p ch24_explore --example calibrate -- --eval pbeams=24,lfree=-1   # one set, every row
 //! cargo run --release -p ch24_explore --example calibrate -- --eval pbeams=24 --held-out # … beside seeds 11–30
+//! cargo run --release -p ch24_explore --example calibrate -- --eval pbeams=24 --full     # the fidelity table's own rows
 //! cargo run --release -p ch24_explore --example calibrate -- --search 20000 --seed 1    # the joint search
 //! ```
 //!
@@ -30,7 +31,9 @@ mod set;
 
 use std::sync::Mutex;
 
-use ch24_explore::fidelity::{Figure, Groups, Model, HELD_OUT_SEEDS};
+use ch24_explore::fidelity::{
+    crossover, figures_of, Figure, Groups, Model, CROSSOVER_BAND, CROSSOVER_STEP, HELD_OUT_SEEDS,
+};
 use ch24_explore::rng::SeededRng;
 
 use crate::search::{neighbours, point_of, random_points, score_all, set_of, Scored};
@@ -98,6 +101,7 @@ struct Args {
     only: Option<Vec<String>>,
     eval: Option<String>,
     held_out: bool,
+    full: bool,
     search: Option<usize>,
     seed: u64,
     threads: usize,
@@ -113,6 +117,7 @@ fn args() -> Result<Args, String> {
         only: None,
         eval: None,
         held_out: false,
+        full: false,
         search: None,
         seed: 1,
         threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
@@ -141,6 +146,7 @@ fn args() -> Result<Args, String> {
             }
             "--eval" => a.eval = it.next(),
             "--held-out" => a.held_out = true,
+            "--full" => a.full = true,
             "--search" => a.search = Some(num(it.next(), "--search")? as usize),
             "--seed" => a.seed = num(it.next(), "--seed")?,
             "--threads" => a.threads = num(it.next(), "--threads")?.max(1) as usize,
@@ -150,7 +156,7 @@ fn args() -> Result<Args, String> {
             "--from" => a.from.push(it.next().ok_or("--from needs a file")?),
             other => {
                 return Err(format!(
-                    "unknown flag {other:?} (use --base SET, --only KEYS, --eval SET [--held-out], \
+                    "unknown flag {other:?} (use --base SET, --only KEYS, --eval SET [--held-out] [--full], \
                      --search N [--seed S] [--threads T] [--refine K] [--rounds R] [--log FILE] [--from LOG]…)"
                 ))
             }
@@ -170,11 +176,20 @@ fn main() {
     if let Some(set) = &a.eval {
         let mut m = base.clone();
         parse_set(&mut m, set).unwrap_or_else(|e| fail(e));
-        let figs = evaluate(&m, SWEEP_GROUPS).unwrap_or_else(|e| fail(e));
+        // --full: the fidelity table's own rows (the crossover read on the
+        // whole 0.05 grid), as adopting the set would make them.
+        let rows = |m: &Model| {
+            if a.full {
+                figures_of(m, Groups::ALL)
+            } else {
+                evaluate(m, SWEEP_GROUPS)
+            }
+        };
+        let figs = rows(&m).unwrap_or_else(|e| fail(e));
         let held = a.held_out.then(|| {
             let mut h = m.clone();
             h.seeds = HELD_OUT_SEEDS;
-            evaluate(&h, SWEEP_GROUPS).unwrap_or_else(|e| fail(e))
+            rows(&h).unwrap_or_else(|e| fail(e))
         });
         if held.is_some() {
             println!(
@@ -233,6 +248,15 @@ fn main() {
         }
     }
     eprintln!("sweep took {:.0} s", started.elapsed().as_secs_f64());
+}
+
+/// Whether the crossover's row holds for `set`: the first `w_C` of the 0.05
+/// grid at which the share of cheapest choices reaches ½ lies in the band.
+fn crossover_holds(base: &Model, set: &str) -> Result<bool, String> {
+    let mut m = base.clone();
+    parse_set(&mut m, set)?;
+    let w = crossover(&m, m.seeds.clone(), CROSSOVER_STEP)?;
+    Ok(w.is_some_and(|w| (CROSSOVER_BAND.0..=CROSSOVER_BAND.1).contains(&w)))
 }
 
 fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
@@ -311,16 +335,31 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
         let mut scale = 0.08;
         for _ in 0..a.rounds {
             let cands = search::sets_of(&neighbours(&point, scale, &mut rng));
-            let mut moved = false;
+            let mut improving: Vec<Scored> = Vec::new();
             for s in score_all(base, &cands, a.threads, &log)
                 .into_iter()
                 .flatten()
             {
                 if better(&s, &best) {
-                    best = s.clone();
-                    moved = true;
+                    improving.push(s.clone());
                 }
                 all.push(s);
+            }
+            // The shares stand in for the crossover's row while sampling; a
+            // move is taken only when the row itself (the whole 0.05 grid)
+            // holds, as it does for the defaults.
+            improving.sort_by(|x, y| {
+                rank(&y.figures, &defaults.figures)
+                    .partial_cmp(&rank(&x.figures, &defaults.figures))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            let mut moved = false;
+            for s in improving {
+                if crossover_holds(base, &s.set)? {
+                    best = s;
+                    moved = true;
+                    break;
+                }
             }
             // Move to the best neighbour; where none is better, look closer.
             if moved {

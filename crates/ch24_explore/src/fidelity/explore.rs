@@ -213,8 +213,8 @@ pub(super) fn crossover_figures(model: &Model, f: &mut Vec<Figure>) -> Result<()
             "w_C at which the share crosses 1/2",
             0.9,
             w.unwrap_or(f64::INFINITY),
-            0.8,
-            1.0,
+            CROSSOVER_BAND.0,
+            CROSSOVER_BAND.1,
         )
         .sentence(),
     );

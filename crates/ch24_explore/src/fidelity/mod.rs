@@ -42,6 +42,9 @@ pub const STOPPING_SEED: u64 = 1;
 pub const DETOUR_TRIALS: usize = 200;
 /// The `w_C` grid on which the crossover is read.
 pub const CROSSOVER_STEP: f64 = 0.05;
+/// The band of "push `w_C` above about 0.9": where on that grid the share of
+/// cheapest choices must first reach ½.
+pub const CROSSOVER_BAND: (f64, f64) = (0.8, 1.0);
 /// Doorway width in cells (0.9 m at 0.15 m).
 pub const DOORWAY_CELLS: usize = 6;
 
