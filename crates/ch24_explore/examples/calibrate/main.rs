@@ -316,8 +316,8 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
         set: set_of(&search::DEFAULTS),
         ..defaults.clone()
     }];
-    // Earlier logs may hold sets off the log-odds grid: their starts are put
-    // on it and scored again.
+    // Earlier logs may hold sets off the grid: their starts are put on it
+    // and scored again.
     let picked: Vec<search::Point> = order
         .iter()
         .take(a.refine)

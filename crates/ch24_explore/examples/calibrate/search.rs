@@ -14,60 +14,69 @@ use ch24_explore::rng::SeededRng;
 
 use crate::set::{evaluate, parse_set, Score, EXPLORE_GROUPS};
 
-/// One axis of the space: a key of [`crate::set::KEYS`] and its range.
+/// One axis of the space: a key of [`crate::set::KEYS`], its range and the
+/// grid its values sit on.
 pub struct Axis {
     pub key: &'static str,
     pub low: f64,
     pub high: f64,
-    /// Whole numbers only.
-    pub whole: bool,
+    /// The spacing of the values searched (1 for whole numbers).
+    pub grid: f64,
 }
 
-/// The inverse model's increments move on a grid of eighths: sums of them
-/// stay exact in binary, so a map holds few distinct log-odds values (and
-/// each keeps its own memo slot).
-const LOG_ODDS_GRID: f64 = 0.125;
-
-/// Puts the inverse model's increments of `p` on [`LOG_ODDS_GRID`].
-pub fn snap(mut p: Point) -> Point {
-    for (v, a) in p.iter_mut().zip(&SPACE) {
-        if a.key == "lfree" || a.key == "locc" {
-            *v = ((*v / LOG_ODDS_GRID).round() * LOG_ODDS_GRID).clamp(a.low, a.high);
-        }
-    }
-    p
-}
-
-const fn axis(key: &'static str, low: f64, high: f64, whole: bool) -> Axis {
+const fn axis(key: &'static str, low: f64, high: f64, grid: f64) -> Axis {
     Axis {
         key,
         low,
         high,
-        whole,
+        grid,
     }
 }
 
 /// The space: the sensor and the planner's model of it, the inverse model,
 /// the stall rule and the floor, and the structure the sensor cannot
 /// decide (target radius, lawnmower lanes, frontier size, doorways).
+///
+/// Each axis moves on the grid a datasheet or a configuration file would
+/// print (whole degrees, 5 cm of range, 5 mm of noise), so that an adopted
+/// value is one a reader can believe; the inverse model's increments on
+/// eighths, whose sums stay exact in binary (a map then holds few distinct
+/// log-odds values, each with its own memo slot).
 pub const SPACE: [Axis; 15] = [
-    axis("beams", 11.0, 121.0, true),
-    axis("fov", 180.0, 360.0, false),
-    axis("range", 2.5, 6.0, false),
-    axis("sigma", 0.005, 0.08, false),
-    axis("pbeams", 8.0, 64.0, true),
-    axis("q", 0.75, 0.97, false),
-    axis("lfree", -2.4, -0.4, false),
-    axis("locc", 0.4, 2.6, false),
-    axis("stall", 10.0, 100.0, true),
-    axis("eps", 0.25, 1.5, false),
-    axis("radius", 2.0, 8.0, true),
-    axis("lanes", 8.0, 16.0, true),
-    axis("margin", 1.0, 6.0, true),
-    axis("minsize", 1.0, 6.0, true),
+    axis("beams", 11.0, 121.0, 1.0),
+    axis("fov", 180.0, 360.0, 1.0),
+    axis("range", 2.5, 6.0, 0.05),
+    axis("sigma", 0.005, 0.08, 0.005),
+    axis("pbeams", 8.0, 64.0, 1.0),
+    axis("q", 0.75, 0.97, 0.01),
+    axis("lfree", -2.4, -0.4, 0.125),
+    axis("locc", 0.4, 2.6, 0.125),
+    axis("stall", 10.0, 100.0, 1.0),
+    axis("eps", 0.25, 1.5, 0.05),
+    axis("radius", 2.0, 8.0, 1.0),
+    axis("lanes", 8.0, 16.0, 1.0),
+    axis("margin", 1.0, 6.0, 1.0),
+    axis("minsize", 1.0, 6.0, 1.0),
     // 0 is the shipped floorplan; the rest are seeds of door placements.
-    axis("doors", 0.0, 999.0, true),
+    axis("doors", 0.0, 999.0, 1.0),
 ];
+
+/// Puts every value of `p` on its axis's grid, within its range.
+pub fn snap(mut p: Point) -> Point {
+    for (v, a) in p.iter_mut().zip(&SPACE) {
+        *v = a.snap(*v);
+    }
+    p
+}
+
+impl Axis {
+    /// The value of the grid nearest `v`, within the range.
+    fn snap(&self, v: f64) -> f64 {
+        let lo = (self.low / self.grid).ceil();
+        let hi = (self.high / self.grid).floor();
+        (v / self.grid).round().clamp(lo, hi) * self.grid
+    }
+}
 
 /// A point of the space, one value per axis of [`SPACE`].
 pub type Point = [f64; 15];
@@ -82,7 +91,7 @@ pub fn set_of(p: &Point) -> String {
         .iter()
         .zip(p)
         .map(|(a, v)| {
-            if a.whole {
+            if a.grid == 1.0 {
                 format!("{}={}", a.key, *v as i64)
             } else {
                 format!("{}={}", a.key, (v * 1e4).round() / 1e4)
@@ -95,8 +104,7 @@ pub fn set_of(p: &Point) -> String {
 fn draw(rng: &mut SeededRng) -> Point {
     let mut p = [0.0; 15];
     for (v, a) in p.iter_mut().zip(&SPACE) {
-        let x = rng.range(a.low, a.high);
-        *v = if a.whole { x.round() } else { x };
+        *v = rng.range(a.low, a.high);
     }
     // Half the sets keep the shipped doorways.
     if rng.uniform() < 0.5 {
@@ -191,7 +199,7 @@ pub fn random_points(seed: u64, n: usize) -> Vec<Point> {
 }
 
 /// The neighbours of `p` along each axis at `scale` (a fraction of the
-/// axis's range; whole axes move by at least one, the doorways draw afresh).
+/// axis's range, at least one step of its grid; the doorways draw afresh).
 pub fn neighbours(p: &Point, scale: f64, rng: &mut SeededRng) -> Vec<Point> {
     let mut out = Vec::new();
     for (k, a) in SPACE.iter().enumerate() {
@@ -201,19 +209,10 @@ pub fn neighbours(p: &Point, scale: f64, rng: &mut SeededRng) -> Vec<Point> {
             out.push(q);
             continue;
         }
-        let least = if a.whole {
-            1.0
-        } else if a.key == "lfree" || a.key == "locc" {
-            LOG_ODDS_GRID
-        } else {
-            0.0
-        };
-        let step = (scale * (a.high - a.low)).max(least);
+        let step = (scale * (a.high - a.low)).max(a.grid);
         for dir in [-1.0, 1.0] {
             let mut q = *p;
-            let v = (p[k] + dir * step).clamp(a.low, a.high);
-            q[k] = if a.whole { v.round() } else { v };
-            let q = snap(q);
+            q[k] = a.snap(p[k] + dir * step);
             if q[k] != p[k] {
                 out.push(q);
             }
@@ -252,13 +251,10 @@ mod tests {
         for p in &a {
             for (v, axis) in p.iter().zip(&SPACE) {
                 assert!((axis.low..=axis.high).contains(v), "{} = {v}", axis.key);
-                assert!(!axis.whole || v.fract() == 0.0, "{} = {v}", axis.key);
+                assert!(axis.grid != 1.0 || v.fract() == 0.0, "{} = {v}", axis.key);
             }
         }
-        assert!(
-            a.iter().all(|p| snap(*p) == *p),
-            "draws are on the log-odds grid"
-        );
+        assert!(a.iter().all(|p| snap(*p) == *p), "draws are on the grid");
         // Both floorplans are drawn: the shipped one and door placements.
         assert!(a.iter().any(|p| p[14] == 0.0) && a.iter().any(|p| p[14] > 0.0));
     }
@@ -278,7 +274,10 @@ mod tests {
                 for (v, axis) in q.iter().zip(&SPACE) {
                     assert!((axis.low..=axis.high).contains(v), "{} = {v}", axis.key);
                 }
-                assert_eq!(snap(q), q, "neighbours are on the log-odds grid");
+                let k = (0..SPACE.len())
+                    .find(|&k| q[k] != back[k])
+                    .expect("one moved");
+                assert_eq!(SPACE[k].snap(q[k]), q[k], "neighbours are on the grid");
             }
         }
         assert_eq!(point_of("beams=3"), None, "a set must name every axis");
