@@ -8,7 +8,7 @@
 //! cargo run --release -p ch24_explore --example fidelity -- --markdown  # the table in docs/fidelity.md
 //! ```
 
-use ch24_explore::fidelity::{figures, number, Figure, Model};
+use ch24_explore::fidelity::{figures, number, Figure, Model, MARKDOWN_HEADER};
 
 fn main() {
     let (mut json, mut markdown) = (false, false);
@@ -38,8 +38,7 @@ fn main() {
         return;
     }
     if markdown {
-        println!("| figure | chapter | ours | band | holds |");
-        println!("| --- | --- | --- | --- | --- |");
+        println!("{MARKDOWN_HEADER}");
         for f in &figs {
             println!("{}", f.markdown_row());
         }

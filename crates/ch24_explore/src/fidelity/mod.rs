@@ -48,6 +48,10 @@ pub const CROSSOVER_BAND: (f64, f64) = (0.8, 1.0);
 /// Doorway width in cells (0.9 m at 0.15 m).
 pub const DOORWAY_CELLS: usize = 6;
 
+/// The fidelity table's header and rule, above [`Figure::markdown_row`]'s rows.
+pub const MARKDOWN_HEADER: &str =
+    "| figure | kind | chapter | ours | band | holds |\n| --- | --- | --- | --- | --- | --- |";
+
 /// One figure: the chapter's value, ours, and the band ours must fall in.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Figure {
@@ -97,11 +101,13 @@ impl Figure {
         Self::new(figure, 1.0, if holds { 1.0 } else { 0.0 }, 1.0, 1.0).sentence()
     }
 
-    /// The figure as a row of the fidelity table (`docs/fidelity.md`).
+    /// The figure as a row of the fidelity table (`docs/fidelity.md`; the
+    /// header is [`MARKDOWN_HEADER`]).
     pub fn markdown_row(&self) -> String {
         format!(
-            "| {} | {} | {} | {} – {} | {} |",
+            "| {} | {} | {} | {} | {} – {} | {} |",
             self.figure,
+            if self.sentence { "sentence" } else { "number" },
             number(self.chapter),
             number(self.ours),
             number(self.low),
