@@ -5,7 +5,9 @@
 #
 #   bash scripts/mutants.sh                 # every chapter module
 #   bash scripts/mutants.sh --iterate       # skip the mutants an earlier run already caught
-#   MUTANTS_OUT=/tmp/m bash scripts/mutants.sh -f crates/ch24_explore/src/detour/belief.rs
+#   MUTANTS_PART=detour bash scripts/mutants.sh   # one part: explore, detour or dopt
+#   MUTANTS_PART=explore MUTANTS_FILES=explore/planning/utility.rs bash scripts/mutants.sh
+#   MUTANTS_OUT=/tmp/m bash scripts/mutants.sh
 #
 # The scores per module, and the survivors judged equivalent, are in docs/testing.md.
 set -euo pipefail
@@ -17,44 +19,42 @@ if ! cargo mutants --version 2>/dev/null | grep -q "$CARGO_MUTANTS_VERSION"; the
 fi
 
 src=crates/ch24_explore/src
-modules=(
-  explore/planning/info_gain.rs
-  explore/planning/frontier.rs
-  explore/planning/nav_field.rs
-  explore/planning/utility.rs
-  explore/run/decision.rs
-  detour/belief.rs
-  detour/candidates.rs
-  dopt/information.rs
-  dopt/optimality.rs
+# Each module with the test binary of its part (and the crate's unit tests): building and
+# running the other parts' tests and the examples for every mutant would triple the time.
+groups=(
+  "explore:explore/planning/info_gain.rs explore/planning/frontier.rs explore/planning/nav_field.rs explore/planning/utility.rs explore/run/decision.rs"
+  "detour:detour/belief.rs detour/candidates.rs"
+  "dopt:dopt/information.rs dopt/optimality.rs"
 )
-files=()
-if [[ " $* " != *" -f "* ]]; then
-  for m in "${modules[@]}"; do files+=(-f "$src/$m"); done
-fi
-
 out=${MUTANTS_OUT:-target/mutants}
-mkdir -p "$out"
-# Property tests draw from the suite's fixed seed, so a mutant is caught or not on every run alike.
-PROPTEST_RNG_SEED=24 cargo mutants -p ch24_explore --test-package ch24_explore \
-  --output "$out" --jobs "${MUTANTS_JOBS:-2}" "${files[@]}" "$@" || true
+for group in "${groups[@]}"; do
+  part=${group%%:*}
+  if [ -n "${MUTANTS_PART:-}" ] && [ "$MUTANTS_PART" != "$part" ]; then continue; fi
+  files=()
+  for m in ${MUTANTS_FILES:-${group#*:}}; do files+=(-f "$src/$m"); done
+  mkdir -p "$out/$part"
+  # Property tests draw from the suite's fixed seed, so a mutant is caught or not on every run alike.
+  PROPTEST_RNG_SEED=24 cargo mutants -p ch24_explore --test-package ch24_explore \
+    --cargo-test-arg=--lib --cargo-test-arg="--test=$part" \
+    --output "$out/$part" --jobs "${MUTANTS_JOBS:-2}" "${files[@]}" "$@" || true
+done
 
-# The score per file: caught / (caught + missed); timeouts count as caught, unviable mutants not at all.
-python3 - "$out/mutants.out/outcomes.json" <<'PY'
-import collections, json, sys
-outcomes = json.load(open(sys.argv[1]))["outcomes"]
+# The score per file, from the lists cargo-mutants writes (one mutant per line, "file:line:col: …"):
+# caught / (caught + missed + timeout); a timeout counts as caught, an unviable mutant not at all.
+python3 - "$out" <<'PY'
+import collections, glob, os, sys
 per = collections.defaultdict(collections.Counter)
-for o in outcomes:
-    scen = o["scenario"]
-    if not isinstance(scen, dict) or "Mutant" not in scen:
-        continue
-    per[scen["Mutant"]["file"]][o["summary"]] += 1
+for kind in ("caught", "missed", "timeout", "unviable"):
+    for path in glob.glob(os.path.join(sys.argv[1], "*", "mutants.out", kind + ".txt")):
+        for line in open(path):
+            if line.strip():
+                per[line.split(":", 1)[0]][kind] += 1
 print("| module | caught | missed | timeout | unviable | score |")
 print("| --- | --- | --- | --- | --- | --- |")
 for f in sorted(per):
     c = per[f]
-    caught, missed, timeout = c["CaughtMutant"], c["MissedMutant"], c["Timeout"]
-    viable = caught + missed + timeout
-    score = 100.0 * (caught + timeout) / viable if viable else float("nan")
-    print(f"| `{f.removeprefix('crates/ch24_explore/src/')}` | {caught} | {missed} | {timeout} | {c['Unviable']} | {score:.0f} % |")
+    viable = c["caught"] + c["missed"] + c["timeout"]
+    score = f"{100.0 * (c['caught'] + c['timeout']) / viable:.0f} %" if viable else "–"
+    name = f.removeprefix("crates/ch24_explore/src/")
+    print(f"| `{name}` | {c['caught']} | {c['missed']} | {c['timeout']} | {c['unviable']} | {score} |")
 PY

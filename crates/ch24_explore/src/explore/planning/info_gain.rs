@@ -400,4 +400,23 @@ mod tests {
         let ray = ray_info_gain(&[0.5; 14], 0.9, MIN_REACH);
         assert!(close(g1, ray.total, 1e-12));
     }
+
+    #[test]
+    fn the_planners_model_refuses_a_useless_or_impossible_sensor() {
+        let ok = SensingParams::default();
+        assert_eq!(ok.validate(), Ok(()));
+        for q in [0.5, 0.2, 1.01, f64::NAN] {
+            let e = SensingParams { q, ..ok }.validate().unwrap_err();
+            assert!(e.contains("q must be in (0.5, 1]"), "{q}: {e}");
+        }
+        assert_eq!(SensingParams { q: 1.0, ..ok }.validate(), Ok(()));
+        assert!(SensingParams { n_beams: 0, ..ok }.validate().is_err());
+        assert!(SensingParams {
+            max_range: f64::NAN,
+            ..ok
+        }
+        .validate()
+        .is_err());
+        assert!(SensingParams { fov: -1.0, ..ok }.validate().is_err());
+    }
 }
