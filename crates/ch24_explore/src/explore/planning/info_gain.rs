@@ -419,4 +419,17 @@ mod tests {
         .is_err());
         assert!(SensingParams { fov: -1.0, ..ok }.validate().is_err());
     }
+
+    #[test]
+    fn a_reading_that_cannot_happen_leaves_its_posterior_at_zero_not_nan() {
+        // p = 0 through a perfect channel never reads occupied; p = 1 never reads free.
+        let never_occupied = observe(0.0, 1.0);
+        assert_eq!(never_occupied.p_reads_occupied, 0.0);
+        assert_eq!(never_occupied.posterior_if_occupied, 0.0);
+        let never_free = observe(1.0, 1.0);
+        assert_eq!(never_free.p_reads_occupied, 1.0);
+        assert_eq!(never_free.posterior_if_free, 0.0);
+        // An inverted channel (q = 0) at p = 1 never reads occupied either.
+        assert_eq!(observe(1.0, 0.0).posterior_if_occupied, 0.0);
+    }
 }
