@@ -432,4 +432,13 @@ mod tests {
         // An inverted channel (q = 0) at p = 1 never reads occupied either.
         assert_eq!(observe(1.0, 0.0).posterior_if_occupied, 0.0);
     }
+
+    #[test]
+    fn a_ray_walks_the_cell_whose_reach_equals_the_floor_and_stops_after() {
+        // Reach halves at each unknown cell: 1, ½, ¼, ⅛. With the floor at ¼
+        // exactly, the third cell is still walked and the fourth is not.
+        let ray = ray_info_gain(&[0.5; 5], 0.9, 0.25);
+        let reaches: Vec<f64> = ray.cells.iter().map(|c| c.reach).collect();
+        assert_eq!(reaches, [1.0, 0.5, 0.25]);
+    }
 }
