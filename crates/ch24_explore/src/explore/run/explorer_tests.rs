@@ -85,3 +85,23 @@ fn decide_returns_candidates_and_a_path_mid_run() {
         .all(|w| w[0].utility >= w[1].utility));
     assert_eq!(d.path, e.path());
 }
+
+#[test]
+fn the_floor_stops_a_run_only_strictly_below_epsilon() {
+    // The best I/C of seed 1's first decision, with the floor off (no earlier
+    // decision can stop the run before it).
+    let config = Config::new(Policy::Utility).with_epsilon(0.0);
+    let mut free = Explorer::new(World::apartment(), config.clone(), 1).unwrap();
+    while free.decisions() < 1 && free.step() {}
+    let rate = free.last_decision().and_then(|d| d.best_rate).unwrap();
+    assert!(rate > 0.0);
+    // With ε at exactly that rate the same decision goes on; a hair above, it stops.
+    for (epsilon, stops) in [(rate, false), (rate + rate * 1e-9, true)] {
+        let mut e =
+            Explorer::new(World::apartment(), config.clone().with_epsilon(epsilon), 1).unwrap();
+        while e.decisions() < 1 && e.step() {}
+        let d = e.last_decision().unwrap();
+        assert_eq!(d.best_rate, Some(rate));
+        assert_eq!(d.stop == Some(StopReason::GainRate), stops, "ε = {epsilon}");
+    }
+}
