@@ -105,3 +105,24 @@ fn the_floor_stops_a_run_only_strictly_below_epsilon() {
         assert_eq!(d.stop == Some(StopReason::GainRate), stops, "ε = {epsilon}");
     }
 }
+
+#[test]
+fn the_distance_budget_and_the_step_cap_end_a_run() {
+    let mut config = Config::new(Policy::Utility);
+    config.budget_m = 5.0;
+    let mut e = Explorer::new(World::apartment(), config, 1).unwrap();
+    let s = e.run_to_end();
+    assert_eq!(s.stop_reason, StopReason::Budget);
+    assert!(
+        (5.0..5.5).contains(&s.total_distance_m),
+        "{}",
+        s.total_distance_m
+    );
+
+    let mut config = Config::new(Policy::Lawnmower);
+    config.max_steps = 40;
+    let mut e = Explorer::new(World::apartment(), config, 1).unwrap();
+    let s = e.run_to_end();
+    assert_eq!(s.stop_reason, StopReason::StepCap);
+    assert_eq!(e.steps(), 40);
+}
