@@ -126,3 +126,16 @@ fn the_distance_budget_and_the_step_cap_end_a_run() {
     assert_eq!(s.stop_reason, StopReason::StepCap);
     assert_eq!(e.steps(), 40);
 }
+
+#[test]
+fn a_listed_target_names_the_decision_that_listed_it() {
+    // Nearest-frontier at a window pane: the blacklist lists the pane's target.
+    let mut config = Config::new(Policy::Nearest);
+    config.blacklist = Some(crate::explore::BlacklistRule::default());
+    let mut e = Explorer::new(World::apartment_with_windows(), config, 1).unwrap();
+    while e.blacklisted().is_empty() && e.step() {}
+    let listed = e.blacklisted();
+    assert_eq!(listed.len(), 1, "seed 1 lists a target");
+    // Counted from 1: the decision just made is the one that listed it.
+    assert_eq!(listed[0].decision, e.decisions());
+}
