@@ -269,15 +269,10 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
     let log = Mutex::new(log);
     // The defaults, as a point of the space: the reference every set is
     // measured against ("loses no sentence").
-    let defaults = Scored {
-        set: "defaults".into(),
-        figures: evaluate(base, crate::set::EXPLORE_GROUPS)?,
-        score: Score::of(&[]),
-    };
-    let defaults = Scored {
-        score: Score::of(&defaults.figures),
-        ..defaults
-    };
+    let defaults = Scored::new(
+        set_of(&search::DEFAULTS),
+        evaluate(base, crate::set::EXPLORE_GROUPS)?,
+    );
     let mut all: Vec<Scored> = Vec::new();
     for file in &a.from {
         let text = std::fs::read_to_string(file).map_err(|e| format!("{file}: {e}"))?;
@@ -305,17 +300,16 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
     // that ranks above the current set, or halves the step when none does.
     // A set that keeps the defaults' sentences ranks above one that does not.
     let better = |x: &Scored, y: &Scored| ranks_above(&x.figures, &y.figures, &defaults.figures);
-    let mut order: Vec<usize> = (0..all.len()).collect();
-    order.sort_by(|&x, &y| {
-        rank(&all[y].figures, &defaults.figures)
-            .partial_cmp(&rank(&all[x].figures, &defaults.figures))
+    // Best first.
+    let by_rank = |x: &Scored, y: &Scored| {
+        rank(&y.figures, &defaults.figures)
+            .partial_cmp(&rank(&x.figures, &defaults.figures))
             .unwrap_or(std::cmp::Ordering::Equal)
-    });
+    };
+    let mut order: Vec<usize> = (0..all.len()).collect();
+    order.sort_by(|&x, &y| by_rank(&all[x], &all[y]));
     let mut rng = SeededRng::new(a.seed ^ 0x5eed);
-    let mut starts = vec![Scored {
-        set: set_of(&search::DEFAULTS),
-        ..defaults.clone()
-    }];
+    let mut starts = vec![defaults.clone()];
     // Earlier logs may hold sets off the grid: their starts are put on it
     // and scored again.
     let picked: Vec<search::Point> = order
@@ -348,11 +342,7 @@ fn run_search(base: &Model, a: &Args, n: usize) -> Result<(), String> {
             // The shares stand in for the crossover's row while sampling; a
             // move is taken only when the row itself (the whole 0.05 grid)
             // holds, as it does for the defaults.
-            improving.sort_by(|x, y| {
-                rank(&y.figures, &defaults.figures)
-                    .partial_cmp(&rank(&x.figures, &defaults.figures))
-                    .unwrap_or(std::cmp::Ordering::Equal)
-            });
+            improving.sort_by(by_rank);
             let mut moved = false;
             for s in improving {
                 if crossover_holds(base, &s.set)? {

@@ -121,6 +121,16 @@ pub struct Scored {
     pub figures: Vec<Figure>,
 }
 
+impl Scored {
+    pub fn new(set: String, figures: Vec<Figure>) -> Self {
+        Self {
+            set,
+            score: Score::of(&figures),
+            figures,
+        }
+    }
+}
+
 /// Scores `sets` (each on `base` with the set applied) on `threads` threads,
 /// appending one JSON line per set to `log`; the result keeps `sets`' order.
 pub fn score_all(
@@ -139,11 +149,7 @@ pub fn score_all(
                 let mut m = base.clone();
                 let scored = parse_set(&mut m, set)
                     .and_then(|()| evaluate(&m, EXPLORE_GROUPS))
-                    .map(|figures| Scored {
-                        set: set.clone(),
-                        score: Score::of(&figures),
-                        figures,
-                    });
+                    .map(|figures| Scored::new(set.clone(), figures));
                 if let Ok(sc) = &scored {
                     let line = serde_json::json!({
                         "set": sc.set,
@@ -184,11 +190,7 @@ pub fn read_record(line: &str, template: &[Figure]) -> Result<Scored, String> {
             ..t.clone()
         })
         .collect();
-    Ok(Scored {
-        set,
-        score: Score::of(&figures),
-        figures,
-    })
+    Ok(Scored::new(set, figures))
 }
 
 /// `n` random sets of a search seeded `seed`.
