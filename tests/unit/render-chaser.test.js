@@ -94,18 +94,20 @@ test('the path starts at the robot and runs through every waypoint', () => {
     [['moveTo', 2.5 * c, 3.5 * c], ['lineTo', 3.5 * c, 3.5 * c], ['lineTo', 4.5 * c, 5.5 * c]]);
 });
 
-test('the sparkline scales to the rates after the first two metres', () => {
+test('the sparkline draws the recent rate over the average, scaled to both after the first two metres', () => {
   const { ctx, calls } = fakeContext(480, 96);
   const trace = [
-    { distance_m: 0.5, bits_per_metre: 900 },
-    { distance_m: 2, bits_per_metre: 60 },
-    { distance_m: 10, bits_per_metre: 40 },
+    { distance_m: 0.5, bits_per_metre: 900, recent_bits_per_metre: 900 },
+    { distance_m: 2, bits_per_metre: 60, recent_bits_per_metre: 30 },
+    { distance_m: 10, bits_per_metre: 40, recent_bits_per_metre: 120 },
   ];
   paint.drawSparkline(ctx, trace, theme);
-  assert.ok(calls.some(([k, t]) => k === 'fillText' && t === '60 b/m'));
+  assert.ok(calls.some(([k, t]) => k === 'fillText' && t === '120 b/m'));
+  const lines = paths(calls).filter((p) => p.op === 'stroke');
+  assert.deepEqual(lines.map((p) => [p.style, p.width]), [['grey', 1.5], ['green', 2]], 'average first, thin; recent on top');
   const ys = calls.filter(([k]) => k === 'lineTo' || k === 'moveTo').map((p) => p[2]);
-  assert.equal(ys[0], 0, 'the first scan runs off the top');
-  assert.equal(ys[1], 4, 'the largest later rate touches the top pad');
+  assert.deepEqual(ys.slice(0, 3), [0, 92 - 88 / 2, 92 - 88 / 3], 'the average: its first scan runs off the top');
+  assert.deepEqual(ys.slice(3), [0, 92 - 88 / 4, 4], 'the recent rate: its largest later value touches the top pad');
 });
 
 test('a sparkline of one point draws nothing but the clear', () => {

@@ -9,9 +9,16 @@ export type TracePoint = { step: number, distance_m: number, entropy_bits: numbe
  */
 cells_resolved: number, 
 /**
- * Bits cleared so far per metre travelled (0 before the first metre).
+ * Bits cleared so far per metre travelled, the run's average (0 before
+ * the robot moves): it only settles as the run goes on.
  */
 bits_per_metre: number, 
+/**
+ * Bits cleared over the last [`RATE_WINDOW_M`] of path per metre of it:
+ * the rate the chapter's sparkline shows, spiking when a room resolves at
+ * once (see [`recent_rate`]).
+ */
+recent_bits_per_metre: number, 
 /**
  * This step was an in-place rescan (the target was under the wheels).
  */

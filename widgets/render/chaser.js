@@ -129,28 +129,36 @@ export function drawMap(ctx, scene, theme) {
   });
 }
 
-/** Bits per metre against distance; `trace` is the run's points ({ distance_m, bits_per_metre }). */
+/**
+ * Bits per metre against distance, two lines from the run's points ({ distance_m,
+ * recent_bits_per_metre, bits_per_metre }): the rate over the last metre of path, which
+ * spikes when a room resolves at once, and, quieter, the run's average so far.
+ */
 export function drawSparkline(ctx, trace, theme) {
   const { width, height } = ctx.canvas;
   ctx.clearRect(0, 0, width, height);
   if (trace.length < 2) return;
   const maxD = Math.max(1, trace[trace.length - 1].distance_m);
+  const keys = ['bits_per_metre', 'recent_bits_per_metre'];
   // Over the first couple of metres the rate is the first scan divided by almost
   // nothing; scale to what follows and let that start run off the top.
   let maxR = 1;
-  for (const p of trace) if (p.distance_m >= 2) maxR = Math.max(maxR, p.bits_per_metre);
-  if (maxR === 1) for (const p of trace) maxR = Math.max(maxR, p.bits_per_metre);
+  const top = (p) => Math.max(...keys.map((k) => p[k]));
+  for (const p of trace) if (p.distance_m >= 2) maxR = Math.max(maxR, top(p));
+  if (maxR === 1) for (const p of trace) maxR = Math.max(maxR, top(p));
   const pad = 4;
-  ctx.strokeStyle = theme.chosen;
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  trace.forEach((p, k) => {
-    const x = pad + (p.distance_m / maxD) * (width - 2 * pad);
-    const y = Math.max(0, height - pad - (p.bits_per_metre / maxR) * (height - 2 * pad));
-    if (k === 0) ctx.moveTo(x, y);
-    else ctx.lineTo(x, y);
+  keys.forEach((key, line) => {
+    ctx.strokeStyle = line ? theme.chosen : theme.muted;
+    ctx.lineWidth = line ? 2 : 1.5;
+    ctx.beginPath();
+    trace.forEach((p, k) => {
+      const x = pad + (p.distance_m / maxD) * (width - 2 * pad);
+      const y = Math.max(0, height - pad - (p[key] / maxR) * (height - 2 * pad));
+      if (k === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    });
+    ctx.stroke();
   });
-  ctx.stroke();
   ctx.fillStyle = theme.muted;
   ctx.font = '20px system-ui, sans-serif';
   ctx.textAlign = 'right';
@@ -360,7 +368,7 @@ export function chaserView(h) {
     readout[key] = h('output', { class: key });
     return h('span', {}, `${label} `, readout[key]);
   };
-  const spark = h('canvas', { class: 'sparkline', width: 480, height: 96, role: 'img', 'aria-label': 'Bits per metre over the run' });
+  const spark = h('canvas', { class: 'sparkline', width: 480, height: 96, role: 'img', 'aria-label': 'Bits cleared per metre over the last metre of path, and the run\'s average, against distance' });
   const stopLine = h('p', { class: 'stop-reason', hidden: true });
   const readouts = h('div', { class: 'readouts' },
     item('distance', 'distance'), item('entropy', 'H(m)'), item('cleared', 'cleared'),
@@ -368,7 +376,7 @@ export function chaserView(h) {
   const root = h('div', { class: 'chaser-layout' },
     h('div', { class: 'main' }, h('div', { class: 'map-wrap' }, canvas, tooltip), readouts, stopLine),
     h('div', { class: 'side' }, h('div', { class: 'candidates-wrap' }, candidateTable),
-      h('figure', { class: 'spark-figure' }, spark, h('figcaption', { text: 'bits cleared per metre, against distance' }))));
+      h('figure', { class: 'spark-figure' }, spark, h('figcaption', { text: 'bits per metre over the last metre (bold) and on average (thin), against distance' }))));
   return { root, canvas, tooltip, candidateBody, readout, spark, stopLine };
 }
 

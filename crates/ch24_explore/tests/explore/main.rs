@@ -23,3 +23,5 @@ mod golden;
 mod info_gain;
 /// Property tests on random floorplans.
 mod properties;
+/// The sparkline's recent rate, and the native series the wasm build checks.
+mod sparkline;

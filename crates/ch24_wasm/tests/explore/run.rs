@@ -289,3 +289,44 @@ fn bad_robustness_options_are_refused_with_a_message() {
         assert_eq!(run.digest(), expected);
     }
 }
+
+/// The recent rate of the default run that the native test
+/// `the_native_recent_rate_is_the_file_the_wasm_build_checks` computes, as
+/// `(step, f64 bits)`.
+fn native_recent_rate() -> Vec<(usize, u64)> {
+    include_str!("../../../ch24_explore/tests/explore/recent_rate.txt")
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| {
+            let mut cells = l.split(' ');
+            let step = cells.next().unwrap().parse().unwrap();
+            (
+                step,
+                u64::from_str_radix(cells.next().unwrap(), 16).unwrap(),
+            )
+        })
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn the_sparklines_recent_rate_equals_the_native_one() {
+    use ch24_explore::explore::W_C_DEFAULT;
+    use ch24_explore::limits::CHASER_DEFAULT_SEED;
+    let mut run = ExplorationRun::new(
+        CHASER_DEFAULT_SEED as f64,
+        "utility",
+        W_C_DEFAULT,
+        JsValue::UNDEFINED,
+    )
+    .unwrap();
+    run.run_to_end().unwrap();
+    let trace: js_sys::Array = run.trace_from(0).unwrap().into();
+    let expected = native_recent_rate();
+    assert_eq!(trace.length() as usize, expected.len());
+    for (k, (step, bits)) in expected.into_iter().enumerate() {
+        let p = trace.get(k as u32);
+        assert_eq!(get(&p, "step").as_f64(), Some(step as f64));
+        let r = get(&p, "recent_bits_per_metre").as_f64().unwrap();
+        assert_eq!(r.to_bits(), bits, "step {step}");
+    }
+}

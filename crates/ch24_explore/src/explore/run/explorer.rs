@@ -49,6 +49,7 @@
 //! * `SweepDone` — the lawnmower ran out of waypoints.
 
 use crate::explore::planning::Lawnmower;
+use crate::explore::run::recent_rate;
 use crate::explore::slam::Localizer;
 use crate::explore::InfoGainEstimator;
 use crate::explore::World;
@@ -354,6 +355,7 @@ impl Explorer {
     fn record(&mut self, stalled: bool) {
         let h = self.grid.entropy_bits();
         let cleared = self.initial_entropy - h;
+        let recent_bits_per_metre = recent_rate(&self.trace, self.distance, h);
         self.trace.push(TracePoint {
             step: self.steps,
             distance_m: self.distance,
@@ -364,6 +366,7 @@ impl Explorer {
             } else {
                 0.0
             },
+            recent_bits_per_metre,
             stalled,
         });
     }

@@ -10,4 +10,5 @@ pub use self::config::{
     Config, D_MIN_MAX, HYSTERESIS_MAX, W_C_DEFAULT, W_C_MAX, W_C_MIN, W_C_STEP,
 };
 pub use self::explorer::Explorer;
-pub use self::trace::{Decision, SlamSummary, StopReason, Summary, TracePoint};
+pub use self::trace::RATE_WINDOW_M;
+pub use self::trace::{recent_rate, Decision, SlamSummary, StopReason, Summary, TracePoint};

@@ -69,6 +69,11 @@ impl StopReason {
     }
 }
 
+/// The stretch of path, in metres, over which [`TracePoint::recent_bits_per_metre`]
+/// measures the rate: about four steps of the robot, short enough that a room
+/// resolving at once shows as a spike, long enough that one scan does not.
+pub const RATE_WINDOW_M: f64 = 1.0;
+
 /// One step of the trace (what the sparkline and the stopping chart draw).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
@@ -78,10 +83,34 @@ pub struct TracePoint {
     pub entropy_bits: f64,
     /// Fraction of all cells classified free or occupied.
     pub cells_resolved: f64,
-    /// Bits cleared so far per metre travelled (0 before the first metre).
+    /// Bits cleared so far per metre travelled, the run's average (0 before
+    /// the robot moves): it only settles as the run goes on.
     pub bits_per_metre: f64,
+    /// Bits cleared over the last [`RATE_WINDOW_M`] of path per metre of it:
+    /// the rate the chapter's sparkline shows, spiking when a room resolves at
+    /// once (see [`recent_rate`]).
+    pub recent_bits_per_metre: f64,
     /// This step was an in-place rescan (the target was under the wheels).
     pub stalled: bool,
+}
+
+/// Bits cleared per metre over the last [`RATE_WINDOW_M`] of path, for a point
+/// at `distance_m` with `entropy_bits` after the points of `trace`. The stretch
+/// starts at the last point at least the window behind (or the first point,
+/// early in the run), so it spans one window or a little more; 0 while the
+/// robot has not moved.
+pub fn recent_rate(trace: &[TracePoint], distance_m: f64, entropy_bits: f64) -> f64 {
+    let from = trace
+        .iter()
+        .rev()
+        .find(|t| distance_m - t.distance_m >= RATE_WINDOW_M)
+        .or(trace.first());
+    match from {
+        Some(t) if distance_m > t.distance_m => {
+            (t.entropy_bits - entropy_bits) / (distance_m - t.distance_m)
+        }
+        _ => 0.0,
+    }
 }
 
 /// One decision, as the widget shows it. The chapter's `Decision` is an enum
@@ -248,5 +277,43 @@ impl Explorer {
             loop_closures: s.closures().len(),
             nodes: s.graph().node_count(),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(distance_m: f64, entropy_bits: f64) -> TracePoint {
+        TracePoint {
+            step: 0,
+            distance_m,
+            entropy_bits,
+            cells_resolved: 0.0,
+            bits_per_metre: 0.0,
+            recent_bits_per_metre: 0.0,
+            stalled: false,
+        }
+    }
+
+    #[test]
+    fn the_recent_rate_spans_the_last_window_of_path() {
+        assert_eq!(recent_rate(&[], 0.0, 100.0), 0.0);
+        // Not moved yet: no rate, whatever the scan cleared.
+        assert_eq!(recent_rate(&[point(0.0, 100.0)], 0.0, 60.0), 0.0);
+        // Early in the run the stretch starts at the first point.
+        assert_eq!(recent_rate(&[point(0.0, 100.0)], 0.5, 60.0), 80.0);
+        let trace = [
+            point(0.0, 100.0),
+            point(0.5, 90.0),
+            point(1.0, 70.0),
+            point(1.25, 60.0),
+        ];
+        // At 2.0 m the last point at least 1 m behind is the one at 1.0 m.
+        assert_eq!(recent_rate(&trace, 2.0, 50.0), 20.0);
+        // Exactly one window behind counts as behind.
+        assert_eq!(recent_rate(&trace, 1.5, 55.0), 35.0);
+        // A rescan in place keeps the stretch: the bits it clears raise the rate.
+        assert_eq!(recent_rate(&trace, 1.25, 50.0), 50.0 / 1.25);
     }
 }
