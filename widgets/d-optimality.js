@@ -192,7 +192,7 @@ export class DOptimality extends ChapterWidget {
     });
     for (const [name, children] of Object.entries(layers)) this.layers[name].replaceChildren(...children);
     this.svg.classList.toggle('previewing', this.previewing !== null);
-    const what = branch ? `${this.previewing ? 'previewing' : 'after'} ${BRANCH_SHORT[branch]}` : 'at the decision';
+    const what = branch ? `${this.previewing ? 'previewing' : 'after'} ${BRANCH_SHORT[branch]}, optimised` : 'at the decision';
     this.mapTitle.textContent =
       `Pose graph ${what}: ${graph.nodes.length} nodes, ${graph.edges.length} factors, ` +
       `trajectory error ${metres(graph.error_m, 2)}.`;
@@ -219,7 +219,7 @@ export class DOptimality extends ChapterWidget {
     row.append(this.backButton);
     this.status = h('p', { class: 'dopt-status' });
     this.coreError = h('p', { class: 'dopt-core-error', role: 'alert', hidden: true });
-    this.bars = h('div', { class: 'dopt-bars', role: 'group', 'aria-label': 'Criteria before and after each branch' });
+    this.bars = h('div', { class: 'dopt-bars', role: 'group', 'aria-label': 'Criteria and trajectory error at the decision and after each branch' });
     this.digestOut = h('output', { class: 'digest', 'data-digest': '' });
     return h('div', { class: 'dopt-panel' },
       row, this.coreError, this.status,
@@ -248,7 +248,7 @@ export class DOptimality extends ChapterWidget {
     this.status.textContent =
       `${where} Seed ${this.values.seed}; the decision graph has ${d.nodes.length} nodes, ` +
       `log det ${fixed(d.criteria.log_det, 2)} nats, Dopt ${fixed(d.criteria.d_opt, 2)}, ` +
-      `error ${metres(d.error_m, 2)}. Each branch drives ${this.limits.branch_steps} more steps.`;
+      `trajectory error at the decision ${metres(d.error_m, 2)}. Each branch drives ${this.limits.branch_steps} more steps.`;
     const shown = this.shownBranch();
     const digest = shown ? this.views[shown].digest : '';
     this.digestOut.textContent = shown ? `${shown} ${digest}` : '— (hover or focus a branch)';

@@ -79,8 +79,8 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
   await push.hover();
   await expect(el.locator('.dopt-node.branch-node')).toHaveCount(30);
   await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(0);
-  const dBefore = await num(el, 'd_opt', 'push_on', 'before').textContent();
-  const dAfter = await num(el, 'd_opt', 'push_on', 'after').textContent();
+  const dBefore = await num(el, 'd_opt', 'push_on', 'decision').textContent();
+  const dAfter = await num(el, 'd_opt', 'push_on', 'optimised').textContent();
   expect(dBefore).toBe('1312.73');
   expect(dAfter).toBe(dBefore);
   await expect(el.locator('.metric-d_opt .push_on .delta')).toHaveText('Δ ±0.00');
@@ -88,14 +88,29 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
 
   await close.focus(); // keyboard focus previews too
   await expect(el.locator('.dopt-edge.loop-closure')).toHaveCount(1);
-  const before = Number(await num(el, 'd_opt', 'close_loop', 'before').textContent());
-  const after = Number(await num(el, 'd_opt', 'close_loop', 'after').textContent());
+  const before = Number(await num(el, 'd_opt', 'close_loop', 'decision').textContent());
+  const after = Number(await num(el, 'd_opt', 'close_loop', 'optimised').textContent());
   expect(after).toBeGreaterThan(before);
   expect([before, after]).toEqual([1312.73, 1424.23]);
-  const errBefore = Number(await num(el, 'error', 'close_loop', 'before').textContent());
-  const errAfter = Number(await num(el, 'error', 'close_loop', 'after').textContent());
+  const errBefore = Number(await num(el, 'error', 'close_loop', 'reckoned').textContent());
+  const errAfter = Number(await num(el, 'error', 'close_loop', 'optimised').textContent());
   expect(errAfter).toBeLessThan(errBefore);
   expect([errBefore, errAfter]).toEqual([0.84, 0.34]);
+  // One name per error, the same in the status line, the bars and their key: the error at the
+  // decision is the status line's, and each branch's row starts from it.
+  const errDecision = await num(el, 'error', 'close_loop', 'decision').textContent();
+  await expect(el.locator('.dopt-status')).toContainText(`trajectory error at the decision ${errDecision} m`);
+  await expect(num(el, 'error', 'push_on', 'decision')).toHaveText(errDecision);
+  await expect(el.locator('.metric-error .close_loop .delta')).toHaveText(`Δ −${(Number(errDecision) - errAfter).toFixed(2)}`);
+  await expect(el.locator('.dopt-bars-key')).toHaveText(
+    'at the decisionthe branch, dead-reckoned (the error only)the branch, optimisedΔ: optimised minus at the decision');
+  // Which way is better, on every row; what A-opt and E-opt measure, in a line each.
+  for (const m of ['log_det', 'd_opt', 'a_opt', 'e_opt']) {
+    await expect(el.locator(`.metric-${m} .better`)).toHaveText('↑ higher is better');
+  }
+  await expect(el.locator('.metric-error .better')).toHaveText('↓ lower is better');
+  await expect(el.locator('.dopt-bars-defs')).toContainText('A-opt: n / trace(Ω⁻¹)');
+  await expect(el.locator('.dopt-bars-defs')).toContainText('E-opt: the smallest eigenvalue of Ω');
 
   // Enter takes the branch: the attribute, the pressed state and the event follow.
   // The listener is in place before the key goes down.
@@ -151,7 +166,7 @@ test('the JS API returns the native figures and the golden digests', async ({ pa
 test('moving a noise slider by keyboard recomputes the figures', async ({ page }) => {
   const el = await openWidget(page);
   const slider = el.locator('input[name="odometry-sigma"]');
-  const logDet = num(el, 'log_det', 'close_loop', 'after');
+  const logDet = num(el, 'log_det', 'close_loop', 'optimised');
   const start = await logDet.textContent();
   await slider.focus();
   // From the default 0.029 m, four steps of 1 mm.
@@ -159,12 +174,12 @@ test('moving a noise slider by keyboard recomputes the figures', async ({ page }
   await expect(el.locator('.dopt-slider-value').first()).toHaveText('0.033 m');
   await expect(logDet).not.toHaveText(start);
   // Still the theorem: identical odometry factors, so pushing on leaves Dopt where it was.
-  const pushBefore = await num(el, 'd_opt', 'push_on', 'before').textContent();
-  await expect(num(el, 'd_opt', 'push_on', 'after')).toHaveText(pushBefore);
+  const pushBefore = await num(el, 'd_opt', 'push_on', 'decision').textContent();
+  await expect(num(el, 'd_opt', 'push_on', 'optimised')).toHaveText(pushBefore);
   await expect(page.locator('#dopt')).toHaveAttribute('odometry-sigma', '0.033');
 
   const loop = el.locator('input[name="loop-sigma-theta"]');
-  const closeD = num(el, 'd_opt', 'close_loop', 'after');
+  const closeD = num(el, 'd_opt', 'close_loop', 'optimised');
   const d0 = await closeD.textContent();
   await loop.focus();
   await page.keyboard.press('End');

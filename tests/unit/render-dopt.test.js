@@ -48,14 +48,26 @@ const view = (branch, before, after, err) => ({
   error_before_m: err, error_after_m: err / 2,
 });
 
-test("the bars print each change, and 'no change' as ±0", () => {
-  const views = { push_on: view('push_on', 100, 150, 0.9), close_loop: view('close_loop', 100, 160, 0.8) };
+test("the bars print each change from the decision, and 'no change' as ±0", () => {
+  const views = {
+    decision: { error_m: 0.6 },
+    push_on: view('push_on', 100, 150, 0.9), close_loop: view('close_loop', 100, 160, 0.8),
+  };
   const parts = paint.criteriaBars(el, views, ['push_on', 'close_loop'], 'close_loop');
-  const delta = (metric, branch) => text(findAll(parts, (n) => classes(n).includes(`metric-${metric}`))[0]
-    .children.find((c) => classes(c).includes(branch)).children.at(-1));
+  const cell = (metric, branch) => findAll(parts, (n) => classes(n).includes(`metric-${metric}`))[0]
+    .children.find((c) => classes(c).includes(branch));
+  const delta = (metric, branch) => text(cell(metric, branch).children.at(-1));
   assert.equal(delta('d_opt', 'push_on'), 'Δ ±0.00');
   assert.equal(delta('d_opt', 'close_loop'), 'Δ +2.00');
-  assert.equal(delta('error', 'close_loop'), 'Δ −0.40');
+  // The error row has the three states, and its Δ is from the decision too: 0.4 − 0.6.
+  const nums = (metric, branch) => findAll(cell(metric, branch), (n) => classes(n).includes('num'))
+    .map((n) => [classes(n)[1], text(n)]);
+  assert.deepEqual(nums('error', 'close_loop'), [['decision', '0.60'], ['reckoned', '0.80'], ['optimised', '0.40']]);
+  assert.deepEqual(nums('d_opt', 'close_loop'), [['decision', '10.00'], ['optimised', '12.00']]);
+  assert.equal(delta('error', 'close_loop'), 'Δ −0.20');
+  const better = (metric) => text(findAll(parts, (n) => classes(n).includes(`metric-${metric}`))[0].children[0]);
+  assert.equal(better('a_opt'), 'A-opt↑ higher is better');
+  assert.equal(better('error'), 'trajectory error (m)↓ lower is better');
   const shown = findAll(parts, (n) => classes(n).includes('shown'));
   assert.ok(shown.length > 0 && shown.every((n) => classes(n).includes('close_loop')));
   // Normalised to the row's largest value: 160 fills the track.

@@ -8,19 +8,27 @@ const ELLIPSE_SCALES = [0.1, 0.2, 0.5, 1, 2, 3, 5, 10, 20, 50, 100];
 const LARGEST_DRAWN_SEMI_AXIS_M = 1.4;
 const LOOP_ARC_BULGE_M = 0.9;
 
-// What the bars show: the criteria at the decision ("before") and after the branch.
+// What the bars show. Every criterion grows with the information, so higher is better; the
+// trajectory error (which no criterion sees) is better lower. Each bar is one of three states:
+// at the decision, the branch dead-reckoned (the error only: the criteria do not depend on
+// the estimates of a tree) and the branch optimised.
 const METRICS = [
-  { key: 'log_det', label: 'log det Ω (nats)', digits: 2 },
-  { key: 'd_opt', label: 'Dopt', digits: 2 },
-  { key: 'a_opt', label: 'A-opt', digits: 2 },
-  { key: 'e_opt', label: 'E-opt', digits: 3 },
+  { key: 'log_det', label: 'log det Ω (nats)', digits: 2, better: 'higher' },
+  { key: 'd_opt', label: 'Dopt', digits: 2, better: 'higher' },
+  { key: 'a_opt', label: 'A-opt', digits: 2, better: 'higher' },
+  { key: 'e_opt', label: 'E-opt', digits: 3, better: 'higher' },
 ];
+export const STATES = {
+  decision: 'at the decision',
+  reckoned: 'the branch, dead-reckoned',
+  optimised: 'the branch, optimised',
+};
 
 /** A branch's figures in one sentence (the live region's and the announcements'). */
 export const describe = (view) =>
   `${BRANCH_SHORT[view.branch]}: log det ${signed(view.delta_log_det, 2)} nats, ` +
   `Dopt ${fixed(view.d_opt_before, 2)} to ${fixed(view.d_opt_after, 2)}, ` +
-  `trajectory error ${fixed(view.error_before_m, 2)} to ${fixed(view.error_after_m, 2)} m.`;
+  `trajectory error ${fixed(view.error_before_m, 2)} m dead-reckoned, ${fixed(view.error_after_m, 2)} m optimised.`;
 
 /** The largest nice magnification that keeps every graph's largest ellipse within bounds. */
 export function ellipseScale(graphs) {
@@ -93,35 +101,43 @@ export function mapLegend(h, graph, scale) {
   ];
 }
 
-/** One metric: for each branch a before and an after bar, normalised to the row's largest value. */
-function barRow(h, label, metric, cells, digits, shown) {
-  const top = Math.max(...cells.flatMap((c) => [c.before, c.after]));
-  const bar = (which, value) => h('span', { class: `bar ${which}` },
+/**
+ * One metric: for each branch a bar per state it has (`{ decision, reckoned?, optimised }`),
+ * normalised to the row's largest value, and Δ = optimised − at the decision.
+ */
+function barRow(h, { label, key: metric, digits, better }, cells, shown) {
+  const top = Math.max(...cells.flatMap((c) => Object.values(c.values)));
+  const bar = (which, value) => h('span', { class: `bar ${which}`, title: STATES[which] },
     h('span', { class: 'track' }, h('span', {
       class: `fill ${which}`, style: { width: `${top > 0 ? Math.max(0, (100 * value) / top) : 0}%` },
     })),
     h('span', { class: `num ${which}`, 'data-value': value, text: fixed(value, digits) }));
-  return h('div', { class: `dopt-metric metric-${metric}`, role: 'group', 'aria-label': label },
-    h('span', { class: 'metric-name', text: label }),
-    ...cells.map((c) => h('div', { class: `dopt-cell ${c.branch}${shown === c.branch ? ' shown' : ''}`, 'data-branch': c.branch },
-      bar('before', c.before),
-      bar('after', c.after),
-      h('span', { class: 'delta', text: `Δ ${signed(c.after - c.before, digits)}` }))));
+  return h('div', { class: `dopt-metric metric-${metric}`, role: 'group', 'aria-label': `${label}, ${better} is better` },
+    h('span', { class: 'metric-name' }, label, h('span', { class: 'better', text: `${better === 'higher' ? '↑' : '↓'} ${better} is better` })),
+    ...cells.map(({ branch, values }) => h('div', { class: `dopt-cell ${branch}${shown === branch ? ' shown' : ''}`, 'data-branch': branch },
+      ...Object.entries(values).map(([which, value]) => bar(which, value)),
+      h('span', { class: 'delta', text: `Δ ${signed(values.optimised - values.decision, digits)}` }))));
 }
 
-/** The bars: each criterion and the trajectory error, before and after each of `branches`; `shown` is outlined. */
+/**
+ * The bars: each criterion and the trajectory error of each of `branches` (views of the
+ * decision's graph and of the branches); `shown` is outlined.
+ */
 export function criteriaBars(h, views, branches, shown) {
-  const cells = (before, after) => branches.map((b) => ({ branch: b, before: before(views[b]), after: after(views[b]) }));
-  const swatch = () => h('span', { class: 'swatch', 'aria-hidden': 'true' });
+  const cells = (values) => branches.map((b) => ({ branch: b, values: values(views[b]) }));
   return [
     h('div', { class: 'dopt-bars-head' },
       h('span', { class: 'metric-name' }),
       ...branches.map((b) => h('span', { class: `col-head ${b}`, text: BRANCH_SHORT[b] }))),
-    ...METRICS.map((m) => barRow(h, m.label, m.key, cells((v) => v.before[m.key], (v) => v.after[m.key]), m.digits, shown)),
-    barRow(h, 'trajectory error (m)', 'error', cells((v) => v.error_before_m, (v) => v.error_after_m), 2, shown),
+    ...METRICS.map((m) => barRow(h, m, cells((v) => ({ decision: v.before[m.key], optimised: v.after[m.key] })), shown)),
+    barRow(h, { label: 'trajectory error (m)', key: 'error', digits: 2, better: 'lower' },
+      cells((v) => ({ decision: views.decision.error_m, reckoned: v.error_before_m, optimised: v.error_after_m })), shown),
     h('p', { class: 'dopt-bars-key' },
-      h('span', { class: 'key before' }, swatch(), 'before: at the decision (error: dead reckoning)'),
-      h('span', { class: 'key after' }, swatch(), 'after: the branch, optimised')),
+      ...Object.entries(STATES).map(([which, text]) => key(h, which, which === 'reckoned' ? `${text} (the error only)` : text)),
+      h('span', {}, 'Δ: optimised minus at the decision')),
+    h('p', { class: 'dopt-bars-defs' },
+      'A-opt: n / trace(Ω⁻¹), one over the mean variance of the pose coordinates. ',
+      'E-opt: the smallest eigenvalue of Ω, the information along the least-known direction.'),
   ];
 }
 

@@ -142,7 +142,7 @@ fn print_tables(worked: &WorkedExample, scenario: &Scenario) {
     );
     println!(
         "{:<11} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}  digest",
-        "branch", "Δlog det", "Dopt bef", "Dopt aft", "Aopt aft", "Eopt aft", "err bef", "err aft"
+        "branch", "Δlog det", "Dopt bef", "Dopt aft", "Aopt aft", "Eopt aft", "err DR", "err opt"
     );
     for kind in [BranchKind::PushOn, BranchKind::CloseLoop] {
         let s = scenario.branch(kind).summary();

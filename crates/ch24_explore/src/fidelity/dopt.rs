@@ -45,14 +45,14 @@ pub(super) fn d_opt_figures(model: &Model, f: &mut Vec<Figure>) -> Result<(), St
             true,
         ),
         (
-            "close the loop: error before (m)",
+            "close the loop: error dead-reckoned (m)",
             0.84,
             close.error_before_m,
             0.05,
             false,
         ),
         (
-            "close the loop: error after (m)",
+            "close the loop: error optimised (m)",
             0.34,
             close.error_after_m,
             0.05,

@@ -21,6 +21,11 @@ fn the_d_optimality_figures_are_the_ones_the_core_computes() {
         ];
         assert_eq!(docs_row("| ours", after)[1..], want, "{after}");
     }
+    let at_decision = format!("(the odometry-only graph, {:.2} m;", s.error_m);
+    assert!(
+        DOCS.contains(&at_decision),
+        "the docs should say: {at_decision}"
+    );
     let closure = worked_example(CHAIN_SEED).unwrap().loop_closure;
     let text = format!(
         "{:.2} / {:.2} (**+{:.3}** nats; determinant lemma {:.3})",
