@@ -18,6 +18,9 @@
 //! beat the current target by), `--split-centroids N` (regions of more than N
 //! cells split along their principal axis); `--exercise-6` prints the table
 //! for `d_min` ∈ {0, 0.5, 1.5} m, then with centroid splitting (12 cells).
+//! `--exercise-5` lists every seed (1..=N) and `w_C` of the slider's grid at
+//! which nearest frontier has resolved more cells than utility at the same
+//! distance travelled (`--json`: one line each), as the widget's finder does.
 //!
 //! Active SLAM: `--localization slam [--w-g X]` runs the utility policy with
 //! odometry drift and a pose graph, at `w_G = 0` and at `X` (default
@@ -32,6 +35,7 @@ use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
 use ch24_explore::explore::{ablation, ablation_under, median, run_configured, Ablation};
+use ch24_explore::explore::{greed_wins, w_c_grid, GREED_MARGIN};
 use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
 
@@ -45,6 +49,7 @@ struct Args {
     /// The failure modes and remedies the flags ask for.
     robustness: Robustness,
     exercise_6: bool,
+    exercise_5: bool,
     localization: Localization,
     w_g: Option<f64>,
     /// `--decision-at STEP`: print the last decision after that many steps (slam, seed 1).
@@ -58,6 +63,7 @@ fn parse_args() -> Result<Args, String> {
         json: false,
         robustness: Robustness::default(),
         exercise_6: false,
+        exercise_5: false,
         golden: false,
         golden_robustness: false,
         golden_slam: false,
@@ -109,6 +115,7 @@ fn parse_args() -> Result<Args, String> {
             "--window" => r.windows = true,
             "--blacklist" => r.blacklist = true,
             "--exercise-6" => a.exercise_6 = true,
+            "--exercise-5" => a.exercise_5 = true,
             "--inflate" => {
                 let v = it.next().ok_or("--inflate needs a number of cells")?;
                 r.inflation = v
@@ -147,6 +154,45 @@ fn parse_args() -> Result<Args, String> {
         );
     }
     Ok(a)
+}
+
+/// Exercise 5: where greed wins, over seeds 1..=N and the w_C grid.
+fn exercise_5(args: &Args) {
+    let wins = or_exit(greed_wins(&World::apartment(), 1..=args.seeds, &w_c_grid()));
+    if args.json {
+        for w in &wins {
+            println!("{}", serde_json::to_string(w).expect("a win serialises"));
+        }
+        return;
+    }
+    println!(
+        "Exercise 5: nearest frontier ahead of utility by at least {:.0} % of the cells at equal distance, seeds 1–{}, w_C on the slider's grid",
+        100.0 * GREED_MARGIN,
+        args.seeds
+    );
+    println!(
+        "{:>4} {:>5} {:>8} {:>10} {:>8} {:>8} {:>9} {:>9}",
+        "seed", "w_C", "from", "largest at", "nearest", "utility", "leading", "compared"
+    );
+    for w in &wins {
+        let l = &w.lead;
+        println!(
+            "{:>4} {:>5.2} {:>6.1} m {:>8.1} m {:>7.1}% {:>7.1}% {:>7.1} m {:>7.1} m",
+            w.seed,
+            w.w_c,
+            l.from_m,
+            l.largest_at_m,
+            100.0 * l.leader_resolved,
+            100.0 * l.other_resolved,
+            l.leading_m,
+            l.common_m
+        );
+    }
+    println!(
+        "{} of {} pairs",
+        wins.len(),
+        args.seeds as usize * w_c_grid().len()
+    );
 }
 
 fn metres(x: Option<f64>) -> String {
@@ -196,6 +242,10 @@ fn main() {
     }
     if args.localization == Localization::Slam {
         slam_table(&args);
+        return;
+    }
+    if args.exercise_5 {
+        exercise_5(&args);
         return;
     }
     if args.exercise_6 || args.robustness != Robustness::default() {

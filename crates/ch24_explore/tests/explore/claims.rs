@@ -254,3 +254,32 @@ fn one_cell_too_much_inflation_closes_a_doorway_and_the_run_reports_completion_e
         open.cells_resolved
     );
 }
+
+/// Exercise 5, "make greed win": at the default w_C, nearest frontier is
+/// ahead of utility on seed 4 by more than the margin, and the finder lists
+/// exactly the seeds whose two runs, made here one by one, give a lead.
+#[test]
+fn exercise_5_finds_the_seeds_where_greed_wins() {
+    use ch24_explore::explore::{greed_wins, lead, GREED_MARGIN, W_C_DEFAULT};
+    let world = World::apartment();
+    let trace = |policy, seed| {
+        let mut e = Explorer::new(
+            world.clone(),
+            Config::new(policy).with_w_c(W_C_DEFAULT),
+            seed,
+        )
+        .unwrap();
+        e.run_to_end();
+        e.trace().to_vec()
+    };
+    let wins = greed_wins(&world, 1..=4, &[W_C_DEFAULT]).unwrap();
+    let expected: Vec<u64> = (1..=4)
+        .filter(|&seed| {
+            lead(&trace(Policy::Nearest, seed), &trace(Policy::Utility, seed)).is_some()
+        })
+        .collect();
+    assert_eq!(wins.iter().map(|w| w.seed).collect::<Vec<_>>(), expected);
+    let four = wins.iter().find(|w| w.seed == 4).expect("seed 4 is a win");
+    assert_eq!(four.w_c, W_C_DEFAULT);
+    assert!(four.lead.leader_resolved - four.lead.other_resolved >= GREED_MARGIN);
+}

@@ -1,8 +1,9 @@
 //! The chapter's experiments over many runs: the ablation table of the three
-//! policies, the stopping curve and its ε bands, and SLAM against ideal
-//! localization.
+//! policies, the stopping curve and its ε bands, SLAM against ideal
+//! localization, and exercise 5's search for runs where greed wins.
 
 mod ablation;
+mod greed;
 mod runs;
 mod slam_comparison;
 mod stopping;
@@ -11,6 +12,7 @@ pub use self::ablation::{
     ablation, ablation_configured, ablation_under, aggregate, median, runs_under, table_of,
     Ablation, AblationRow, DEFAULT_SEEDS, MAX_SEEDS,
 };
+pub use self::greed::{greed_wins, lead, resolved_at, w_c_grid, GreedWin, Lead, GREED_MARGIN};
 pub(crate) use self::runs::{run_all, seed_jobs};
 pub use self::runs::{run_configured, AblationRun};
 pub use self::slam_comparison::{slam_comparison, SlamComparison, SlamRow};
