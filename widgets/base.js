@@ -340,6 +340,29 @@ export class ChapterWidget extends HTMLElement {
     return button;
   }
 
+  /** This widget's name and permalinked settings, for the files it saves: `frontier-chaser_seed=1_policy=utility`. */
+  fileStem() {
+    const set = this.constructor.permalink.filter((n) => this.hasAttribute(n)).map((n) => `_${n}=${this.getAttribute(n)}`);
+    return `${this.localName}${set.join('')}`.replace(/[^\w.=-]+/g, '-');
+  }
+
+  /**
+   * Buttons that save this widget's data: `files` maps a format ('csv', 'json') to a
+   * function giving the file's text (the core writes both), called at the click.
+   */
+  saveButtons(files, what = 'data') {
+    const types = { csv: 'text/csv', json: 'application/json' };
+    return h('span', { class: 'save', role: 'group', 'aria-label': `Save the ${what}` }, 'Save', ...Object.entries(files).map(([ext, text]) =>
+      h('button', {
+        type: 'button', class: `save-${ext}`, text: ext.toUpperCase(), 'aria-label': `Save the ${what} as ${ext.toUpperCase()}`,
+        onclick: () => this.guard(() => {
+          const a = h('a', { download: `${this.fileStem()}.${ext}`, href: URL.createObjectURL(new Blob([text()], { type: types[ext] })) });
+          a.click();
+          setTimeout(() => URL.revokeObjectURL(a.href), 0);
+        }),
+      })));
+  }
+
   setup() {}
   tick() {}
   attributesChanged() {}

@@ -38,7 +38,8 @@ export class FrontierChaser extends ChapterWidget {
   }
 
   buildControls() {
-    const { rows, ...refs } = controls.chaserControls(h, this.schema, this.speed, this.copyLinkButton(), {
+    const save = this.saveButtons({ csv: () => this.run.decisionsCsv(), json: () => JSON.stringify(this.run.decisionLog()) }, 'decision log');
+    const { rows, ...refs } = controls.chaserControls(h, this.schema, this.speed, [this.copyLinkButton(), save], {
       policy: (p) => this.changeSetting('policy', p),
       weight: (w_c) => this.queueWeight(w_c),
       seed: (raw) => this.changeSeed(raw),

@@ -4,7 +4,7 @@
 // reported, and the median frame stays inside 4 ms.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { golden, field } from './golden.js';
 import { chaser, shadow, fresh, timeFrames, mapPixels } from './chaser-page.js';
 import { expectPicture } from './picture.js';
@@ -154,6 +154,26 @@ test('runToEnd() equals the native run for seeds 1–3 under every policy', asyn
     expect(summary, name).toEqual(row);
     await expect(shadow(page, 'p.stop-reason')).toBeVisible();
   }
+});
+
+test('the decision log saves as CSV and JSON, equal to the native --csv and --log-json', async ({ page }) => {
+  test.setTimeout(300_000);
+  const native = (flag) => execFileSync('cargo',
+    ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'autonomous_explore', '--', flag, '--seed', '2', '--policy', 'nearest'],
+    { encoding: 'utf8', timeout: 240_000 });
+  await page.goto('/');
+  await fresh(page, { seed: 2, policy: 'nearest' });
+  await page.evaluate(() => document.querySelector('#chaser').runToEnd());
+  const saved = async (ext) => {
+    const [download] = await Promise.all([page.waitForEvent('download'), shadow(page, `button.save-${ext}`).click()]);
+    expect(download.suggestedFilename()).toBe(`frontier-chaser_seed=2_policy=nearest_w-c=0.35.${ext}`);
+    return readFileSync(await download.path(), 'utf8');
+  };
+  const csv = await saved('csv');
+  expect(csv).toBe(native('--csv'));
+  expect(csv.split('\r\n')[0]).toBe('decision,step,distance_m,x_m,y_m,heading_rad,target_x,target_y,info_bits,cost_m,graph_gain,utility,cleared_bits,cells_resolved,stop');
+  expect(csv.trimEnd().split('\r\n').at(-1)).toMatch(/,[a-z_]+$/); // the last decision names its stop
+  expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--log-json')));
 });
 
 test('the done and decision events carry the summary and the candidates', async ({ page }) => {

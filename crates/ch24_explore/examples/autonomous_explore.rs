@@ -18,6 +18,10 @@
 //! beat the current target by), `--split-centroids N` (regions of more than N
 //! cells split along their principal axis); `--exercise-6` prints the table
 //! for `d_min` ∈ {0, 0.5, 1.5} m, then with centroid splitting (12 cells).
+//! `--csv` prints the decision log of one run (`--policy P`, default utility;
+//! `--seed S`, default 1; with the flags above), one row per decision: the
+//! file the widget's download gives for the same settings; `--log-json`, the
+//! same log as a JSON array.
 //! `--exercise-5` lists every seed (1..=N) and `w_C` of the slider's grid at
 //! which nearest frontier has resolved more cells than utility at the same
 //! distance travelled (`--json`: one line each), as the widget's finder does.
@@ -35,7 +39,7 @@ use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
 use ch24_explore::explore::{ablation, ablation_under, median, run_configured, Ablation};
-use ch24_explore::explore::{greed_wins, w_c_grid, GREED_MARGIN};
+use ch24_explore::explore::{decisions_csv, greed_wins, w_c_grid, GREED_MARGIN};
 use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
 
@@ -50,6 +54,11 @@ struct Args {
     robustness: Robustness,
     exercise_6: bool,
     exercise_5: bool,
+    /// `--csv`: the decision log of one run of `policy` and `seed`.
+    csv: bool,
+    log_json: bool,
+    policy: Policy,
+    seed: u64,
     localization: Localization,
     w_g: Option<f64>,
     /// `--decision-at STEP`: print the last decision after that many steps (slam, seed 1).
@@ -64,6 +73,10 @@ fn parse_args() -> Result<Args, String> {
         robustness: Robustness::default(),
         exercise_6: false,
         exercise_5: false,
+        csv: false,
+        log_json: false,
+        policy: Policy::Utility,
+        seed: 1,
         golden: false,
         golden_robustness: false,
         golden_slam: false,
@@ -116,6 +129,15 @@ fn parse_args() -> Result<Args, String> {
             "--blacklist" => r.blacklist = true,
             "--exercise-6" => a.exercise_6 = true,
             "--exercise-5" => a.exercise_5 = true,
+            "--csv" => a.csv = true,
+            "--log-json" => a.log_json = true,
+            "--policy" => a.policy = Policy::parse(&it.next().ok_or("--policy needs a name")?)?,
+            "--seed" => {
+                let v = it.next().ok_or("--seed needs a number")?;
+                a.seed = v
+                    .parse()
+                    .map_err(|_| format!("--seed {v:?} is not a whole number"))?;
+            }
             "--inflate" => {
                 let v = it.next().ok_or("--inflate needs a number of cells")?;
                 r.inflation = v
@@ -238,6 +260,24 @@ fn main() {
     }
     if let Some(steps) = args.decision_at {
         decision_at(&args, steps);
+        return;
+    }
+    if args.csv || args.log_json {
+        let r = Robustness {
+            localization: args.localization,
+            w_g: args.w_g.unwrap_or(W_G_DEFAULT),
+            ..args.robustness
+        };
+        let config = or_exit(r.config(args.policy, args.w_c));
+        let mut e = or_exit(Explorer::new(r.world(), config, args.seed));
+        e.decide(); // as the widget does before its first step
+        e.run_to_end();
+        if args.csv {
+            print!("{}", decisions_csv(e.decision_log()));
+        } else {
+            let json = serde_json::to_string(e.decision_log()).expect("a log serialises");
+            println!("{json}");
+        }
         return;
     }
     if args.localization == Localization::Slam {

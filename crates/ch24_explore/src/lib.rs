@@ -51,3 +51,5 @@ pub mod explore;
 pub mod fidelity;
 pub mod limits;
 pub mod reference;
+// The tables behind the widgets, as CSV.
+pub mod table;

@@ -14,6 +14,7 @@
 use crate::dopt::Pose2;
 use crate::explore::planning::frontier_near;
 use crate::explore::remedies::near;
+use crate::explore::run::log::{DecisionMoment, DecisionRow};
 use crate::explore::{apply_min_distance, detect_frontiers, split_frontier};
 use crate::explore::{gain_rate, score_candidates, sort_candidates, Candidate};
 use crate::explore::{loop_candidates, GraphGainModel, NavField, Pose};
@@ -30,20 +31,39 @@ impl Explorer {
         self.decisions += 1;
         self.since_decide = 0;
         self.decided_at = Some(self.steps);
+        self.log
+            .push(DecisionRow::new(self.moment(self.decisions), &d));
         self.decision = Some(d);
         self.decision.as_ref().expect("just set")
     }
 
-    fn make_decision(&mut self) -> Decision {
-        let mut d = Decision {
-            candidates: Vec::new(),
-            chosen: None,
-            target: None,
-            path: Vec::new(),
-            best_rate: None,
-            stop: None,
-            close_loop: None,
+    /// Ends the run between decisions (the stall rule, a limit): the log gets
+    /// a last row numbered after the last decision, with the stop and no target.
+    pub(super) fn halt(&mut self, reason: StopReason) {
+        self.stop = Some(reason);
+        let end = Decision {
+            stop: Some(reason),
+            ..Decision::none()
         };
+        self.log
+            .push(DecisionRow::new(self.moment(self.decisions + 1), &end));
+    }
+
+    /// The run's state as a log row records it.
+    fn moment(&self, decision: usize) -> DecisionMoment {
+        let pose = self.pose();
+        DecisionMoment {
+            decision,
+            step: self.steps,
+            distance_m: self.distance,
+            pose: [pose.x, pose.y, pose.heading],
+            cleared_bits: self.initial_entropy - self.grid.entropy_bits(),
+            cells_resolved: self.grid.resolved_fraction(&self.config.thresholds),
+        }
+    }
+
+    fn make_decision(&mut self) -> Decision {
+        let mut d = Decision::none();
         if let Some(r) = self.stop.or_else(|| self.limits_reached()) {
             d.stop = Some(r);
             return d;

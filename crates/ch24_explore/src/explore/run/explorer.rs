@@ -49,7 +49,7 @@
 //! * `SweepDone` — the lawnmower ran out of waypoints.
 
 use crate::explore::planning::Lawnmower;
-use crate::explore::run::recent_rate;
+use crate::explore::run::{recent_rate, DecisionRow};
 use crate::explore::slam::Localizer;
 use crate::explore::InfoGainEstimator;
 use crate::explore::World;
@@ -73,6 +73,8 @@ pub struct Explorer {
     pub(super) arrival_heading: Option<f64>,
     pub(super) frontiers: Vec<Frontier>,
     pub(super) decision: Option<Decision>,
+    /// Every decision made, in order (the decision log).
+    pub(super) log: Vec<DecisionRow>,
     pub(super) trace: Vec<TracePoint>,
     pub(super) stop: Option<StopReason>,
     pub(super) distance: f64,
@@ -119,6 +121,7 @@ impl Explorer {
             arrival_heading: None,
             frontiers: Vec::new(),
             decision: None,
+            log: Vec::new(),
             trace: Vec::new(),
             stop: None,
             distance: 0.0,
@@ -222,6 +225,10 @@ impl Explorer {
         self.decisions
     }
     /// Targets the blacklist has listed (empty when it is off).
+    /// Every decision made so far, one row each (see [`decisions_csv`](crate::explore::decisions_csv)).
+    pub fn decision_log(&self) -> &[DecisionRow] {
+        &self.log
+    }
     pub fn blacklisted(&self) -> &[Listed] {
         self.blacklist.listed()
     }
@@ -238,7 +245,7 @@ impl Explorer {
             return false;
         }
         if let Some(r) = self.limits_reached() {
-            self.stop = Some(r);
+            self.halt(r);
             return false;
         }
         // By default a target is pursued until its frontier clears; with
@@ -284,7 +291,7 @@ impl Explorer {
             && self.config.policy != Policy::Lawnmower
             && self.consecutive_stall > self.config.max_stall
         {
-            self.stop = Some(StopReason::Stalled);
+            self.halt(StopReason::Stalled);
             return false;
         }
         true

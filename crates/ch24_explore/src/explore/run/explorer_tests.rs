@@ -139,3 +139,45 @@ fn a_listed_target_names_the_decision_that_listed_it() {
     // Counted from 1: the decision just made is the one that listed it.
     assert_eq!(listed[0].decision, e.decisions());
 }
+
+/// The decision log has a row per decision, numbered from 1, each with the
+/// chosen candidate's terms as the decision gave them; a run the stall rule
+/// or a limit ends between decisions gets one more row, the stop's.
+#[test]
+fn the_decision_log_records_every_decision_as_it_was_made() {
+    // Utility on seed 3 ends by a decision; nearest frontier by the stall rule.
+    for (policy, seed, ends_stalled) in [(Policy::Utility, 3, false), (Policy::Nearest, 3, true)] {
+        let mut e = Explorer::new(World::apartment(), Config::new(policy), seed).unwrap();
+        let mut seen = Vec::new();
+        while e.stop_reason().is_none() {
+            let made = e.decisions();
+            e.step();
+            if e.decisions() > made {
+                seen.push(e.last_decision().unwrap().clone());
+            }
+        }
+        let log = e.decision_log();
+        let stalled = e.stop_reason() == Some(StopReason::Stalled);
+        assert_eq!(stalled, ends_stalled, "{policy}: {:?}", e.stop_reason());
+        for (k, (row, d)) in log.iter().zip(&seen).enumerate() {
+            assert_eq!(row.decision, k + 1);
+            assert_eq!(row.target, d.target);
+            let chosen = d.chosen.map(|c| &d.candidates[c]);
+            assert_eq!(row.cost_m, chosen.map(|c| c.cost_m));
+            assert_eq!(row.utility, chosen.map(|c| c.utility));
+            assert_eq!(row.stop, d.stop);
+        }
+        assert!(log.windows(2).all(|w| w[0].step <= w[1].step));
+        let last = log.last().unwrap();
+        assert_eq!(last.stop, e.stop_reason());
+        assert_eq!(last.decision, log.len());
+        if stalled {
+            assert_eq!(log.len(), seen.len() + 1, "seed {seed}");
+            assert_eq!((last.target, last.step), (None, e.steps()));
+        } else {
+            assert_eq!(log.len(), seen.len(), "seed {seed}");
+        }
+        let csv = crate::explore::decisions_csv(log);
+        assert_eq!(csv.lines().count(), log.len() + 1);
+    }
+}

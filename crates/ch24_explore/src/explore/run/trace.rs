@@ -137,6 +137,21 @@ pub struct Decision {
     pub close_loop: Option<usize>,
 }
 
+impl Decision {
+    /// A decision with no candidate, target or stop yet.
+    pub fn none() -> Self {
+        Self {
+            candidates: Vec::new(),
+            chosen: None,
+            target: None,
+            path: Vec::new(),
+            best_rate: None,
+            stop: None,
+            close_loop: None,
+        }
+    }
+}
+
 /// Per-run summary; its JSON is the `--json` line of `autonomous_explore`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
