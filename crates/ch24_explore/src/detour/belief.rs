@@ -220,5 +220,50 @@ mod tests {
         assert_eq!(k.offset_for(0.1), -1);
         assert_eq!(k.offset_for(0.5), 0);
         assert_eq!(k.offset_for(0.9), 1);
+        // A draw is in [0, 1): one at a tap's upper edge belongs to the next tap.
+        assert_eq!(k.offset_for(0.25), 0);
+        assert_eq!(k.offset_for(0.0), -1);
+    }
+
+    #[test]
+    fn taps_that_sum_short_of_one_give_the_last_tap_that_can_happen() {
+        // Roundoff can leave the taps' sum a hair under 1; a draw above it
+        // takes the last non-zero tap, never one of probability 0.
+        let k = MotionKernel {
+            taps: vec![0.2, 0.3, 0.0],
+        };
+        assert_eq!(k.offset_for(0.99), 0);
+        let k = MotionKernel {
+            taps: vec![0.5, 0.0, 0.4, 0.0, 0.0],
+        };
+        assert_eq!(k.offset_for(0.95), 0);
+        assert_eq!(k.offset_for(0.6), 0);
+        assert_eq!(k.offset_for(0.3), -2);
+    }
+
+    #[test]
+    fn a_belief_over_cells_needs_cells_inside_the_corridor() {
+        assert_eq!(Belief::over_cells(5, &[]), None);
+        assert_eq!(Belief::over_cells(5, &[1, 5]), None);
+        assert_eq!(Belief::over_cells(5, &[7]), None);
+        let b = Belief::over_cells(5, &[1, 1, 4]).unwrap();
+        assert_eq!((b.len(), b.is_empty()), (5, false));
+        assert_eq!(b.as_slice()[1], 2.0 / 3.0);
+    }
+
+    #[test]
+    fn weights_are_refused_unless_finite_non_negative_and_not_all_zero() {
+        for bad in [
+            vec![-0.5, 1.0],
+            vec![f64::NAN, 1.0],
+            vec![f64::INFINITY, 1.0],
+            vec![0.0, 0.0],
+            vec![f64::MAX, f64::MAX],
+            vec![],
+        ] {
+            assert_eq!(Belief::from_weights(bad.clone()), None, "{bad:?}");
+        }
+        let b = Belief::from_weights(vec![1.0, 3.0]).unwrap();
+        assert_eq!(b.as_slice(), &[0.25, 0.75]);
     }
 }

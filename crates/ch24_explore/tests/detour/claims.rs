@@ -140,6 +140,28 @@ fn flip_noise_lies_in_the_slider_range() {
 }
 
 #[test]
+fn there_is_no_flip_when_one_route_wins_at_every_noise() {
+    // With no weight on information the direct route wins even at noise 0;
+    // with a heavy one the detour still wins at 0.5.
+    for (w_i, winner) in [
+        (0.0, CandidateKind::DirectToGoal),
+        (1e4, CandidateKind::AlcoveDetour),
+    ] {
+        let mut config = DetourConfig::default();
+        config.weights.w_i = w_i;
+        assert_eq!(flip_noise(&config).unwrap(), None, "w_i {w_i}");
+        for noise in [0.0, 0.5] {
+            let s = start_candidates(&DetourConfig {
+                noise,
+                ..config.clone()
+            })
+            .unwrap();
+            assert_eq!(s[Policy::EntropyGreedy.choose(&s).unwrap()].kind, winner);
+        }
+    }
+}
+
+#[test]
 fn flip_is_where_the_detours_bits_pay_for_its_detour() {
     // At the flip, w_i·I equals the detour's extra C + T over the direct route.
     let config = DetourConfig::default();
