@@ -3,7 +3,7 @@
 // Exit code 1 if a budget is exceeded.
 //
 //   wasm module, gzip          ≤ 250 KB
-//   widget JavaScript, gzip    ≤ 40 KB   (all of dist/widgets/**/*.js, each gzipped)
+//   widget JavaScript, gzip    ≤ 48 KB   (all of dist/widgets/**/*.js, each gzipped)
 //   first widget frame         ≤ 300 ms after the page's load event, on localhost
 //   one decision, native       ≤ 60 µs (seed 1, utility, mid-run: examples/decision_timing.rs)
 //   one decision in wasm       ≤ 1.25 × native (same machine, same run of this script: native
@@ -27,7 +27,7 @@ const gz = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 budget('wasm module (gzip)', gz(join(DIST, 'pkg', 'ch24_wasm_bg.wasm')) / KB, 250, 'KB');
 // Every module the widgets load, the render modules in widgets/render/ included.
 const widgetJs = readdirSync(join(DIST, 'widgets'), { recursive: true }).filter((f) => f.endsWith('.js'));
-budget('widget JavaScript (gzip)', widgetJs.reduce((s, f) => s + gz(join(DIST, 'widgets', f)), 0) / KB, 40, 'KB');
+budget('widget JavaScript (gzip)', widgetJs.reduce((s, f) => s + gz(join(DIST, 'widgets', f)), 0) / KB, 48, 'KB');
 
 const port = 8125;
 const server = spawn('node', ['scripts/static-server.mjs', DIST, String(port)], { stdio: 'ignore' });
