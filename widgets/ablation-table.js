@@ -6,7 +6,7 @@
 // newest settings and is shown when it lands, so a drag is followed table by table. The
 // numbers come from ch24_explore::ablation, the same code that prints the native
 // `autonomous_explore` table.
-import { ChapterWidget, h } from './base.js';
+import { ChapterWidget, asJson, h } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, parseAttributes, robustnessOf } from './attributes.js';
 import * as paint from './render/ablation.js';
@@ -43,7 +43,11 @@ export class AblationTable extends ChapterWidget {
     // once it has caught up with the slider.
     this.status = h('p', { class: 'at-status' });
     this.sourceNote = h('p', { class: 'at-note' });
-    this.body.append(view.root, this.status, this.sourceNote);
+    const save = this.saveButtons({
+      csv: () => this.table && this.core.ablationCsv(this.table.runs),
+      json: () => this.table && asJson({ w_c: this.table.w_c, seeds: this.table.seeds, rows: this.table.rows, runs: this.table.runs }),
+    }, 'table');
+    this.body.append(view.root, this.status, save, this.sourceNote);
     this.attributesChanged(values);
   }
 

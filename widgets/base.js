@@ -93,6 +93,9 @@ function build(el, attrs, children) {
   return el;
 }
 
+/** The core's data as JSON, an absent value (`undefined` from the bindings) written `null` as serde_json writes it. */
+export const asJson = (data) => JSON.stringify(data, (k, v) => (v === undefined ? null : v));
+
 /** An HTML element with attributes and children. */
 export const h = (tag, attrs = {}, ...children) => build(document.createElement(tag), attrs, children);
 
@@ -348,7 +351,8 @@ export class ChapterWidget extends HTMLElement {
 
   /**
    * Buttons that save this widget's data: `files` maps a format ('csv', 'json') to a
-   * function giving the file's text (the core writes both), called at the click.
+   * function giving the file's text (the core writes the CSV; see `asJson`), called at the
+   * click; nothing is saved while it gives null.
    */
   saveButtons(files, what = 'data') {
     const types = { csv: 'text/csv', json: 'application/json' };
@@ -356,7 +360,9 @@ export class ChapterWidget extends HTMLElement {
       h('button', {
         type: 'button', class: `save-${ext}`, text: ext.toUpperCase(), 'aria-label': `Save the ${what} as ${ext.toUpperCase()}`,
         onclick: () => this.guard(() => {
-          const a = h('a', { download: `${this.fileStem()}.${ext}`, href: URL.createObjectURL(new Blob([text()], { type: types[ext] })) });
+          const body = text();
+          if (body == null) return;
+          const a = h('a', { download: `${this.fileStem()}.${ext}`, href: URL.createObjectURL(new Blob([body], { type: types[ext] })) });
           a.click();
           setTimeout(() => URL.revokeObjectURL(a.href), 0);
         }),

@@ -4,7 +4,7 @@
 // belief map, the robot, the frontiers and the scored candidates, and forwards input.
 // The map is read in place: a Float64Array view of the log odds in wasm memory, rebuilt
 // whenever memory grows (growth detaches the old view, which then reads as empty).
-import { ChapterWidget, h } from './base.js';
+import { ChapterWidget, asJson, h } from './base.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, robustnessOf } from './attributes.js';
 import * as paint from './render/chaser.js';
 import * as controls from './controls/chaser.js';
@@ -38,7 +38,7 @@ export class FrontierChaser extends ChapterWidget {
   }
 
   buildControls() {
-    const save = this.saveButtons({ csv: () => this.run.decisionsCsv(), json: () => JSON.stringify(this.run.decisionLog()) }, 'decision log');
+    const save = this.saveButtons({ csv: () => this.run.decisionsCsv(), json: () => asJson(this.run.decisionLog()) }, 'decision log');
     const { rows, ...refs } = controls.chaserControls(h, this.schema, this.speed, [this.copyLinkButton(), save], {
       policy: (p) => this.changeSetting('policy', p),
       weight: (w_c) => this.queueWeight(w_c),

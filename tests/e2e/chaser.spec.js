@@ -156,7 +156,7 @@ test('runToEnd() equals the native run for seeds 1–3 under every policy', asyn
   }
 });
 
-test('the decision log saves as CSV and JSON, equal to the native --csv and --log-json', async ({ page }) => {
+test('the decision log saves as CSV and JSON, equal to the native --log-csv and --log-json', async ({ page }) => {
   test.setTimeout(300_000);
   const native = (flag) => execFileSync('cargo',
     ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'autonomous_explore', '--', flag, '--seed', '2', '--policy', 'nearest'],
@@ -170,7 +170,7 @@ test('the decision log saves as CSV and JSON, equal to the native --csv and --lo
     return readFileSync(await download.path(), 'utf8');
   };
   const csv = await saved('csv');
-  expect(csv).toBe(native('--csv'));
+  expect(csv).toBe(native('--log-csv'));
   expect(csv.split('\r\n')[0]).toBe('decision,step,distance_m,x_m,y_m,heading_rad,target_x,target_y,info_bits,cost_m,graph_gain,utility,cleared_bits,cells_resolved,stop');
   expect(csv.trimEnd().split('\r\n').at(-1)).toMatch(/,[a-z_]+$/); // the last decision names its stop
   expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--log-json')));

@@ -1,7 +1,7 @@
 // <stopping-curve> and the live <ablation-table> on the served chapter page.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { expectPicture } from './picture.js';
 import { LIMITS } from './limits.js';
@@ -160,6 +160,26 @@ test.describe('live ablation table', () => {
       await expect(table.locator('tbody th').last()).toContainText(`= ${wC})`);
       await expect(table.locator('.at-status')).toContainText(/30 runs computed in [\d.]+ s in \d Web Workers?/);
     }
+  });
+
+  test('the table saves as CSV and JSON, equal to the native --csv and --table-json', async ({ page }) => {
+    test.setTimeout(300_000);
+    const native = (flag) => execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example',
+      'autonomous_explore', '--', flag, '--w-c', '0.6'], { cwd: ROOT, encoding: 'utf8', timeout: 240_000 });
+    await page.goto('/');
+    const table = page.locator('ablation-table');
+    await table.scrollIntoViewIfNeeded();
+    await page.evaluate(() => document.querySelector('ablation-table').whenReady());
+    await followWc(page, 0.6);
+    const saved = async (ext) => {
+      const [download] = await Promise.all([page.waitForEvent('download'), table.locator(`button.save-${ext}`).click()]);
+      expect(download.suggestedFilename()).toMatch(new RegExp(`^ablation-table.*\\.${ext}$`));
+      return readFileSync(await download.path(), 'utf8');
+    };
+    const csv = await saved('csv');
+    expect(csv).toBe(native('--csv'));
+    expect(csv.split('\r\n')).toHaveLength(5); // the header, a row per policy, the last line's end
+    expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--table-json')));
   });
 
   test('computes off the main thread: timers keep firing while the table fills', async ({ page }) => {

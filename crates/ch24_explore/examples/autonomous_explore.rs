@@ -18,10 +18,12 @@
 //! beat the current target by), `--split-centroids N` (regions of more than N
 //! cells split along their principal axis); `--exercise-6` prints the table
 //! for `d_min` ∈ {0, 0.5, 1.5} m, then with centroid splitting (12 cells).
-//! `--csv` prints the decision log of one run (`--policy P`, default utility;
-//! `--seed S`, default 1; with the flags above), one row per decision: the
-//! file the widget's download gives for the same settings; `--log-json`, the
-//! same log as a JSON array.
+//! `--log-csv` prints the decision log of one run (`--policy P`, default
+//! utility; `--seed S`, default 1; with the flags above), one row per
+//! decision: the file the widget saves for the same settings; `--log-json`,
+//! the same log as a JSON array. `--csv` prints the table's rows as CSV and
+//! `--table-json` the whole table (rows and runs) as JSON: what
+//! `<ablation-table>` saves.
 //! `--exercise-5` lists every seed (1..=N) and `w_C` of the slider's grid at
 //! which nearest frontier has resolved more cells than utility at the same
 //! distance travelled (`--json`: one line each), as the widget's finder does.
@@ -38,7 +40,9 @@
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::StoppingCurve;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, ablation_under, median, run_configured, Ablation};
+use ch24_explore::explore::{
+    ablation, ablation_csv, ablation_under, median, run_configured, Ablation,
+};
 use ch24_explore::explore::{decisions_csv, greed_wins, w_c_grid, GREED_MARGIN};
 use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
@@ -54,9 +58,12 @@ struct Args {
     robustness: Robustness,
     exercise_6: bool,
     exercise_5: bool,
-    /// `--csv`: the decision log of one run of `policy` and `seed`.
-    csv: bool,
+    /// `--log-csv`, `--log-json`: the decision log of one run of `policy` and `seed`.
+    log_csv: bool,
     log_json: bool,
+    /// `--csv`, `--table-json`: the table as `<ablation-table>` saves it.
+    csv: bool,
+    table_json: bool,
     policy: Policy,
     seed: u64,
     localization: Localization,
@@ -73,8 +80,10 @@ fn parse_args() -> Result<Args, String> {
         robustness: Robustness::default(),
         exercise_6: false,
         exercise_5: false,
-        csv: false,
+        log_csv: false,
         log_json: false,
+        csv: false,
+        table_json: false,
         policy: Policy::Utility,
         seed: 1,
         golden: false,
@@ -129,8 +138,10 @@ fn parse_args() -> Result<Args, String> {
             "--blacklist" => r.blacklist = true,
             "--exercise-6" => a.exercise_6 = true,
             "--exercise-5" => a.exercise_5 = true,
-            "--csv" => a.csv = true,
+            "--log-csv" => a.log_csv = true,
             "--log-json" => a.log_json = true,
+            "--csv" => a.csv = true,
+            "--table-json" => a.table_json = true,
             "--policy" => a.policy = Policy::parse(&it.next().ok_or("--policy needs a name")?)?,
             "--seed" => {
                 let v = it.next().ok_or("--seed needs a number")?;
@@ -262,7 +273,7 @@ fn main() {
         decision_at(&args, steps);
         return;
     }
-    if args.csv || args.log_json {
+    if args.log_csv || args.log_json {
         let r = Robustness {
             localization: args.localization,
             w_g: args.w_g.unwrap_or(W_G_DEFAULT),
@@ -272,7 +283,7 @@ fn main() {
         let mut e = or_exit(Explorer::new(r.world(), config, args.seed));
         e.decide(); // as the widget does before its first step
         e.run_to_end();
-        if args.csv {
+        if args.log_csv {
             print!("{}", decisions_csv(e.decision_log()));
         } else {
             let json = serde_json::to_string(e.decision_log()).expect("a log serialises");
@@ -298,6 +309,17 @@ fn main() {
     let elapsed = started.elapsed();
     if args.json {
         print_json(&table.runs);
+        return;
+    }
+    if args.csv {
+        print!("{}", ablation_csv(&table));
+        return;
+    }
+    if args.table_json {
+        println!(
+            "{}",
+            serde_json::to_string(&table).expect("a table serialises")
+        );
         return;
     }
     let n = args.seeds;

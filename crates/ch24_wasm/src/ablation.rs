@@ -5,7 +5,9 @@
 
 use ch24_explore::explore::Policy;
 use ch24_explore::explore::World;
-use ch24_explore::explore::{ablation, ablation_under, runs_under, table_of, AblationRun};
+use ch24_explore::explore::{
+    ablation, ablation_under, runs_under, table_of, Ablation, AblationRun,
+};
 use ch24_explore::explore::{stopping_chart, StoppingCurve};
 use wasm_bindgen::prelude::*;
 
@@ -74,9 +76,19 @@ pub fn ablation_runs(
 /// one w_C. Anything else is refused with the core's message.
 #[wasm_bindgen(js_name = ablationTableOf)]
 pub fn ablation_table_of(runs: JsValue) -> Result<JsValue, JsError> {
+    to_js(&table_from_js(runs)?)
+}
+
+fn table_from_js(runs: JsValue) -> Result<Ablation, JsError> {
     let runs: Vec<AblationRun> = serde_wasm_bindgen::from_value(runs)
         .map_err(|e| JsError::new(&format!("not a list of the table's runs: {e}")))?;
-    to_js(&table_of(runs).map_err(to_js_error)?)
+    table_of(runs).map_err(to_js_error)
+}
+
+/// The same table's rows as CSV, the bytes `autonomous_explore --csv` prints.
+#[wasm_bindgen(js_name = ablationCsv)]
+pub fn ablation_csv(runs: JsValue) -> Result<String, JsError> {
+    Ok(ch24_explore::explore::ablation_csv(&table_from_js(runs)?))
 }
 
 /// One full run (floor off) as the stopping figure draws it: the curve

@@ -29,16 +29,6 @@ pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> 
     value.serialize(&serializer).map_err(to_js_error)
 }
 
-/// Data that leaves the page as a file: like [`to_js`], with an absent value
-/// as `null` (not `undefined`), so that `JSON.stringify` keeps the field as
-/// serde_json writes it natively.
-pub(crate) fn to_js_with_nulls<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
-    let serializer = serde_wasm_bindgen::Serializer::new()
-        .serialize_maps_as_objects(true)
-        .serialize_missing_as_null(true);
-    value.serialize(&serializer).map_err(to_js_error)
-}
-
 /// The robustness panel's settings: `undefined` or `null` is the chapter's
 /// run, an object gives [`Robustness`]'s fields (missing ones default;
 /// unknown ones and wrong types are refused with serde's message).

@@ -14,7 +14,7 @@ use ch24_explore::explore::{Explorer, Summary};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{robustness_from_js, seed_from_js, to_js, to_js_error, to_js_with_nulls};
+use crate::convert::{robustness_from_js, seed_from_js, to_js, to_js_error};
 
 /// The wasm module's memory, so that JS can view the map in place.
 #[wasm_bindgen(js_name = wasmMemory)]
@@ -349,11 +349,10 @@ impl ExplorationRun {
         to_js(&&t[start.min(t.len())..])
     }
 
-    /// The decision log so far: one `DecisionRow` per decision (absent values
-    /// `null`, as in the native `--log-json`).
+    /// The decision log so far: one `DecisionRow` per decision.
     #[wasm_bindgen(js_name = decisionLog)]
     pub fn decision_log(&self) -> Result<JsValue, JsError> {
-        to_js_with_nulls(&self.explorer.decision_log())
+        to_js(&self.explorer.decision_log())
     }
 
     /// The decision log as CSV, the bytes `autonomous_explore --csv` prints.

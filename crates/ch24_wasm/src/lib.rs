@@ -28,7 +28,8 @@ pub use explorer::ExplorationRun;
 pub use limits::widget_limits;
 
 pub use ablation::{
-    ablation_row, ablation_runs, ablation_table, ablation_table_of, stop_at, stopping_curve,
+    ablation_csv, ablation_row, ablation_runs, ablation_table, ablation_table_of, stop_at,
+    stopping_curve,
 };
 pub use panic::take_panic_message;
 

@@ -21,6 +21,7 @@ use crate::explore::Policy;
 use crate::explore::Robustness;
 use crate::explore::World;
 use crate::explore::{AblationRun, Config, Summary};
+use crate::table::Csv;
 
 /// More seeds than this would keep a worker busy for minutes: the bindings refuse them.
 pub const MAX_SEEDS: u64 = 1000;
@@ -251,6 +252,45 @@ fn mean(values: impl Iterator<Item = f64>) -> f64 {
     } else {
         sum / n as f64
     }
+}
+
+/// The table's rows as CSV, one per policy, the columns named as the row's
+/// fields (after the policy, the table's `w_C`): what `<ablation-table>` saves
+/// and `autonomous_explore --csv` prints.
+pub fn ablation_csv(table: &Ablation) -> String {
+    let mut t = Csv::new(&[
+        "policy",
+        "w_c",
+        "runs",
+        "reached",
+        "median_distance_to_target_m",
+        "mean_total_distance_m",
+        "mean_final_entropy_bits",
+        "mean_cells_resolved",
+        "mean_bits_per_metre",
+        "median_distance_to_90_m",
+        "median_distance_to_99_m",
+        "stall_steps",
+        "steps",
+    ]);
+    for r in &table.rows {
+        t.row(vec![
+            r.policy.as_str().into(),
+            table.w_c.into(),
+            r.runs.into(),
+            r.reached.into(),
+            r.median_distance_to_target_m.into(),
+            r.mean_total_distance_m.into(),
+            r.mean_final_entropy_bits.into(),
+            r.mean_cells_resolved.into(),
+            r.mean_bits_per_metre.into(),
+            r.median_distance_to_90_m.into(),
+            r.median_distance_to_99_m.into(),
+            r.stall_steps.into(),
+            r.steps.into(),
+        ]);
+    }
+    t.finish()
 }
 
 #[cfg(test)]

@@ -9,8 +9,8 @@ mod slam_comparison;
 mod stopping;
 
 pub use self::ablation::{
-    ablation, ablation_configured, ablation_under, aggregate, median, runs_under, table_of,
-    Ablation, AblationRow, DEFAULT_SEEDS, MAX_SEEDS,
+    ablation, ablation_configured, ablation_csv, ablation_under, aggregate, median, runs_under,
+    table_of, Ablation, AblationRow, DEFAULT_SEEDS, MAX_SEEDS,
 };
 pub use self::greed::{greed_wins, lead, resolved_at, w_c_grid, GreedWin, Lead, GREED_MARGIN};
 pub(crate) use self::runs::{run_all, seed_jobs};
