@@ -9,7 +9,7 @@
 // Attributes: seed, odometry-sigma, odometry-sigma-theta, loop-sigma, loop-sigma-theta,
 // branch (none, or a branch the core names). JS API (after `await el.whenReady()`):
 // preview(branch), take(branch), scenario(), loadG2o(text, name). Event: `branch` when the taken branch changes.
-import { ChapterWidget, h, svg } from './base.js';
+import { ChapterWidget, asJson, h, svg } from './base.js';
 import { runInPool, warmPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/dopt.js';
@@ -55,7 +55,8 @@ export class DOptimality extends ChapterWidget {
         this.bars,
         this.buildWorkedExample(core),
         this.buildG2o(),
-        h('p', { class: 'dopt-footer' }, this.copyLinkButton()),
+        h('p', { class: 'dopt-footer' }, this.copyLinkButton(), ' ',
+          this.saveButtons({ csv: () => this.handle?.csv(), json: () => this.handle && asJson(this.handle.rows()) }, 'criteria and branches')),
       ),
     );
     this.attributesChanged(values);

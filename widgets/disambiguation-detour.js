@@ -11,7 +11,7 @@
 //    bars and the time a decision takes; a layout choice between the chapter's corridor and the
 //    two-away one, where every first move is worth 0 bits;
 //  * a batch of seeded trials of every policy, run in a Web Worker so that the page stays live.
-import { ChapterWidget, h, onResize, svg } from './base.js';
+import { ChapterWidget, asJson, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES, clampNumber } from './attributes.js';
 import * as paint from './render/detour.js';
@@ -73,7 +73,13 @@ export class DisambiguationDetour extends ChapterWidget {
   buildTrialPanel({ table, results }, { trials }) {
     const button = h('button', { type: 'button', class: 'trials-button', onclick: () => this.trialsClicked() });
     const status = h('output', { class: 'trials-status', 'data-readout': 'trials' });
-    const root = h('div', { class: 'trial-panel' }, h('p', {}, button, ' ', status), table);
+    // The saved batches leave out this browser's timings: the same bytes as native.
+    const batches = () => this.trials && this.trials.policies.map(({ ms_per_decision, ...b }) => b);
+    const save = this.saveButtons({
+      csv: () => this.trials && this.core.detourTrialsCsv(batches(), this.trials.base_seed, this.trials.layout),
+      json: () => this.trials && asJson({ ...this.trials, policies: batches() }),
+    }, 'trials');
+    const root = h('div', { class: 'trial-panel' }, h('p', {}, button, ' ', status), table, save);
     const panel = { root, button, status, table, results };
     this.setTrialsLabel(panel, trials);
     return panel;
@@ -313,6 +319,7 @@ export class DisambiguationDetour extends ChapterWidget {
   }
 
   showTrials(summary, elapsed) {
+    this.trials = summary;
     const p = this.trialPanel;
     p.results.replaceChildren(...paint.trialRows(h, summary));
     p.table.hidden = false;

@@ -1,7 +1,7 @@
 // End-to-end tests of <d-optimality> on the served chapter page.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { golden, field } from './golden.js';
 import { expectPicture } from './picture.js';
 
@@ -124,6 +124,21 @@ test('previewing: pushing on leaves Dopt unchanged, closing the loop raises it a
   await expect(close).toHaveAttribute('aria-pressed', 'true');
   await expect(page.locator('#dopt')).toHaveAttribute('branch', 'close_loop');
   expect(page.url()).toContain('dopt.branch=close_loop');
+});
+
+test('the criteria and branches save as CSV and JSON, equal to the native --csv and --rows-json', async ({ page }) => {
+  const native = (flag) => execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'd_optimality', '--', flag],
+    { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+  const el = await openWidget(page);
+  const saved = async (ext) => {
+    const [download] = await Promise.all([page.waitForEvent('download'), el.locator(`button.save-${ext}`).click()]);
+    expect(download.suggestedFilename()).toMatch(new RegExp(`^d-optimality.*\\.${ext}$`));
+    return readFileSync(await download.path(), 'utf8');
+  };
+  const csv = await saved('csv');
+  expect(csv).toBe(native('--csv'));
+  expect(csv.split('\r\n').map((l) => l.split(',')[0])).toEqual(['state', 'decision', 'push_on', 'close_loop', '']);
+  expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--rows-json')));
 });
 
 test('the JS API returns the native figures and the golden digests', async ({ page }) => {

@@ -4,6 +4,7 @@
 //! ```text
 //! cargo run --release -p ch24_explore --example d_optimality            # tables
 //! cargo run --release -p ch24_explore --example d_optimality -- --json  # one JSON object
+//! cargo run --release -p ch24_explore --example d_optimality -- --csv    # the widget's saved rows (--rows-json: as JSON)
 //! cargo run --release -p ch24_explore --example d_optimality -- --g2o FILE --json
 //! cargo run --release -p ch24_explore --example d_optimality -- --golden > tests/golden/dopt.txt
 //! cargo run --release -p ch24_explore --example d_optimality -- --manhattan 3500 5453 > m3500.g2o
@@ -11,7 +12,7 @@
 
 use std::process::ExitCode;
 
-use ch24_explore::dopt::criteria;
+use ch24_explore::dopt::{criteria, scenario_csv};
 use ch24_explore::dopt::{manhattan_world, read_g2o, write_g2o};
 use ch24_explore::dopt::{
     worked_example, BranchKind, Scenario, ScenarioConfig, WorkedExample, CHAIN_SEED,
@@ -26,6 +27,8 @@ fn main() -> ExitCode {
     let json = args.iter().any(|a| a == "--json");
     let result = if args.iter().any(|a| a == "--golden") {
         golden()
+    } else if args.iter().any(|a| a == "--csv" || a == "--rows-json") {
+        scenario_rows(args.iter().any(|a| a == "--csv"))
     } else if let Some(i) = args.iter().position(|a| a == "--manhattan") {
         manhattan(args.get(i + 1), args.get(i + 2))
     } else if let Some(i) = args.iter().position(|a| a == "--g2o") {
@@ -43,6 +46,21 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// The decision and both branches, a row each, as `<d-optimality>` saves them.
+fn scenario_rows(csv: bool) -> Result<(), String> {
+    let scenario = Scenario::run(&ScenarioConfig::default()).map_err(|e| e.to_string())?;
+    let rows = scenario.rows();
+    if csv {
+        print!("{}", scenario_csv(&rows));
+    } else {
+        println!(
+            "{}",
+            serde_json::to_string(&rows).map_err(|e| e.to_string())?
+        );
+    }
+    Ok(())
 }
 
 fn chapter(json: bool) -> Result<(), String> {

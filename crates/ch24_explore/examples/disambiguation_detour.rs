@@ -15,11 +15,13 @@
 //! `--exercise-7` (entropy-greedy and POMCP on both layouts, 50 trials, as
 //! the table in docs/disambiguation-detour.md). Each policy row carries its
 //! success rate, mean decisions per trial (`mean_steps`) and wall-clock
-//! milliseconds per decision.
+//! milliseconds per decision. `--csv` and `--trials-json` print the batches
+//! (every policy unless `--policy` names one) as the widget's trial panel
+//! saves them: no timings, so the same bytes on every machine.
 
 use ch24_explore::detour::{
-    flip_noise, run_trials, start_candidates, CandidateScore, DetourConfig, LayoutName, Policy,
-    TrialSummary, DEFAULT_BASE_SEED, DEFAULT_NOISE,
+    flip_noise, run_trials, start_candidates, trials_csv, CandidateScore, DetourConfig, LayoutName,
+    Policy, TrialSummary, DEFAULT_BASE_SEED, DEFAULT_NOISE,
 };
 use serde::Serialize;
 use std::time::Instant;
@@ -41,6 +43,8 @@ struct Args {
     policies: Vec<Policy>,
     layout: LayoutName,
     json: bool,
+    csv: bool,
+    trials_json: bool,
     golden: bool,
     exercise_7: bool,
 }
@@ -53,6 +57,8 @@ fn parse_args() -> Result<Args, String> {
         policies: Vec::new(),
         layout: LayoutName::Chapter,
         json: false,
+        csv: false,
+        trials_json: false,
         golden: false,
         exercise_7: false,
     };
@@ -72,13 +78,19 @@ fn parse_args() -> Result<Args, String> {
                     LayoutName::parse(&value("--layout")?).map_err(|e| format!("--layout: {e}"))?
             }
             "--json" => args.json = true,
+            "--csv" => args.csv = true,
+            "--trials-json" => args.trials_json = true,
             "--golden" => args.golden = true,
             "--exercise-7" => args.exercise_7 = true,
             other => return Err(format!("unknown flag {other}")),
         }
     }
     if args.policies.is_empty() {
-        args.policies = DEFAULT_POLICIES.to_vec();
+        args.policies = if args.csv || args.trials_json {
+            Policy::ALL.to_vec()
+        } else {
+            DEFAULT_POLICIES.to_vec()
+        };
     }
     Ok(args)
 }
@@ -97,6 +109,15 @@ struct Report {
     candidates: Vec<CandidateScore>,
     policies: Vec<PolicyRow>,
     flip_noise: Option<f64>,
+}
+
+/// The trial panel's data as the widget saves it.
+#[derive(Serialize)]
+struct TrialsFile {
+    noise: f64,
+    base_seed: u64,
+    layout: LayoutName,
+    policies: Vec<TrialSummary>,
 }
 
 /// A batch's summary and what it cost on this machine.
@@ -263,6 +284,29 @@ fn run() -> Result<(), String> {
     }
     if args.exercise_7 {
         return print_exercise_7(&args);
+    }
+    if args.csv || args.trials_json {
+        let config = DetourConfig::with_layout(args.layout, args.noise);
+        let batches = args
+            .policies
+            .iter()
+            .map(|&p| run_trials(&config, args.trials, p, args.seed).map_err(|e| e.to_string()))
+            .collect::<Result<Vec<_>, _>>()?;
+        if args.csv {
+            print!("{}", trials_csv(args.layout, args.seed, &batches));
+        } else {
+            let file = TrialsFile {
+                noise: args.noise,
+                base_seed: args.seed,
+                layout: args.layout,
+                policies: batches,
+            };
+            println!(
+                "{}",
+                serde_json::to_string(&file).map_err(|e| e.to_string())?
+            );
+        }
+        return Ok(());
     }
     let r = report(&args)?;
     if args.json {

@@ -6,7 +6,8 @@
 //! scoring, the choice and the filter all live in the core.
 
 use ch24_explore::detour::{
-    argmax_utility, flip_noise, run_trials, start_candidates, Detour, DetourConfig, Policy,
+    argmax_utility, flip_noise, run_trials, start_candidates, trials_csv, Detour, DetourConfig,
+    Policy, TrialSummary,
 };
 use ch24_explore::detour::{CorridorLayout, Feature, LayoutName};
 use ch24_explore::digest::to_hex;
@@ -22,11 +23,15 @@ fn policy_from_js(name: &str) -> Result<Policy, JsError> {
 
 /// Layouts cross as the core's names ("chapter", "two_away"); absent means the chapter's.
 fn config_from_js(noise: f64, layout: Option<String>) -> Result<DetourConfig, JsError> {
-    let layout = match layout {
-        Some(name) => LayoutName::parse(&name).map_err(to_js_error)?,
-        None => LayoutName::Chapter,
-    };
-    Ok(DetourConfig::with_layout(layout, noise))
+    Ok(DetourConfig::with_layout(layout_from_js(layout)?, noise))
+}
+
+/// A layout's name (absent: the chapter's corridor).
+fn layout_from_js(layout: Option<String>) -> Result<LayoutName, JsError> {
+    match layout {
+        Some(name) => LayoutName::parse(&name).map_err(to_js_error),
+        None => Ok(LayoutName::Chapter),
+    }
 }
 
 /// Trial counts cross as numbers; a fraction or a negative count is refused
@@ -237,6 +242,20 @@ pub fn detour_trials(
     let config = config_from_js(noise, layout)?;
     let summary = run_trials(&config, n, policy, base_seed).map_err(to_js_error)?;
     to_js(&summary)
+}
+
+/// Batches of `detourTrials` (each policy's, say) as CSV, the bytes
+/// `disambiguation_detour --csv` prints for the same setting.
+#[wasm_bindgen(js_name = detourTrialsCsv)]
+pub fn detour_trials_csv(
+    batches: JsValue,
+    base_seed: f64,
+    layout: Option<String>,
+) -> Result<String, JsError> {
+    let batches: Vec<TrialSummary> = serde_wasm_bindgen::from_value(batches)
+        .map_err(|e| JsError::new(&format!("not a list of trial batches: {e}")))?;
+    let base_seed = seed_from_js(base_seed)?;
+    Ok(trials_csv(layout_from_js(layout)?, base_seed, &batches))
 }
 
 /// The detector noise at which the start's argmax moves from the alcove detour

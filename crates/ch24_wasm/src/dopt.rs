@@ -221,6 +221,16 @@ impl DOptScenario {
         })
     }
 
+    /// The decision and both branches, one `ScenarioRow` each (what the widget saves).
+    pub fn rows(&self) -> Result<JsValue, JsError> {
+        to_js(&self.scenario.rows())
+    }
+
+    /// The same rows as CSV, the bytes `d_optimality --csv` prints.
+    pub fn csv(&self) -> String {
+        ch24_explore::dopt::scenario_csv(&self.scenario.rows())
+    }
+
     /// The odometry-only graph at the decision, for drawing.
     pub fn decision(&self) -> Result<JsValue, JsError> {
         let s = &self.scenario;

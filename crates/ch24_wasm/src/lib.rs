@@ -22,7 +22,9 @@ mod explorer;
 mod limits;
 
 pub use allocation_meter::live_heap_bytes;
-pub use detour::{detour_flip_noise, detour_start_candidates, detour_trials, DetourSession};
+pub use detour::{
+    detour_flip_noise, detour_start_candidates, detour_trials, detour_trials_csv, DetourSession,
+};
 pub use dopt::{d_opt_limits, d_opt_worked_example, g2o_criteria, g2o_graph, DOptScenario};
 pub use explorer::ExplorationRun;
 pub use limits::widget_limits;

@@ -4,7 +4,7 @@
 use crate::detour::config::{DetourConfig, Model, MAX_NOISE};
 use crate::detour::errors::DetourError;
 use crate::detour::{Belief, Corridor, Feature};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Information below zero by less than this is floating-point roundoff in a
 /// difference of two equal entropies (the whole-spacing moves); it is reported
@@ -193,7 +193,7 @@ fn score_one(
 }
 
 /// How the robot picks among the candidates.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export, rename = "DetourPolicy"))]
 pub enum Policy {

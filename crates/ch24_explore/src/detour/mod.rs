@@ -49,4 +49,4 @@ pub use self::detector::DoorDetector;
 pub use self::episode::{Detour, StepRecord, TrialOutcome};
 pub use self::errors::DetourError;
 pub use self::pomcp::{MacroAction, PomcpDecision, PomcpParams, RootValue};
-pub use self::trials::{run_trials, TrialSummary};
+pub use self::trials::{run_trials, trials_csv, TrialSummary};

@@ -4,11 +4,13 @@ use crate::detour::candidates::Policy;
 use crate::detour::config::{DetourConfig, MAX_TRIALS};
 use crate::detour::episode::Detour;
 use crate::detour::errors::DetourError;
+use crate::detour::LayoutName;
 use crate::digest::Digest;
-use serde::Serialize;
+use crate::table::Csv;
+use serde::{Deserialize, Serialize};
 
 /// A seeded batch, summarised.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(test, derive(ts_rs::TS), ts(export))]
 pub struct TrialSummary {
     pub policy: Policy,
@@ -59,4 +61,55 @@ pub fn run_trials(
         mean_steps: steps as f64 / n as f64,
         digest: digest.hex().map_err(DetourError::Nan)?,
     })
+}
+
+/// Batches of one setting (each policy's, say) as CSV, one row per batch:
+/// what the widget's trial panel saves and `disambiguation_detour --csv`
+/// prints.
+pub fn trials_csv(layout: LayoutName, base_seed: u64, batches: &[TrialSummary]) -> String {
+    let mut t = Csv::new(&[
+        "policy",
+        "layout",
+        "noise",
+        "base_seed",
+        "trials",
+        "successes",
+        "success_rate",
+        "mean_steps",
+        "digest",
+    ]);
+    for b in batches {
+        t.row(vec![
+            b.policy.name().into(),
+            layout.name().into(),
+            b.noise.into(),
+            base_seed.into(),
+            b.trials.into(),
+            b.successes.into(),
+            b.success_rate.into(),
+            b.mean_steps.into(),
+            b.digest.as_str().into(),
+        ]);
+    }
+    t.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_batch_is_one_csv_row_with_its_setting() {
+        let config = DetourConfig::default();
+        let b = run_trials(&config, 4, Policy::GoalGreedy, 24).unwrap();
+        let csv = trials_csv(LayoutName::Chapter, 24, std::slice::from_ref(&b));
+        let row = csv.lines().nth(1).unwrap();
+        assert_eq!(
+            row,
+            format!(
+                "goal_greedy,chapter,{},24,4,{},{},{},{}",
+                config.noise, b.successes, b.success_rate, b.mean_steps, b.digest
+            )
+        );
+    }
 }

@@ -44,9 +44,9 @@ pub use self::pose_graph::{
     Sigmas,
 };
 pub use self::scenario::{
-    edge_views, Branch, BranchKind, BranchSummary, EdgeView, LoopClosure, Scenario, ScenarioConfig,
-    APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS, LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX,
-    ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
+    edge_views, scenario_csv, Branch, BranchKind, BranchSummary, EdgeView, LoopClosure, Scenario,
+    ScenarioConfig, ScenarioRow, APARTMENT_HEIGHT, APARTMENT_WIDTH, BRANCH_STEPS,
+    LOOP_SIGMA_THETA_MAX, LOOP_SIGMA_XY_MAX, ODOMETRY_SIGMA_THETA_MAX, ODOMETRY_SIGMA_XY_MAX,
 };
 pub use self::se2::{wrap_angle, Pose2};
 pub use self::selected_inverse::SelectedInverse;

@@ -29,6 +29,7 @@ use crate::dopt::{
 use crate::dopt::{noisy_measurement, FactorKind, GraphError, PoseGraph, Sigmas};
 use crate::dopt::{optimize, rms_position_error, GaussNewton};
 use crate::rng::SeededRng;
+use crate::table::Csv;
 
 use super::trajectory::{continue_from, drive, drive_from, resample, steps_for};
 
@@ -415,9 +416,125 @@ fn nearest_early_node(truth: &[Pose2], last: usize) -> usize {
         .unwrap_or(0)
 }
 
+/// One state of the scenario as the widget's bars show it: the decision, or a
+/// branch. The three trajectory errors are the widget's: at the decision (the
+/// same on every row), the branch dead-reckoned, the branch optimised.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+pub struct ScenarioRow {
+    /// `decision`, `push_on` or `close_loop`.
+    pub state: &'static str,
+    pub nodes: usize,
+    pub factors: usize,
+    pub log_det: f64,
+    pub d_opt: f64,
+    pub a_opt: f64,
+    pub e_opt: f64,
+    pub error_at_decision_m: f64,
+    /// Branches only.
+    pub error_dead_reckoned_m: Option<f64>,
+    pub error_optimised_m: Option<f64>,
+    /// The branch's digest (branches only).
+    pub digest: Option<String>,
+}
+
+impl Scenario {
+    /// The decision and both branches, one row each.
+    pub fn rows(&self) -> Vec<ScenarioRow> {
+        let c = &self.criteria;
+        let mut rows = vec![ScenarioRow {
+            state: "decision",
+            nodes: self.decision.nodes().len(),
+            factors: self.decision.factors().len(),
+            log_det: c.log_det,
+            d_opt: c.d_opt,
+            a_opt: c.a_opt,
+            e_opt: c.e_opt,
+            error_at_decision_m: self.error_m,
+            error_dead_reckoned_m: None,
+            error_optimised_m: None,
+            digest: None,
+        }];
+        for b in [&self.push_on, &self.close_loop] {
+            rows.push(ScenarioRow {
+                state: b.kind.name(),
+                nodes: b.graph.nodes().len(),
+                factors: b.graph.factors().len(),
+                log_det: b.after.log_det,
+                d_opt: b.after.d_opt,
+                a_opt: b.after.a_opt,
+                e_opt: b.after.e_opt,
+                error_at_decision_m: self.error_m,
+                error_dead_reckoned_m: Some(b.error_before_m),
+                error_optimised_m: Some(b.error_after_m),
+                digest: Some(b.digest.clone()),
+            });
+        }
+        rows
+    }
+}
+
+/// [`Scenario::rows`] as CSV: what `<d-optimality>` saves and
+/// `d_optimality --csv` prints.
+pub fn scenario_csv(rows: &[ScenarioRow]) -> String {
+    let mut t = Csv::new(&[
+        "state",
+        "nodes",
+        "factors",
+        "log_det",
+        "d_opt",
+        "a_opt",
+        "e_opt",
+        "error_at_decision_m",
+        "error_dead_reckoned_m",
+        "error_optimised_m",
+        "digest",
+    ]);
+    for r in rows {
+        t.row(vec![
+            r.state.into(),
+            r.nodes.into(),
+            r.factors.into(),
+            r.log_det.into(),
+            r.d_opt.into(),
+            r.a_opt.into(),
+            r.e_opt.into(),
+            r.error_at_decision_m.into(),
+            r.error_dead_reckoned_m.into(),
+            r.error_optimised_m.into(),
+            r.digest.as_deref().into(),
+        ]);
+    }
+    t.finish()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_saved_rows_are_the_decision_and_each_branch_as_the_widget_names_them() {
+        let s = Scenario::run(&ScenarioConfig::default()).unwrap();
+        let rows = s.rows();
+        let states: Vec<_> = rows.iter().map(|r| r.state).collect();
+        assert_eq!(states, ["decision", "push_on", "close_loop"]);
+        assert_eq!((rows[0].d_opt, rows[0].nodes), (s.criteria.d_opt, 23));
+        assert_eq!(rows[0].error_dead_reckoned_m, None);
+        for (row, b) in rows[1..].iter().zip([&s.push_on, &s.close_loop]) {
+            assert_eq!(row.error_at_decision_m, s.error_m);
+            assert_eq!(row.error_dead_reckoned_m, Some(b.error_before_m));
+            assert_eq!(row.error_optimised_m, Some(b.error_after_m));
+            assert_eq!(
+                (row.d_opt, row.digest.as_deref()),
+                (b.after.d_opt, Some(b.digest.as_str()))
+            );
+        }
+        // The loop closure is the one factor the closing branch has more.
+        assert_eq!(rows[2].factors, rows[1].factors + 1);
+        let csv = scenario_csv(&rows);
+        assert_eq!(csv.lines().count(), 4);
+        assert!(csv.lines().nth(1).unwrap().ends_with(",,,"), "{csv}");
+    }
 
     #[test]
     fn paths_stay_inside_the_apartment() {
