@@ -4,7 +4,8 @@
 // belief map, the robot, the frontiers and the scored candidates, and forwards input.
 // The map is read in place: a Float64Array view of the log odds in wasm memory, rebuilt
 // whenever memory grows (growth detaches the old view, which then reads as empty).
-import { ChapterWidget, asJson, h } from './base.js';
+import { ChapterWidget, asJson, h, svg } from './base.js';
+import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, robustnessOf } from './attributes.js';
 import * as paint from './render/chaser.js';
 import * as controls from './controls/chaser.js';
@@ -69,6 +70,40 @@ export class FrontierChaser extends ChapterWidget {
     Object.assign(this.robustness.outputs, slam.outputs);
     this.slamReadout = slam.readout;
     this.body.append(slam.root);
+    this.comparePanel = controls.compareControls(h, this.schema.policy.values, {
+      compare: () => this.guard(() => this.compare()),
+      find: () => this.findGreed(),
+    });
+    this.body.append(this.comparePanel.root);
+  }
+
+  /** Compare mode: the chosen policies on the current seed and w_C, to their ends. */
+  compare() {
+    const p = this.comparePanel;
+    const c = this.core.compareRuns(this.settings.seed, this.settings.w_c, p.chosen());
+    p.chart.replaceChildren(paint.compareChart(svg, c));
+    p.crossings.textContent = paint.crossingsText(c.crossings);
+    return c;
+  }
+
+  /** Exercise 5's finder over seeds 1–10 in the page's workers; resolves the wins, as --exercise-5 lists them. */
+  async findGreed(seeds = 10) {
+    const p = this.comparePanel;
+    p.finderStatus.textContent = `scanning seeds 1–${seeds} at every w_C…`;
+    const shares = Array.from({ length: seeds }, (_, k) => runInPool('greedWins', k + 1, k + 1));
+    try {
+      const wins = (await Promise.all(shares)).flatMap((s) => s.result);
+      p.found.replaceChildren(...paint.finderRows(h, wins, (g) => this.guard(() => {
+        this.changeSeed(g.seed);
+        this.changeSetting('w_c', g.w_c);
+        this.compare();
+      })));
+      p.finderStatus.textContent = `${wins.length} (seed, w_C) pairs where nearest frontier leads utility at equal distance.`;
+      return wins;
+    } catch (err) {
+      p.finderStatus.textContent = `The scan failed: ${err.message}`;
+      throw err;
+    }
   }
 
   buildView() {

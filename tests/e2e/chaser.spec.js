@@ -176,6 +176,36 @@ test('the decision log saves as CSV and JSON, equal to the native --log-csv and 
   expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--log-json')));
 });
 
+test('compare mode draws each policy and marks where the curves cross; the finder lists what --exercise-5 lists', async ({ page }) => {
+  test.setTimeout(300_000);
+  await page.goto('/');
+  await fresh(page, { seed: 4 });
+  await shadow(page, 'details.compare summary').click();
+  await shadow(page, 'button.compare-run').click();
+  await expect(shadow(page, '.compare-line')).toHaveCount(2);
+  const c = await page.evaluate(() => document.querySelector('#chaser').compare());
+  expect(c.runs.map((r) => r.policy)).toEqual(['nearest', 'utility']);
+  expect(c.crossings.length).toBeGreaterThan(0);
+  await expect(shadow(page, '.compare-crossing')).toHaveCount(c.crossings.length);
+  await expect(shadow(page, '.compare-crossings')).toContainText(`${c.crossings[0].distance_m.toFixed(1)} m (${c.crossings[0].leader} ahead)`);
+  // Each line is its policy's run: its last point is the run's end.
+  const end = await page.evaluate(() => {
+    const el = document.querySelector('#chaser');
+    return el.runToEnd().then((s) => s.total_distance_m);
+  });
+  expect(c.runs[1].trace.at(-1).distance_m).toBe(end);
+
+  const native = execFileSync('cargo',
+    ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'autonomous_explore', '--', '--exercise-5', '--json'],
+    { encoding: 'utf8', timeout: 240_000 }).trim().split('\n').map((l) => JSON.parse(l));
+  const wins = await page.evaluate(() => document.querySelector('#chaser').findGreed());
+  expect(wins).toEqual(native);
+  await expect(shadow(page, '.finder-list li')).toHaveCount(native.length);
+  await shadow(page, '.finder-list button.finder-pick').first().click();
+  await expect(page.locator('#chaser')).toHaveAttribute('seed', String(native[0].seed));
+  await expect(page.locator('#chaser')).toHaveAttribute('w-c', String(native[0].w_c));
+});
+
 test('the done and decision events carry the summary and the candidates', async ({ page }) => {
   await page.goto('/');
   await fresh(page, { seed: 2 });

@@ -2,7 +2,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as paint from '../../widgets/render/chaser.js';
-import { fakeContext, el, findAll, text } from './fakes.js';
+import { classes, fakeContext, el, findAll, text } from './fakes.js';
 import { limits } from './limits-fixture.js';
 
 const theme = {
@@ -219,4 +219,23 @@ test('the graph overlay draws odometry and loop closures apart, in metres scaled
   const widths = calls.filter(([k]) => k === 'lineWidth=').map(([, w]) => w);
   assert.ok(widths.includes(3), 'loop closures drawn thick');
   paint.drawGraph(ctx, null, 0.15, theme); // ideal: nothing
+});
+
+test('compare mode draws a line and a label per run, and a ring per crossing on the leader\'s curve', () => {
+  const trace = (pts) => pts.map(([distance_m, cells_resolved]) => ({ distance_m, cells_resolved }));
+  const runs = [
+    { policy: 'nearest', trace: trace([[0, 0.1], [1, 0.4], [4, 0.5]]) },
+    { policy: 'utility', trace: trace([[0, 0.1], [2, 0.45], [8, 0.9]]) },
+  ];
+  const crossings = [{ distance_m: 2, leader: 'utility', other: 'nearest' }];
+  const chart = paint.compareChart(el, { runs, crossings });
+  const lines = findAll(chart, (n) => classes(n).includes('compare-line'));
+  assert.deepEqual(lines.map((l) => l.attrs['data-policy']), ['nearest', 'utility']);
+  // x: 28 + d / 8 · 424; y: 172 − share · 144.
+  assert.equal(lines[1].attrs.points, '28.0,157.6 134.0,107.2 452.0,42.4');
+  const [ring] = findAll(chart, (n) => classes(n).includes('compare-crossing'));
+  assert.deepEqual([ring.attrs.cx, ring.attrs.cy], [134, 172 - 0.45 * 144]);
+  assert.deepEqual(findAll(chart, (n) => classes(n).includes('compare-label')).map(text), ['nearest', 'utility']);
+  assert.equal(paint.crossingsText(crossings), 'The curves cross 1 time: at 2.0 m (utility ahead).');
+  assert.match(paint.crossingsText([]), /never cross/);
 });

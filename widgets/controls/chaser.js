@@ -136,3 +136,25 @@ export function slamControls(h, schema, on) {
     h('p', { class: 'hint', text: 'Dashed: the true trajectory. Dots and thin lines: the pose graph’s nodes and odometry; thick lines: loop closures. A new setting starts the run over.' }));
   return { root, inputs, outputs, readout };
 }
+
+/**
+ * Compare mode (exercise 5): a box per policy, Compare, and the finder's button. `on.compare()`
+ * and `on.find()` are called on the buttons; the panel's chart and lists are filled by the element.
+ */
+export function compareControls(h, policies, on) {
+  const boxes = policies.map((p) => h('input', { type: 'checkbox', name: `compare-${p}`, value: p, checked: p !== 'lawnmower' }));
+  const chart = h('div', { class: 'compare-chart' });
+  const crossings = h('p', { class: 'compare-crossings', 'aria-live': 'polite' });
+  const finderStatus = h('output', { class: 'finder-status' });
+  const found = h('ul', { class: 'finder-list' });
+  const root = h('details', { class: 'compare' },
+    h('summary', {}, 'Compare policies on this seed (exercise 5)'),
+    h('div', { class: 'controls' },
+      ...policies.map((p, k) => h('label', {}, boxes[k], ` ${p}`)),
+      h('button', { type: 'button', class: 'compare-run', onclick: on.compare }, 'Compare')),
+    chart, crossings,
+    h('div', { class: 'controls' },
+      h('button', { type: 'button', class: 'finder-run', onclick: on.find }, 'Find where nearest leads utility'), ' ', finderStatus),
+    found);
+  return { root, chosen: () => boxes.filter((b) => b.checked).map((b) => b.value), chart, crossings, finderStatus, found };
+}

@@ -388,3 +388,39 @@ export function listedRows(h, listed, rule, highlight) {
     onpointerenter: () => highlight(k), onpointerleave: () => highlight(null),
   }, `✗ ${l.target.join(', ')}: ${listedText(l, rule)}`));
 }
+
+/**
+ * Compare mode's chart, built with `svg`: cells resolved against distance, one line per run of
+ * `comparison` (the core's `compareRuns`), and a ring where two curves cross.
+ */
+export function compareChart(svg, { runs, crossings }) {
+  const [w, ht, pad] = [480, 200, 28];
+  const maxD = Math.max(1, ...runs.map((r) => r.trace[r.trace.length - 1].distance_m));
+  const x = (d) => pad + (d / maxD) * (w - 2 * pad);
+  const y = (share) => ht - pad - share * (ht - 2 * pad);
+  const at = (trace, d) => trace.filter((t) => t.distance_m <= d).at(-1)?.cells_resolved ?? 0;
+  const lines = runs.map((r) => svg('polyline', {
+    class: `compare-line ${r.policy}`, 'data-policy': r.policy,
+    points: r.trace.map((t) => `${x(t.distance_m).toFixed(1)},${y(t.cells_resolved).toFixed(1)}`).join(' '),
+  }, svg('title', {}, r.policy)));
+  const rings = crossings.map((c) => svg('circle', {
+    class: 'compare-crossing', cx: x(c.distance_m), r: 4,
+    cy: y(at(runs.find((r) => r.policy === c.leader).trace, c.distance_m)),
+  }, svg('title', {}, `${fixed(c.distance_m)} m: ${c.leader} ahead of ${c.other}`)));
+  const text = (tx, ty, s, cls = 'compare-axis', anchor = 'start') => svg('text', { x: tx, y: ty, 'text-anchor': anchor, class: cls }, s);
+  return svg('svg', { viewBox: `0 0 ${w} ${ht}`, role: 'img', 'aria-label': 'Cells resolved against distance, one line per policy' },
+    svg('path', { class: 'compare-frame', d: `M${pad},${pad}V${ht - pad}H${w - pad}` }),
+    text(pad, pad - 8, '100 % of cells'), text(w - pad, ht - 8, `${fixed(maxD, 0)} m`, 'compare-axis', 'end'),
+    ...runs.map((r, k) => text(w - pad, ht - pad - 8 - 16 * k, r.policy, `compare-label ${r.policy}`, 'end')),
+    ...lines, ...rings);
+}
+
+/** The crossings in words, the first few. */
+export const crossingsText = (crossings) => crossings.length === 0
+  ? 'The curves never cross: one policy is ahead at every distance both drove.'
+  : `The curves cross ${plural(crossings.length, 'time')}: at ${crossings.slice(0, 6).map((c) => `${fixed(c.distance_m)} m (${c.leader} ahead)`).join(', ')}${crossings.length > 6 ? ', …' : '.'}`;
+
+/** One line per greed win (the core's `GreedWin`), a button that picks its seed and w_C. */
+export const finderRows = (h, wins, pick) => wins.map((g) => h('li', {},
+  h('button', { type: 'button', class: 'finder-pick', onclick: () => pick(g) }, `seed ${g.seed}, w_C ${g.w_c}`),
+  ` nearest ahead from ${fixed(g.from_m)} m, by ${fixed(100 * (g.leader_resolved - g.other_resolved))} points at ${fixed(g.largest_at_m)} m`));

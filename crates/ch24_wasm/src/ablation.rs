@@ -13,7 +13,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::convert::{robustness_from_js, seed_from_js, to_js, to_js_error};
 
-fn seeds_from_js(seeds: f64) -> Result<u64, JsError> {
+pub(crate) fn seeds_from_js(seeds: f64) -> Result<u64, JsError> {
     const MAX_SEEDS: f64 = ch24_explore::explore::MAX_SEEDS as f64;
     if (1.0..=MAX_SEEDS).contains(&seeds) && seeds.fract() == 0.0 {
         Ok(seeds as u64)

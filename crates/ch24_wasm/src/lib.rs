@@ -19,6 +19,7 @@ mod ablation;
 mod detour;
 mod dopt;
 mod explorer;
+mod greed;
 mod limits;
 
 pub use allocation_meter::live_heap_bytes;
@@ -27,6 +28,7 @@ pub use detour::{
 };
 pub use dopt::{d_opt_limits, d_opt_worked_example, g2o_criteria, g2o_graph, DOptScenario};
 pub use explorer::ExplorationRun;
+pub use greed::{compare_runs, greed_wins_js};
 pub use limits::widget_limits;
 
 pub use ablation::{

@@ -27,6 +27,22 @@ pub fn resolved_at(trace: &[TracePoint], distance_m: f64) -> f64 {
     trace[at.saturating_sub(1)].cells_resolved
 }
 
+/// The distances two runs are compared at: every one either trace has a
+/// point at, in order, up to the shorter run's end (returned too).
+fn compared_at(a: &[TracePoint], b: &[TracePoint]) -> (Vec<f64>, f64) {
+    let end = |t: &[TracePoint]| t.last().map_or(0.0, |p| p.distance_m);
+    let common_m = end(a).min(end(b));
+    let mut at: Vec<f64> = a
+        .iter()
+        .chain(b)
+        .map(|t| t.distance_m)
+        .filter(|&d| d <= common_m)
+        .collect();
+    at.sort_by(f64::total_cmp);
+    at.dedup();
+    (at, common_m)
+}
+
 /// Where one run leads another, compared at every distance either trace has
 /// a point at, up to the shorter run's end.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -49,16 +65,7 @@ pub struct Lead {
 /// Where `leader` is ahead of `other` by at least [`GREED_MARGIN`] at equal
 /// distance, or `None` if it never is.
 pub fn lead(leader: &[TracePoint], other: &[TracePoint]) -> Option<Lead> {
-    let end = |t: &[TracePoint]| t.last().map_or(0.0, |p| p.distance_m);
-    let common_m = end(leader).min(end(other));
-    let mut at: Vec<f64> = leader
-        .iter()
-        .chain(other)
-        .map(|t| t.distance_m)
-        .filter(|&d| d <= common_m)
-        .collect();
-    at.sort_by(f64::total_cmp);
-    at.dedup();
+    let (at, common_m) = compared_at(leader, other);
     let mut found: Option<Lead> = None;
     for (k, &d) in at.iter().enumerate() {
         let (a, b) = (resolved_at(leader, d), resolved_at(other, d));
@@ -129,6 +136,95 @@ pub fn greed_wins(
     Ok(wins)
 }
 
+/// Where two runs' curves of cells resolved against distance cross: from
+/// `distance_m` on, `leader` has resolved more than `other`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+pub struct Crossing {
+    pub distance_m: f64,
+    pub leader: Policy,
+    pub other: Policy,
+}
+
+/// Every crossing of two runs, compared at every distance either trace has a
+/// point at, up to the shorter run's end: the distances at which the one
+/// ahead changes (an equal share is no change).
+pub fn crossings(a: (Policy, &[TracePoint]), b: (Policy, &[TracePoint])) -> Vec<Crossing> {
+    let (at, _) = compared_at(a.1, b.1);
+    let mut ahead: Option<bool> = None;
+    let mut out = Vec::new();
+    for d in at {
+        let diff = resolved_at(a.1, d) - resolved_at(b.1, d);
+        if diff == 0.0 {
+            continue;
+        }
+        let a_ahead = diff > 0.0;
+        if ahead.is_some_and(|was| was != a_ahead) {
+            let (leader, other) = if a_ahead { (a.0, b.0) } else { (b.0, a.0) };
+            out.push(Crossing {
+                distance_m: d,
+                leader,
+                other,
+            });
+        }
+        ahead = Some(a_ahead);
+    }
+    out
+}
+
+/// One run of a comparison: its trace.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+pub struct ComparedRun {
+    pub policy: Policy,
+    pub trace: Vec<TracePoint>,
+}
+
+/// Policies run on the same world, seed and `w_C`, as the widget's compare
+/// mode draws them, and where each pair's curves cross.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+pub struct Comparison {
+    #[cfg_attr(test, ts(type = "number"))]
+    pub seed: u64,
+    pub w_c: f64,
+    pub runs: Vec<ComparedRun>,
+    pub crossings: Vec<Crossing>,
+}
+
+/// Runs each of `policies` (the default configuration, with `w_C`) on the
+/// apartment with `seed` to its end, and finds where their curves cross.
+pub fn compare(
+    world: &World,
+    policies: &[Policy],
+    seed: u64,
+    w_c: f64,
+) -> Result<Comparison, String> {
+    let runs = policies
+        .iter()
+        .map(|&policy| {
+            let config = Config::new(policy).with_w_c(w_c);
+            Ok(ComparedRun {
+                policy,
+                trace: trace_of(world, config, seed)?,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let mut found = Vec::new();
+    for (i, a) in runs.iter().enumerate() {
+        for b in &runs[i + 1..] {
+            found.extend(crossings((a.policy, &a.trace), (b.policy, &b.trace)));
+        }
+    }
+    found.sort_by(|x, y| x.distance_m.total_cmp(&y.distance_m));
+    Ok(Comparison {
+        seed,
+        w_c,
+        runs,
+        crossings: found,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -179,6 +275,26 @@ mod tests {
         assert_eq!(back.leading_m, 0.5);
         // Equal runs: no lead.
         assert_eq!(lead(&greedy, &greedy), None);
+    }
+
+    #[test]
+    fn curves_cross_where_the_one_ahead_changes() {
+        let a = run(&[(0.0, 0.1), (1.0, 0.3), (2.0, 0.4), (3.0, 0.5)]);
+        let b = run(&[(0.0, 0.1), (1.5, 0.35), (2.5, 0.6), (4.0, 0.9)]);
+        // 0: equal; 1: a ahead; 1.5: b ahead (0.35 > 0.3); 2: a (0.4 > 0.35);
+        // 2.5: b (0.6 > 0.4); 3: b. Past 3 m (a's end) nothing is compared.
+        let c = crossings((Policy::Nearest, &a), (Policy::Utility, &b));
+        let at: Vec<_> = c.iter().map(|x| (x.distance_m, x.leader)).collect();
+        assert_eq!(
+            at,
+            [
+                (1.5, Policy::Utility),
+                (2.0, Policy::Nearest),
+                (2.5, Policy::Utility)
+            ]
+        );
+        assert!(c.iter().all(|x| x.leader != x.other));
+        assert!(crossings((Policy::Nearest, &a), (Policy::Utility, &a)).is_empty());
     }
 
     #[test]

@@ -12,7 +12,8 @@ pub use self::ablation::{
     ablation, ablation_configured, ablation_csv, ablation_under, aggregate, median, runs_under,
     table_of, Ablation, AblationRow, DEFAULT_SEEDS, MAX_SEEDS,
 };
-pub use self::greed::{greed_wins, lead, resolved_at, w_c_grid, GreedWin, Lead, GREED_MARGIN};
+pub use self::greed::{compare, crossings, greed_wins, lead, resolved_at, w_c_grid};
+pub use self::greed::{ComparedRun, Comparison, Crossing, GreedWin, Lead, GREED_MARGIN};
 pub(crate) use self::runs::{run_all, seed_jobs};
 pub use self::runs::{run_configured, AblationRun};
 pub use self::slam_comparison::{slam_comparison, SlamComparison, SlamRow};
