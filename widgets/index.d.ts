@@ -20,6 +20,9 @@ import type { SlamSummary } from './generated/SlamSummary';
 import type { Localization } from './generated/Localization';
 import type { Listed } from './generated/Listed';
 import type { TracePoint } from './generated/TracePoint';
+import type { Comparison } from './generated/Comparison';
+import type { GreedWin } from './generated/GreedWin';
+import type { DecisionRow } from './generated/DecisionRow';
 import type { Pose } from './generated/Pose';
 import type { StoppingChart } from './generated/StoppingChart';
 import type { Ablation } from './generated/Ablation';
@@ -143,7 +146,14 @@ export declare class FrontierChaser extends ChapterWidget {
   readonly run: ExplorationRun;
   /** The blacklisted targets of the current run, as drawn (empty when the blacklist is off). */
   readonly listed: Listed[];
+  /** Compare mode: the policies ticked in its panel on the current seed and w_C, drawn; also returned. */
+  compare(): Comparison;
+  /** Exercise 5's finder over seeds 1…`seeds` (10) at every w_C, in Web Workers; the list `--exercise-5` prints. */
+  findGreed(seeds?: number): Promise<GreedWin[]>;
 }
+
+/** What the run's decision log holds (`el.run.decisionLog()`, saved as CSV or JSON). */
+export type { DecisionRow };
 
 /** Events of `StoppingCurve`: name → event (listen with addEventListener). */
 export interface StoppingCurveEvents {
