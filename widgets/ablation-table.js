@@ -6,7 +6,7 @@
 // newest settings and is shown when it lands, so a drag is followed table by table. The
 // numbers come from ch24_explore::ablation, the same code that prints the native
 // `autonomous_explore` table.
-import { ChapterWidget, asJson, h } from './base.js';
+import { ChapterWidget, asJson, h, svg } from './base.js';
 import { runInPool, poolSize } from './worker-pool.js';
 import { ATTRIBUTES, ROBUSTNESS_NAMES, parseAttributes, robustnessOf } from './attributes.js';
 import * as paint from './render/ablation.js';
@@ -47,7 +47,8 @@ export class AblationTable extends ChapterWidget {
       csv: () => this.table && this.core.ablationCsv(this.table.runs),
       json: () => this.table && asJson({ w_c: this.table.w_c, seeds: this.table.seeds, rows: this.table.rows, runs: this.table.runs }),
     }, 'table');
-    this.body.append(view.root, this.status, save, this.sourceNote);
+    this.figure = h('figure', { class: 'at-figure-wrap' });
+    this.body.append(view.root, this.status, this.figure, save, this.sourceNote);
     this.attributesChanged(values);
   }
 
@@ -155,6 +156,8 @@ export class AblationTable extends ChapterWidget {
     this.ms = ms;
     this.wallMs = wallMs;
     this.rows.replaceChildren(...paint.tableRows(h, table));
+    this.figure.replaceChildren(paint.bandFigure(svg, table),
+      h('figcaption', { text: 'Cells resolved against metres driven: the median of each policy’s runs, and shaded, the middle half of them.' }));
     const settings = paint.settingsText(table.options, this.defaults);
     this.caption.replaceChildren(...paint.captionParts(h, table, settings));
     this.tableEl.removeAttribute('aria-busy');

@@ -67,3 +67,15 @@ test('the status line gives the runs, the wall-clock seconds and the workers', (
   assert.equal(paint.statusText(30, 1249, 2), '30 runs computed in 1.25 s in 2 Web Workers');
   assert.equal(paint.statusText(30, 3000, 1), '30 runs computed in 3.00 s in 1 Web Worker');
 });
+
+test('the figure draws each policy\'s median over its quartile band, metre by metre', () => {
+  const row = (policy, q1, med, q3) => ({ policy, band: { lower_quartile: q1, median: med, upper_quartile: q3 } });
+  const table = { rows: [row('nearest', [0, 0.2], [0.1, 0.5], [0.2, 0.6]), row('utility', [0, 0.4, 0.8], [0.1, 0.5, 0.9], [0.2, 0.6, 1])] };
+  const fig = paint.bandFigure(el, table);
+  const medians = findAll(fig, (n) => classes(n).includes('at-median'));
+  assert.deepEqual(medians.map((m) => m.attrs['data-policy']), ['nearest', 'utility']);
+  // Two metres wide: x = 26 + k / 2 · 428; y = 154 − share · 128.
+  assert.equal(medians[1].attrs.points, '26.0,141.2 240.0,90.0 454.0,38.8');
+  const [band] = findAll(fig, (n) => classes(n).includes('at-band'));
+  assert.equal(band.attrs.points, '26.0,128.4 240.0,77.2 240.0,128.4 26.0,154.0', 'upper forward, lower back');
+});

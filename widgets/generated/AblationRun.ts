@@ -15,7 +15,12 @@ stall_steps: number,
 /**
  * All steps, moves and rescans.
  */
-steps: number, policy: Policy, seed: number, w_c: number, 
+steps: number, 
+/**
+ * Cells resolved after 0, 1, 2, … whole metres driven, to the run's end:
+ * what the table's figure takes the quartiles of.
+ */
+resolved_by_metre: Array<number>, policy: Policy, seed: number, w_c: number, 
 /**
  * Cleared at least 5/6 of the initial entropy (4000 of 4800 bits).
  */

@@ -81,3 +81,26 @@ export function tableView(h) {
     h('thead', {}, h('tr', {}, head.map((c) => h('th', { scope: 'col' }, c)))), body);
   return { root: h('div', { class: 'at-scroll', tabindex: '0' }, table), table, caption, body };
 }
+
+/**
+ * The table's figure, built with `svg`: cells resolved against metres driven, for each row its
+ * runs' median and, shaded, the band between their quartiles (the core's `row.band`).
+ */
+export function bandFigure(svg, table) {
+  const [w, ht, pad] = [480, 180, 26];
+  const metres = Math.max(1, ...table.rows.map((r) => r.band.median.length - 1));
+  const x = (k) => (pad + (k / metres) * (w - 2 * pad)).toFixed(1);
+  const y = (share) => (ht - pad - share * (ht - 2 * pad)).toFixed(1);
+  const line = (v) => v.map((s, k) => `${x(k)},${y(s)}`).join(' ');
+  const parts = table.rows.flatMap(({ policy, band }) => [
+    svg('polygon', { class: `at-band ${policy}`, points: `${line(band.upper_quartile)} ${line(band.lower_quartile).split(' ').reverse().join(' ')}` }),
+    svg('polyline', { class: `at-median ${policy}`, 'data-policy': policy, points: line(band.median) }, svg('title', {}, `${policy}: median`)),
+  ]);
+  const text = (tx, ty, s, cls, anchor = 'start') => svg('text', { x: tx, y: ty, 'text-anchor': anchor, class: cls }, s);
+  return svg('svg', { viewBox: `0 0 ${w} ${ht}`, class: 'at-figure', role: 'img',
+    'aria-label': 'Cells resolved against metres driven: each policy’s median over its seeds, and the band between the quartiles' },
+  svg('path', { class: 'at-frame', d: `M${pad},${pad}V${ht - pad}H${w - pad}` }),
+  text(pad, pad - 8, '100 % of cells', 'at-axis'), text(w - pad, ht - 8, `${metres} m`, 'at-axis', 'end'),
+  ...table.rows.map((r, k) => text(w - pad, ht - pad - 8 - 15 * k, r.policy, `at-label ${r.policy}`, 'end')),
+  ...parts);
+}

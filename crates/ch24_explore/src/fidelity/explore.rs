@@ -16,11 +16,7 @@ fn run(model: &Model, policy: Policy, seed: u64, w_c: f64) -> Result<Run, String
     let mut e = Explorer::new(model.world.clone(), model.config(policy, w_c), seed)?;
     let summary = e.run_to_end();
     Ok(Run {
-        run: AblationRun {
-            summary,
-            stall_steps: e.stall_steps(),
-            steps: e.steps(),
-        },
+        run: AblationRun::of(&e, summary),
         frontiers_left: !e.current_frontiers().is_empty(),
     })
 }

@@ -46,6 +46,58 @@ pub struct AblationRow {
     pub median_distance_to_99_m: Option<f64>,
     pub stall_steps: usize,
     pub steps: usize,
+    /// Cells resolved against metres driven over the policy's runs: the
+    /// table's figure.
+    pub band: ResolvedBand,
+}
+
+/// Cells resolved after 0, 1, 2, … whole metres driven, over a policy's runs:
+/// the median and, around it, the medians of the lower and the upper half
+/// (the quartiles). A run that has stopped keeps its final share, so the band
+/// runs to the longest run's end.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS), ts(export))]
+pub struct ResolvedBand {
+    pub lower_quartile: Vec<f64>,
+    pub median: Vec<f64>,
+    pub upper_quartile: Vec<f64>,
+}
+
+impl ResolvedBand {
+    pub fn of(runs: &[AblationRun]) -> Self {
+        let metres = runs
+            .iter()
+            .map(|r| r.resolved_by_metre.len())
+            .max()
+            .unwrap_or(0);
+        let mut band = Self {
+            lower_quartile: Vec::with_capacity(metres),
+            median: Vec::with_capacity(metres),
+            upper_quartile: Vec::with_capacity(metres),
+        };
+        for k in 0..metres {
+            let mut at: Vec<f64> = runs
+                .iter()
+                .map(|r| {
+                    r.resolved_by_metre
+                        .get(k)
+                        .copied()
+                        .unwrap_or(r.summary.cells_resolved)
+                })
+                .collect();
+            at.sort_by(f64::total_cmp);
+            let half = at.len() / 2;
+            let upper = at.split_off(at.len() - half);
+            let middle = median(at.iter().chain(&upper).copied().collect());
+            at.truncate(half);
+            band.lower_quartile
+                .push(median(at).or(middle).unwrap_or(0.0));
+            band.median.push(middle.unwrap_or(0.0));
+            band.upper_quartile
+                .push(median(upper).or(middle).unwrap_or(0.0));
+        }
+        band
+    }
 }
 
 /// The whole table: rows in the order of its policies ([`Policy::ALL`] for
@@ -226,6 +278,7 @@ pub fn aggregate(policy: Policy, runs: &[AblationRun]) -> AblationRow {
         median_distance_to_99_m: median_of(|s| s.distance_to_99_m),
         stall_steps: runs.iter().map(|r| r.stall_steps).sum(),
         steps: runs.iter().map(|r| r.steps).sum(),
+        band: ResolvedBand::of(runs),
     }
 }
 
@@ -296,6 +349,41 @@ pub fn ablation_csv(table: &Ablation) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_band_is_the_runs_quartiles_metre_by_metre() {
+        let world = World::apartment();
+        let runs: Vec<AblationRun> = (1..=5)
+            .map(|seed| {
+                crate::explore::run_configured(&world, Config::new(Policy::Nearest), seed).unwrap()
+            })
+            .collect();
+        let band = ResolvedBand::of(&runs);
+        let longest = runs
+            .iter()
+            .map(|r| r.summary.total_distance_m)
+            .fold(0.0, f64::max);
+        assert_eq!(band.median.len(), libm::floor(longest) as usize + 1);
+        for k in 0..band.median.len() {
+            // Five runs: the third value, and the middle of the two below and above it.
+            let mut at: Vec<f64> = runs
+                .iter()
+                .map(|r| {
+                    *r.resolved_by_metre
+                        .get(k)
+                        .unwrap_or(&r.summary.cells_resolved)
+                })
+                .collect();
+            at.sort_by(f64::total_cmp);
+            assert_eq!(band.median[k], at[2], "metre {k}");
+            assert_eq!(band.lower_quartile[k], 0.5 * (at[0] + at[1]), "metre {k}");
+            assert_eq!(band.upper_quartile[k], 0.5 * (at[3] + at[4]), "metre {k}");
+        }
+        // A stopped run keeps its map: the band ends at the runs' final shares.
+        let mut last: Vec<f64> = runs.iter().map(|r| r.summary.cells_resolved).collect();
+        last.sort_by(f64::total_cmp);
+        assert_eq!(*band.median.last().unwrap(), last[2]);
+    }
 
     #[test]
     fn median_of_odd_even_and_empty() {

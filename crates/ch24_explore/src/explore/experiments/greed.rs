@@ -10,7 +10,8 @@ use core::ops::RangeInclusive;
 
 use serde::Serialize;
 
-use crate::explore::{Config, Explorer, Policy, TracePoint, World, W_C_MAX, W_C_MIN, W_C_STEP};
+use crate::explore::{resolved_at, Config, Explorer, Policy, TracePoint, World};
+use crate::explore::{W_C_MAX, W_C_MIN, W_C_STEP};
 
 /// How far ahead nearest frontier must be to count as leading: five
 /// percentage points of the map's cells (240 of the apartment's 4,800, 5.4 m²
@@ -18,14 +19,6 @@ use crate::explore::{Config, Explorer, Policy, TracePoint, World, W_C_MAX, W_C_M
 /// 1–10 qualify, many by under two points; five keeps the leads a reader can
 /// see on the map.
 pub const GREED_MARGIN: f64 = 0.05;
-
-/// Cells resolved (a fraction of the map) by the time `distance_m` has been
-/// driven: the last trace point at or before it (the first point before the
-/// robot moves).
-pub fn resolved_at(trace: &[TracePoint], distance_m: f64) -> f64 {
-    let at = trace.partition_point(|t| t.distance_m <= distance_m);
-    trace[at.saturating_sub(1)].cells_resolved
-}
 
 /// The distances two runs are compared at: every one either trace has a
 /// point at, in order, up to the shorter run's end (returned too).

@@ -10,9 +10,9 @@ mod stopping;
 
 pub use self::ablation::{
     ablation, ablation_configured, ablation_csv, ablation_under, aggregate, median, runs_under,
-    table_of, Ablation, AblationRow, DEFAULT_SEEDS, MAX_SEEDS,
+    table_of, Ablation, AblationRow, ResolvedBand, DEFAULT_SEEDS, MAX_SEEDS,
 };
-pub use self::greed::{compare, crossings, greed_wins, lead, resolved_at, w_c_grid};
+pub use self::greed::{compare, crossings, greed_wins, lead, w_c_grid};
 pub use self::greed::{ComparedRun, Comparison, Crossing, GreedWin, Lead, GREED_MARGIN};
 pub(crate) use self::runs::{run_all, seed_jobs};
 pub use self::runs::{run_configured, AblationRun};

@@ -7,7 +7,7 @@ use core::sync::atomic::{AtomicUsize, Ordering};
 
 use serde::{Deserialize, Serialize};
 
-use crate::explore::{Config, Explorer, Summary, World};
+use crate::explore::{resolved_at, Config, Explorer, Summary, World};
 
 /// One run of the ablation: its summary (the `--json` line) and the two
 /// step counts the table's stall column needs. It reads back from its JSON
@@ -21,16 +21,30 @@ pub struct AblationRun {
     pub stall_steps: usize,
     /// All steps, moves and rescans.
     pub steps: usize,
+    /// Cells resolved after 0, 1, 2, … whole metres driven, to the run's end:
+    /// what the table's figure takes the quartiles of.
+    pub resolved_by_metre: Vec<f64>,
 }
+impl AblationRun {
+    /// A finished run's row: its summary, step counts and curve.
+    pub fn of(e: &Explorer, summary: Summary) -> Self {
+        let metres = libm::floor(e.distance_m()) as usize;
+        Self {
+            summary,
+            stall_steps: e.stall_steps(),
+            steps: e.steps(),
+            resolved_by_metre: (0..=metres)
+                .map(|k| resolved_at(e.trace(), k as f64))
+                .collect(),
+        }
+    }
+}
+
 /// One seeded run of any configuration, to its end.
 pub fn run_configured(world: &World, config: Config, seed: u64) -> Result<AblationRun, String> {
     let mut e = Explorer::new(world.clone(), config, seed)?;
     let summary = e.run_to_end();
-    Ok(AblationRun {
-        summary,
-        stall_steps: e.stall_steps(),
-        steps: e.steps(),
-    })
+    Ok(AblationRun::of(&e, summary))
 }
 
 /// Every job's run (a configuration and a seed), in the jobs' order.

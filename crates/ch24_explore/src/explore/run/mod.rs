@@ -14,4 +14,6 @@ pub use self::config::{
 pub use self::explorer::Explorer;
 pub use self::log::{decisions_csv, DecisionRow};
 pub use self::trace::RATE_WINDOW_M;
-pub use self::trace::{recent_rate, Decision, SlamSummary, StopReason, Summary, TracePoint};
+pub use self::trace::{
+    recent_rate, resolved_at, Decision, SlamSummary, StopReason, Summary, TracePoint,
+};

@@ -113,6 +113,14 @@ pub fn recent_rate(trace: &[TracePoint], distance_m: f64, entropy_bits: f64) -> 
     }
 }
 
+/// Cells resolved (a fraction of the map) by the time `distance_m` has been
+/// driven: the last trace point at or before it (the first point before the
+/// robot moves, the last after it stopped).
+pub fn resolved_at(trace: &[TracePoint], distance_m: f64) -> f64 {
+    let at = trace.partition_point(|t| t.distance_m <= distance_m);
+    trace[at.saturating_sub(1)].cells_resolved
+}
+
 /// One decision, as the widget shows it. The chapter's `Decision` is an enum
 /// (`Goto`, `CloseLoop`, `Done`); this one is a struct because the widget draws
 /// the candidates of a stopping decision too: `stop` is `Done`, `target` and
