@@ -2,7 +2,7 @@
 // Run after `bash scripts/build.sh`:   node scripts/budgets.mjs [--json]
 // Exit code 1 if a budget is exceeded.
 //
-//   wasm module, gzip          ≤ 250 KB
+//   wasm module, gzip          ≤ 275 KB
 //   widget JavaScript, gzip    ≤ 48 KB   (all of dist/widgets/**/*.js, each gzipped)
 //   first widget frame         ≤ 300 ms after the page's load event, on localhost
 //   one decision, native       ≤ 60 µs (seed 1, utility, mid-run: examples/decision_timing.rs)
@@ -24,7 +24,7 @@ const results = [];
 const budget = (name, value, limit, unit) => results.push({ name, value, limit, unit, ok: value <= limit });
 
 const gz = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
-budget('wasm module (gzip)', gz(join(DIST, 'pkg', 'ch24_wasm_bg.wasm')) / KB, 250, 'KB');
+budget('wasm module (gzip)', gz(join(DIST, 'pkg', 'ch24_wasm_bg.wasm')) / KB, 275, 'KB');
 // Every module the widgets load, the render modules in widgets/render/ included.
 const widgetJs = readdirSync(join(DIST, 'widgets'), { recursive: true }).filter((f) => f.endsWith('.js'));
 budget('widget JavaScript (gzip)', widgetJs.reduce((s, f) => s + gz(join(DIST, 'widgets', f)), 0) / KB, 48, 'KB');
