@@ -285,3 +285,56 @@ pub(crate) fn push_factor_blocks(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dopt::{FactorKind, Pose2};
+
+    /// A chain of `n` odometry steps; each node from `star_from` on is also
+    /// joined to node 1 by a loop closure.
+    fn chain(n: usize, star_from: usize) -> PoseGraph {
+        let info = Information::identity() * 400.0;
+        let mut g = PoseGraph::new(Pose2::new(0.0, 0.0, 0.0));
+        for _ in 0..n {
+            g.add_odometry(Pose2::new(0.5, 0.0, 0.1), info).unwrap();
+        }
+        for k in star_from.max(3)..=n {
+            let z = g.nodes()[1].estimate.between(&g.nodes()[k].estimate);
+            g.add_factor(1, k, z, info, FactorKind::LoopClosure)
+                .unwrap();
+        }
+        g
+    }
+
+    #[test]
+    fn a_factor_stores_the_entries_its_profile_or_ordering_predicts() {
+        // A chain with a few closures stays on the envelope; a star goes sparse.
+        for (g, envelope) in [(chain(40, 35), true), (chain(400, 1), false)] {
+            assert_eq!(prefers_envelope(&g), envelope);
+            let f = information_factor(&g).unwrap();
+            assert_eq!(matches!(f, InformationFactor::Envelope(_)), envelope);
+            assert_eq!(f.entries(), factor_entries(&g).unwrap());
+            assert!(f.entries() > f.dim(), "more than the diagonal");
+        }
+    }
+
+    #[test]
+    fn an_envelope_past_its_limit_is_refused_before_it_is_built() {
+        // Every node joined to node 1: each row of the envelope runs back to it,
+        // about 9 n² / 2 entries, over 2^24 at n = 2000.
+        let g = chain(2000, 1);
+        let predicted = envelope_entries(&g.envelope_first_blocks());
+        assert!(predicted > MAX_ENVELOPE_ENTRIES);
+        match envelope_information_factor(&g) {
+            Err(GraphError::FactorTooLarge { entries, limit }) => {
+                assert_eq!((entries, limit), (predicted, MAX_ENVELOPE_ENTRIES));
+            }
+            other => panic!(
+                "expected FactorTooLarge, got {:?}",
+                other.map(|f| f.stored())
+            ),
+        }
+        assert!(envelope_information_factor(&chain(40, 35)).is_ok());
+    }
+}

@@ -325,3 +325,24 @@ pub fn factor_log_det(information: &Information) -> Option<f64> {
     let l = information.cholesky()?.l();
     Some(2.0 * l.diagonal().iter().map(|v| libm::log(*v)).sum::<f64>())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dopt::{Scenario, ScenarioConfig};
+
+    /// Each criterion on its own is the one `criteria` computes from one
+    /// factorisation, bit for bit, on the scenario's three graphs.
+    #[test]
+    fn each_criterion_alone_is_the_one_criteria_gives() {
+        let s = Scenario::run(&ScenarioConfig::default()).unwrap();
+        for g in [&s.decision, &s.push_on.graph, &s.close_loop.graph] {
+            let c = criteria(g).unwrap();
+            assert_eq!(graph_log_det(g).unwrap().to_bits(), c.log_det.to_bits());
+            assert_eq!(d_optimality(g).unwrap().to_bits(), c.d_opt.to_bits());
+            assert_eq!(a_optimality(g).unwrap().to_bits(), c.a_opt.to_bits());
+            assert_eq!(e_optimality(g).unwrap().to_bits(), c.e_opt.to_bits());
+            assert!(c.d_opt > 1.0 && c.a_opt > 1.0 && c.e_opt > 0.0);
+        }
+    }
+}
