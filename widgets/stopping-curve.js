@@ -5,7 +5,7 @@
 //
 // The core (ch24_explore::stopping) does all the arithmetic: it returns the curve and
 // the "bands" of ε that stop at the same point, so moving the slider only picks a band.
-import { ChapterWidget, h, onResize, svg } from './base.js';
+import { ChapterWidget, asJson, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 import { fixed } from './format.js';
@@ -33,7 +33,11 @@ export class StoppingCurve extends ChapterWidget {
       h('div', { class: 'sc-plot' }, this.figure),
       h('div', { class: 'controls' },
         h('label', { for: 'sc-epsilon' }, 'floor ε', this.slider, h('span', {}, this.epsilonOut, ' b/m')),
-        this.copyLinkButton()),
+        this.copyLinkButton(), ' ',
+        this.saveButtons({
+          csv: () => this.chart && this.core.stoppingCsv(this.chart.seed, this.chart.policy, this.chart.w_c),
+          json: () => this.chart && asJson(this.chart),
+        }, 'curve')),
       this.readout,
       this.status,
     );

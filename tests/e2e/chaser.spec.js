@@ -4,10 +4,11 @@
 // reported, and the median frame stays inside 4 ms.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync } from 'node:fs';
 import { golden, field } from './golden.js';
 import { chaser, shadow, fresh, timeFrames, mapPixels } from './chaser-page.js';
 import { expectPicture } from './picture.js';
+import { savedFile } from './saved.js';
 import { LIMITS } from './limits.js';
 
 const { w_c: wc, policy: policies, robustness } = LIMITS.chaser;
@@ -164,11 +165,7 @@ test('the decision log saves as CSV and JSON, equal to the native --log-csv and 
   await page.goto('/');
   await fresh(page, { seed: 2, policy: 'nearest' });
   await page.evaluate(() => document.querySelector('#chaser').runToEnd());
-  const saved = async (ext) => {
-    const [download] = await Promise.all([page.waitForEvent('download'), shadow(page, `button.save-${ext}`).click()]);
-    expect(download.suggestedFilename()).toBe(`frontier-chaser_seed=2_policy=nearest_w-c=0.35.${ext}`);
-    return readFileSync(await download.path(), 'utf8');
-  };
+  const saved = (ext) => savedFile(page, shadow(page, `button.save-${ext}`), `frontier-chaser_seed=2_policy=nearest_w-c=0.35.${ext}`);
   const csv = await saved('csv');
   expect(csv).toBe(native('--log-csv'));
   expect(csv.split('\r\n')[0]).toBe('decision,step,distance_m,x_m,y_m,heading_rad,target_x,target_y,info_bits,cost_m,graph_gain,utility,cleared_bits,cells_resolved,stop');

@@ -1,9 +1,10 @@
 // End-to-end tests of <disambiguation-detour> on the served chapter page.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { golden, field } from './golden.js';
+import { savedFile } from './saved.js';
 import { expectInside, expectPalette, expectPicture } from './picture.js';
 import { LIMITS } from './limits.js';
 
@@ -304,11 +305,7 @@ test('on the two-away corridor runTrials(50) gives the lookahead golden digests 
   // The batches save as CSV and JSON: the native --csv and --trials-json, byte for byte and value for value.
   const native = (flag) => execFileSync('cargo', ['run', '-q', '--release', '-p', 'ch24_explore', '--example',
     'disambiguation_detour', '--', '--trials', '50', '--layout', 'two_away', flag], { cwd: ROOT, encoding: 'utf8', timeout: 280_000 });
-  const saved = async (ext) => {
-    const [download] = await Promise.all([page.waitForEvent('download'), el.locator(`button.save-${ext}`).click()]);
-    expect(download.suggestedFilename()).toMatch(new RegExp(`^disambiguation-detour.*layout=two_away.*\\.${ext}$`));
-    return readFileSync(await download.path(), 'utf8');
-  };
+  const saved = (ext) => savedFile(page, el.locator(`button.save-${ext}`), new RegExp(`^disambiguation-detour.*layout=two_away.*\\.${ext}$`));
   expect(await saved('csv')).toBe(native('--csv'));
   expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--trials-json')));
   // Every first move on this corridor is worth 0 bits; with the lookahead chosen the root values show.

@@ -1,9 +1,10 @@
 // End-to-end tests of <d-optimality> on the served chapter page.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { golden, field } from './golden.js';
 import { expectPicture } from './picture.js';
+import { savedFile } from './saved.js';
 
 const SUMMARY_KEYS = [
   'delta_log_det', 'd_opt_before', 'd_opt_after', 'a_opt_after', 'e_opt_after',
@@ -130,11 +131,7 @@ test('the criteria and branches save as CSV and JSON, equal to the native --csv 
   const native = (flag) => execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example', 'd_optimality', '--', flag],
     { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
   const el = await openWidget(page);
-  const saved = async (ext) => {
-    const [download] = await Promise.all([page.waitForEvent('download'), el.locator(`button.save-${ext}`).click()]);
-    expect(download.suggestedFilename()).toMatch(new RegExp(`^d-optimality.*\\.${ext}$`));
-    return readFileSync(await download.path(), 'utf8');
-  };
+  const saved = (ext) => savedFile(page, el.locator(`button.save-${ext}`), new RegExp(`^d-optimality.*\\.${ext}$`));
   const csv = await saved('csv');
   expect(csv).toBe(native('--csv'));
   expect(csv.split('\r\n').map((l) => l.split(',')[0])).toEqual(['state', 'decision', 'push_on', 'close_loop', '']);

@@ -1,7 +1,8 @@
 // <stopping-curve> and the live <ablation-table> on the served chapter page.
 import { test, expect } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync } from 'node:fs';
+import { savedFile } from './saved.js';
 import { fileURLToPath } from 'node:url';
 import { expectPicture } from './picture.js';
 import { LIMITS } from './limits.js';
@@ -62,6 +63,21 @@ async function followWc(page, wC) {
 }
 
 test.describe('stopping curve', () => {
+  test('the curve saves as CSV and JSON, equal to the native --stopping-csv and --stopping-json', async ({ page }) => {
+    test.setTimeout(300_000);
+    const native = (flag) => execFileSync('cargo', ['run', '--release', '-q', '-p', 'ch24_explore', '--example',
+      'autonomous_explore', '--', flag], { cwd: ROOT, encoding: 'utf8', timeout: 240_000 });
+    await page.goto('/');
+    const widget = page.locator('stopping-curve');
+    await widget.scrollIntoViewIfNeeded();
+    await expect(widget.locator('circle.sc-stop')).toHaveCount(1);
+    const saved = (ext) => savedFile(page, widget.locator(`button.save-${ext}`), new RegExp(`^stopping-curve.*\\.${ext}$`));
+    const csv = await saved('csv');
+    expect(csv).toBe(native('--stopping-csv'));
+    expect(csv.split('\r\n')[0]).toBe('distance_m,cleared_bits,share');
+    expect(JSON.parse(await saved('json'))).toEqual(JSON.parse(native('--stopping-json')));
+  });
+
   test('renders, and its stop readout follows the ε slider from the keyboard', async ({ page }) => {
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
@@ -171,11 +187,7 @@ test.describe('live ablation table', () => {
     await table.scrollIntoViewIfNeeded();
     await page.evaluate(() => document.querySelector('ablation-table').whenReady());
     await followWc(page, 0.6);
-    const saved = async (ext) => {
-      const [download] = await Promise.all([page.waitForEvent('download'), table.locator(`button.save-${ext}`).click()]);
-      expect(download.suggestedFilename()).toMatch(new RegExp(`^ablation-table.*\\.${ext}$`));
-      return readFileSync(await download.path(), 'utf8');
-    };
+    const saved = (ext) => savedFile(page, table.locator(`button.save-${ext}`), new RegExp(`^ablation-table.*\\.${ext}$`));
     const csv = await saved('csv');
     expect(csv).toBe(native('--csv'));
     expect(csv.split('\r\n')).toHaveLength(5); // the header, a row per policy, the last line's end

@@ -23,7 +23,9 @@
 //! decision: the file the widget saves for the same settings; `--log-json`,
 //! the same log as a JSON array. `--csv` prints the table's rows as CSV and
 //! `--table-json` the whole table (rows and runs) as JSON: what
-//! `<ablation-table>` saves.
+//! `<ablation-table>` saves. `--stopping-csv` and `--stopping-json` print the
+//! stopping curve of one run (`--seed`, `--policy`, `--w-c`), as
+//! `<stopping-curve>` saves it.
 //! `--exercise-5` lists every seed (1..=N) and `w_C` of the slider's grid at
 //! which nearest frontier has resolved more cells than utility at the same
 //! distance travelled (`--json`: one line each), as the widget's finder does.
@@ -45,6 +47,7 @@ use ch24_explore::explore::{
 };
 use ch24_explore::explore::{decisions_csv, greed_wins, w_c_grid, GREED_MARGIN};
 use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
+use ch24_explore::explore::{stopping_chart, stopping_csv};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
 
 struct Args {
@@ -64,6 +67,9 @@ struct Args {
     /// `--csv`, `--table-json`: the table as `<ablation-table>` saves it.
     csv: bool,
     table_json: bool,
+    /// `--stopping-csv`, `--stopping-json`: the stopping curve of one run.
+    stopping_csv: bool,
+    stopping_json: bool,
     policy: Policy,
     seed: u64,
     localization: Localization,
@@ -84,6 +90,8 @@ fn parse_args() -> Result<Args, String> {
         log_json: false,
         csv: false,
         table_json: false,
+        stopping_csv: false,
+        stopping_json: false,
         policy: Policy::Utility,
         seed: 1,
         golden: false,
@@ -142,6 +150,8 @@ fn parse_args() -> Result<Args, String> {
             "--log-json" => a.log_json = true,
             "--csv" => a.csv = true,
             "--table-json" => a.table_json = true,
+            "--stopping-csv" => a.stopping_csv = true,
+            "--stopping-json" => a.stopping_json = true,
             "--policy" => a.policy = Policy::parse(&it.next().ok_or("--policy needs a name")?)?,
             "--seed" => {
                 let v = it.next().ok_or("--seed needs a number")?;
@@ -271,6 +281,23 @@ fn main() {
     }
     if let Some(steps) = args.decision_at {
         decision_at(&args, steps);
+        return;
+    }
+    if args.stopping_csv || args.stopping_json {
+        let chart = or_exit(stopping_chart(
+            &World::apartment(),
+            args.policy,
+            args.seed,
+            args.w_c,
+        ));
+        if args.stopping_csv {
+            print!("{}", stopping_csv(&chart));
+        } else {
+            println!(
+                "{}",
+                serde_json::to_string(&chart).expect("a chart serialises")
+            );
+        }
         return;
     }
     if args.log_csv || args.log_json {

@@ -91,6 +91,15 @@ pub fn ablation_csv(runs: JsValue) -> Result<String, JsError> {
     Ok(ch24_explore::explore::ablation_csv(&table_from_js(runs)?))
 }
 
+/// The same run's curve as CSV, the bytes `autonomous_explore --stopping-csv` prints.
+#[wasm_bindgen(js_name = stoppingCsv)]
+pub fn stopping_csv(seed: f64, policy: &str, w_c: f64) -> Result<String, JsError> {
+    let seed = seed_from_js(seed)?;
+    let policy = Policy::parse(policy).map_err(to_js_error)?;
+    let chart = stopping_chart(&World::apartment(), policy, seed, w_c).map_err(to_js_error)?;
+    Ok(ch24_explore::explore::stopping_csv(&chart))
+}
+
 /// One full run (floor off) as the stopping figure draws it: the curve
 /// (`points`: distance, bits cleared, share), every decision's best `I/C`
 /// (`decisions`), and `bands`: for each range `above < ε ≤ up_to` of the

@@ -33,7 +33,7 @@ pub use limits::widget_limits;
 
 pub use ablation::{
     ablation_csv, ablation_row, ablation_runs, ablation_table, ablation_table_of, stop_at,
-    stopping_curve,
+    stopping_csv, stopping_curve,
 };
 pub use panic::take_panic_message;
 

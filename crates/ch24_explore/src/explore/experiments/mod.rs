@@ -18,6 +18,6 @@ pub(crate) use self::runs::{run_all, seed_jobs};
 pub use self::runs::{run_configured, AblationRun};
 pub use self::slam_comparison::{slam_comparison, SlamComparison, SlamRow};
 pub use self::stopping::{
-    stopping_chart, validate_epsilon, CurvePoint, DecisionRate, StopBand, StopPoint, StoppingChart,
-    StoppingCurve,
+    stopping_chart, stopping_csv, validate_epsilon, CurvePoint, DecisionRate, StopBand, StopPoint,
+    StoppingChart, StoppingCurve,
 };

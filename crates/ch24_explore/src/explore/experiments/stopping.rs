@@ -17,6 +17,7 @@
 //! The lawnmower makes no scored decisions; for it the floor never fires and
 //! every `ε` stops where the sweep ends.
 
+use crate::table::Csv;
 use serde::Serialize;
 
 use crate::explore::Policy;
@@ -253,6 +254,20 @@ pub fn stopping_chart(
     let curve = StoppingCurve::new(world, policy, seed, w_c)?;
     let bands = curve.bands();
     Ok(StoppingChart { curve, bands })
+}
+
+/// The curve of `chart` as CSV, one row per point: what `<stopping-curve>`
+/// saves and `autonomous_explore --stopping-csv` prints.
+pub fn stopping_csv(chart: &StoppingChart) -> String {
+    let mut t = Csv::new(&["distance_m", "cleared_bits", "share"]);
+    for p in &chart.curve.points {
+        t.row(vec![
+            p.distance_m.into(),
+            p.cleared_bits.into(),
+            p.share.into(),
+        ]);
+    }
+    t.finish()
 }
 
 #[cfg(test)]
