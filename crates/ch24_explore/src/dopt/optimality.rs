@@ -331,6 +331,22 @@ mod tests {
     use super::*;
     use crate::dopt::{Scenario, ScenarioConfig};
 
+    #[test]
+    fn an_ellipse_follows_the_covariances_correlation() {
+        // Eigenvalues 3 and 1, the major axis along the diagonal.
+        let e = ellipse_from_covariance(1.0, 2.0, &Matrix2::new(2.0, 1.0, 1.0, 2.0));
+        assert!((e.semi_major - 3f64.sqrt()).abs() < 1e-12, "{e:?}");
+        assert!((e.semi_minor - 1.0).abs() < 1e-12, "{e:?}");
+        assert!(
+            (e.angle - core::f64::consts::FRAC_PI_4).abs() < 1e-12,
+            "{e:?}"
+        );
+        assert_eq!((e.x, e.y), (1.0, 2.0));
+        // Uncorrelated: the axes are the standard deviations.
+        let e = ellipse_from_covariance(0.0, 0.0, &Matrix2::new(4.0, 0.0, 0.0, 1.0));
+        assert_eq!((e.semi_major, e.semi_minor, e.angle), (2.0, 1.0, 0.0));
+    }
+
     /// Each criterion on its own is the one `criteria` computes from one
     /// factorisation, bit for bit, on the scenario's three graphs.
     #[test]
