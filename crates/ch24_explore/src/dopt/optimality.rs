@@ -342,6 +342,15 @@ mod tests {
             "{e:?}"
         );
         assert_eq!((e.x, e.y), (1.0, 2.0));
+        // Unequal variances, correlated: the closed form's every term.
+        let e = ellipse_from_covariance(0.0, 0.0, &Matrix2::new(3.0, 0.5, 0.5, 1.0));
+        let r = libm::hypot(1.0, 0.5);
+        assert!((e.semi_major - f64::sqrt(2.0 + r)).abs() < 1e-12, "{e:?}");
+        assert!((e.semi_minor - f64::sqrt(2.0 - r)).abs() < 1e-12, "{e:?}");
+        assert!(
+            (e.angle - 0.5 * libm::atan2(1.0, 2.0)).abs() < 1e-12,
+            "{e:?}"
+        );
         // Uncorrelated: the axes are the standard deviations.
         let e = ellipse_from_covariance(0.0, 0.0, &Matrix2::new(4.0, 0.0, 0.0, 1.0));
         assert_eq!((e.semi_major, e.semi_minor, e.angle), (2.0, 1.0, 0.0));
