@@ -46,6 +46,7 @@ export class AblationTable extends ChapterWidget {
     const save = this.saveButtons({
       csv: () => this.table && this.core.ablationCsv(this.table.runs),
       json: () => this.table && asJson({ w_c: this.table.w_c, seeds: this.table.seeds, rows: this.table.rows, runs: this.table.runs }),
+      'figure.svg': () => this.figure.querySelector('svg'),
     }, 'table');
     this.figure = h('figure', { class: 'at-figure-wrap' });
     this.body.append(view.root, this.status, this.figure, save, this.sourceNote);

@@ -14,6 +14,7 @@
 import { loadCore } from './core.js';
 import { parseAttributes, schemaFrom } from './attributes.js';
 import { restoreFromLink, saveToLink, linkTo } from './permalink.js';
+import { pngFile, svgFile } from './figure-file.js';
 
 const STYLESHEET = new URL('./widgets.css', import.meta.url).href;
 const REDUCED_MOTION = matchMedia('(prefers-reduced-motion: reduce)');
@@ -350,23 +351,34 @@ export class ChapterWidget extends HTMLElement {
   }
 
   /**
-   * Buttons that save this widget's data: `files` maps a format ('csv', 'json') to a
-   * function giving the file's text (the core writes the CSV; see `asJson`), called at the
-   * click; nothing is saved while it gives null.
+   * Buttons that save this widget's data and charts. `files` maps a format ('csv', 'json',
+   * 'svg', 'png'), or a part and a format ('map.png'), to a function called at the click that
+   * gives the file: its text (the core writes the CSV; see `asJson`), or the `<svg>` or
+   * `<canvas>` to save as drawn (see figure-file.js); nothing is saved while it gives null.
    */
   saveButtons(files, what = 'data') {
-    const types = { csv: 'text/csv', json: 'application/json' };
-    return h('span', { class: 'save', role: 'group', 'aria-label': `Save the ${what}` }, 'Save', ...Object.entries(files).map(([ext, text]) =>
-      h('button', {
-        type: 'button', class: `save-${ext}`, text: ext.toUpperCase(), 'aria-label': `Save the ${what} as ${ext.toUpperCase()}`,
+    const types = { csv: 'text/csv', json: 'application/json', svg: 'image/svg+xml', png: 'image/png' };
+    return h('span', { class: 'save', role: 'group', 'aria-label': `Save the ${what}` }, 'Save', ...Object.entries(files).map(([key, give]) => {
+      const [part, ext] = key.includes('.') ? key.split('.') : [null, key];
+      const format = ext.toUpperCase();
+      return h('button', {
+        type: 'button', class: `save-${key.replace('.', '-')}`, text: part ? `${part} ${format}` : format,
+        'aria-label': `Save the ${part ?? what} as ${format}`,
         onclick: () => this.guard(() => {
-          const body = text();
+          const body = give();
           if (body == null) return;
-          const a = h('a', { download: `${this.fileStem()}.${ext}`, href: URL.createObjectURL(new Blob([body], { type: types[ext] })) });
+          const file = body instanceof HTMLCanvasElement ? pngFile(body)
+            : body instanceof SVGSVGElement ? svgFile(body, getComputedStyle(this.frame).backgroundColor)
+              : body;
+          const a = h('a', {
+            download: `${this.fileStem()}${part ? `.${part}` : ''}.${ext}`,
+            href: URL.createObjectURL(file instanceof Blob ? file : new Blob([file], { type: types[ext] })),
+          });
           a.click();
           setTimeout(() => URL.revokeObjectURL(a.href), 0);
         }),
-      })));
+      });
+    }));
   }
 
   setup() {}

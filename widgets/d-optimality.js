@@ -56,7 +56,9 @@ export class DOptimality extends ChapterWidget {
         this.buildWorkedExample(core),
         this.buildG2o(),
         h('p', { class: 'dopt-footer' }, this.copyLinkButton(), ' ',
-          this.saveButtons({ csv: () => this.handle?.csv(), json: () => this.handle && asJson(this.handle.rows()) }, 'criteria and branches')),
+          this.saveButtons({
+            csv: () => this.handle?.csv(), json: () => this.handle && asJson(this.handle.rows()), 'graph.svg': () => this.svg,
+          }, 'criteria and branches')),
       ),
     );
     this.attributesChanged(values);

@@ -67,7 +67,8 @@ export class DisambiguationDetour extends ChapterWidget {
       h('label', {}, 'policy ', this.policySelect),
       h('label', {}, 'corridor ', this.layoutSelect),
       h('label', {}, 'seed ', this.seedInput),
-      h('span', { class: 'buttons' }, this.stepButton, this.runButton, this.resetButton, this.copyLinkButton()));
+      h('span', { class: 'buttons' }, this.stepButton, this.runButton, this.resetButton, this.copyLinkButton()),
+      this.saveButtons({ svg: () => this.figure }, 'corridor'));
   }
 
   buildTrialPanel({ table, results }, { trials }) {

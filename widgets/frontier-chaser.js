@@ -39,7 +39,10 @@ export class FrontierChaser extends ChapterWidget {
   }
 
   buildControls() {
-    const save = this.saveButtons({ csv: () => this.run.decisionsCsv(), json: () => asJson(this.run.decisionLog()) }, 'decision log');
+    const save = this.saveButtons({
+      csv: () => this.run.decisionsCsv(), json: () => asJson(this.run.decisionLog()),
+      'map.png': () => this.canvas, 'sparkline.png': () => this.spark,
+    }, 'decision log');
     const { rows, ...refs } = controls.chaserControls(h, this.schema, this.speed, [this.copyLinkButton(), save], {
       policy: (p) => this.changeSetting('policy', p),
       weight: (w_c) => this.queueWeight(w_c),
@@ -73,7 +76,7 @@ export class FrontierChaser extends ChapterWidget {
     this.comparePanel = controls.compareControls(h, this.schema.policy.values, {
       compare: () => this.guard(() => this.compare()),
       find: () => this.findGreed(),
-    });
+    }, this.saveButtons({ svg: () => this.comparePanel.chart.querySelector('svg') }, 'comparison chart'));
     this.body.append(this.comparePanel.root);
   }
 

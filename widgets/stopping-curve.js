@@ -37,6 +37,7 @@ export class StoppingCurve extends ChapterWidget {
         this.saveButtons({
           csv: () => this.chart && this.core.stoppingCsv(this.chart.seed, this.chart.policy, this.chart.w_c),
           json: () => this.chart && asJson(this.chart),
+          svg: () => this.chart && this.figure,
         }, 'curve')),
       this.readout,
       this.status,

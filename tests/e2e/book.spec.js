@@ -91,7 +91,7 @@ test('the book\'s print page prints every widget as a figure, though it prints i
   writeFileSync(pdf, await page.pdf({ format: 'A4' }));
   const text = execFileSync('pdftotext', ['-layout', pdf, '-'], { encoding: 'utf8' }).replace(/\s+/g, ' ');
   for (const words of ['Candidates of the current decision', 'cells resolved', '30 runs computed',
-    'At ε = 4 b/m the robot stops at', 'H(bel) = 1.000 bits', 'before: at the decision',
+    'At ε = 4 b/m the robot stops at', 'H(bel) = 1.000 bits', 'optimised minus at the decision',
     'reference_walk seed=24 steps=1000']) {
     expect(text, words).toContain(words);
   }

@@ -139,9 +139,10 @@ export function slamControls(h, schema, on) {
 
 /**
  * Compare mode (exercise 5): a box per policy, Compare, and the finder's button. `on.compare()`
- * and `on.find()` are called on the buttons; the panel's chart and lists are filled by the element.
+ * and `on.find()` are called on the buttons; the panel's chart and lists are filled by the element,
+ * and `save` (its Save buttons) goes under the chart.
  */
-export function compareControls(h, policies, on) {
+export function compareControls(h, policies, on, save) {
   const boxes = policies.map((p) => h('input', { type: 'checkbox', name: `compare-${p}`, value: p, checked: p !== 'lawnmower' }));
   const chart = h('div', { class: 'compare-chart' });
   const crossings = h('p', { class: 'compare-crossings', 'aria-live': 'polite' });
@@ -152,7 +153,7 @@ export function compareControls(h, policies, on) {
     h('div', { class: 'controls' },
       ...policies.map((p, k) => h('label', {}, boxes[k], ` ${p}`)),
       h('button', { type: 'button', class: 'compare-run', onclick: on.compare }, 'Compare')),
-    chart, crossings,
+    chart, crossings, save,
     h('div', { class: 'controls' },
       h('button', { type: 'button', class: 'finder-run', onclick: on.find }, 'Find where nearest leads utility'), ' ', finderStatus),
     found);
