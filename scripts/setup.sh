@@ -9,7 +9,7 @@ WASM_PACK_VERSION=0.15.1
 GECKODRIVER_VERSION=0.37.0
 MDBOOK_VERSION=0.5.4           # builds book/, the chapter as an author's mdBook
 
-say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
+say() { printf '\033[1m[setup %3d s]\033[0m %s\n' "$SECONDS" "$*"; }
 apt_install() {
   export DEBIAN_FRONTEND=noninteractive
   [ -n "${APT_UPDATED:-}" ] || { apt-get update -qq; APT_UPDATED=1; }
