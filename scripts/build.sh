@@ -20,5 +20,7 @@ cp -r web/. dist/
 cp -r widgets/. dist/widgets/
 # The sources keep their comments; the page ships the code (the budget counts what ships).
 node scripts/strip-comments.mjs dist/widgets
+# What an author's editor reads of the widgets (the manifest and VS Code's custom data).
+node scripts/manifest.mjs
 echo "[build] dist/ ready ($(du -sh dist | cut -f1))"
 node scripts/package.mjs

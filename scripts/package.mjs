@@ -32,8 +32,14 @@ const manifest = {
   exports: {
     '.': { types: './widgets/index.d.ts', default: './widgets/index.js' },
     './package.json': './package.json',
+    './custom-elements.json': './widgets/custom-elements.json',
+    './html-data.json': './widgets/html-data.json',
   },
   types: './widgets/index.d.ts',
+  // The Custom Elements Manifest (scripts/manifest.mjs), for editors and component catalogues.
+  customElements: './widgets/custom-elements.json',
+  // Importing a widget's module defines its element: no bundler may drop it as unused.
+  sideEffects: ['./widgets/*.js'],
   files: ['widgets/', 'pkg/'],
   keywords: ['robotics', 'exploration', 'active-slam', 'webassembly', 'custom-elements', 'textbook'],
 };
@@ -55,5 +61,9 @@ The widgets load their stylesheets, their Web Worker and the wasm core by
 \`new URL(…, import.meta.url)\`, which bundlers such as Vite follow and emit as assets. Under a
 Content-Security-Policy without \`data:\` in \`style-src\`, tell the bundler not to inline small
 assets (Vite: \`build.assetsInlineLimit: 0\`).
+
+\`widgets/custom-elements.json\` is the Custom Elements Manifest (package.json's \`customElements\` names it);
+VS Code completes the tags, attributes and values with
+\`"html.customData": ["node_modules/${root.name}/widgets/html-data.json"]\`.
 `);
 console.log(`[package] ${root.name}@${version} in target/npm/package`);
