@@ -1,6 +1,7 @@
 // The chapter in an mdBook (book/, built into target/book by tests/book/build-book.mjs in the
 // test command): every widget starts inside the book's page, and switching the book's theme
-// from its own menu re-colours the widgets to match, with WCAG AA contrast in each theme.
+// from its own menu re-colours the widgets to match, with WCAG AA contrast in each theme; each
+// widget lays out whole in the book's column.
 // (The native digests on the book are checked by tests/engines with CH24_SITE=target/book.)
 // Screenshots of the light and coal themes are kept in /tmp/shots.
 import { test, expect } from '@playwright/test';
@@ -8,6 +9,7 @@ import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { contrastFailures } from './contrast.js';
+import { layoutProblems } from './layout.js';
 import { freePort } from '../engines/webdriver.mjs';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
@@ -68,6 +70,35 @@ test('in the mdBook, every widget runs and follows the theme picked from the boo
   }
   expect(errors).toEqual([]);
 });
+
+// The room the book gives a widget is its content column (about 720 px on a wide window, the
+// screen less the margins on a phone): each widget keeps its numbers whole and its parts apart
+// there, as tests/e2e/layout.spec.js reads it.
+for (const width of [1200, 390]) {
+  test(`in the mdBook at a ${width} px window, every widget lays out in the book's column`, async ({ page }) => {
+    test.setTimeout(120_000);
+    await page.setViewportSize({ width, height: 900 });
+    await page.goto(`http://127.0.0.1:${PORT}/chapter-24.html`);
+    const els = page.locator(TAGS);
+    await page.evaluate(async (tags) => {
+      await Promise.all(tags.split(', ').map((t) => customElements.whenDefined(t)));
+      const all = [...document.querySelectorAll(tags)];
+      await Promise.all(all.map((el) => el.whenReady()));
+      await Promise.all(all.map((el) => el.whenSettled()));
+      for (const el of all) {
+        el.playing = false;
+        for (const d of el.shadowRoot.querySelectorAll('details')) d.open = true;
+      }
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    }, TAGS);
+    const found = [];
+    for (const el of await els.all()) {
+      const tag = await el.evaluate((node) => node.localName);
+      for (const p of await el.evaluate(layoutProblems)) found.push(`<${tag}>: ${p}`);
+    }
+    expect(found).toEqual([]);
+  });
+}
 
 test('the book\'s print page prints every widget as a figure, though it prints itself on load', async ({ page }) => {
   test.setTimeout(120_000);

@@ -275,7 +275,7 @@ test('a candidate row on keyboard focus highlights its target and shows I, C, U'
   await expect(row).toHaveClass(/highlight/);
   const tip = shadow(page, '.tooltip');
   await expect(tip).toBeVisible();
-  await expect(tip).toContainText(/I = .* bits · C = .* m · U = /);
+  await expect(tip).toContainText(/I = .*\sbits · C = .*\sm · U = /);
   await page.keyboard.press('Tab');
   await expect(shadow(page, 'tbody tr').nth(2)).toHaveClass(/highlight/);
   await expect(row).not.toHaveClass(/highlight/);
@@ -404,7 +404,7 @@ for (const width of [1200, 390]) {
       // Point at the chosen target so the tooltip shows in the picture too.
       await shadow(page, 'tbody tr').first().focus();
       await expect(shadow(page, '.tooltip')).toBeVisible();
-      await expect(shadow(page, '.tooltip')).toContainText(/I = .* bits · C = .* m · U = /);
+      await expect(shadow(page, '.tooltip')).toContainText(/I = .*\sbits · C = .*\sm · U = /);
       await expectPicture(page, '#chaser', scheme);
       const tip = await shadow(page, '.tooltip').boundingBox();
       const map = await shadow(page, 'canvas.map').boundingBox();

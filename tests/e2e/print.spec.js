@@ -63,7 +63,7 @@ test('the page prints every widget as a figure: drawings and readouts, no contro
   const text = execFileSync('pdftotext', ['-layout', pdf, '-'], { encoding: 'utf8' }).replace(/\s+/g, ' ');
   // Each figure's readouts and tables, as the page shows them.
   for (const words of [
-    'Candidates of the current decision', `cells resolved ${shown.resolved}`, `steps ${shown.steps}`, // the chaser
+    'Candidates of the current decision', `cells resolved ${shown.resolved.replace(/\s/g, ' ')}`, `steps ${shown.steps}`, // the chaser
     'lawnmower (scripted sweep) 10 / 10', '30 runs computed', // the ablation table
     'At ε = 4 b/m the robot stops at', // the stopping curve
     'H(bel) = 1.000 bits', 'alcove detour argmax U', // the detour

@@ -54,7 +54,7 @@ test('the panel switches to SLAM: readouts, G column and the graph overlay', asy
   await expect(chaser(page)).toHaveAttribute('localization', 'slam');
   await expect(panel.locator('input[name="w-g"]')).toBeEnabled();
   await page.evaluate(() => document.querySelector('#chaser').step(120));
-  await expect(panel.locator('output.trajectory')).toHaveText(/^\d+\.\d{3} m$/);
+  await expect(panel.locator('output.trajectory')).toHaveText(/^\d+\.\d{3}\sm$/);
   await expect(panel.locator('output.closures')).toHaveText(/^\d+$/);
   await expect(panel.locator('output.dopt')).toHaveText(/^-?\d+\.\d{3}$/);
   const g = await shadow(page, 'tbody td.graph').allTextContents();

@@ -29,7 +29,8 @@ const median = (v) => {
   return n % 2 ? s[(n - 1) / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
 };
 const mean = (v) => v.reduce((a, b) => a + b, 0) / v.length;
-const m = (x) => (x == null ? '—' : `${x.toFixed(1)} m`);
+// A value and its unit are joined by a no-break space, as the widgets print them (format.js).
+const m = (x) => (x == null ? '—' : `${x.toFixed(1)}\u00a0m`);
 function expectedCells(runs, policy) {
   const rs = runs.filter((r) => r.policy === policy);
   const reached = rs.filter((r) => r.reached_target).map((r) => r.distance_to_target_m);
@@ -37,7 +38,7 @@ function expectedCells(runs, policy) {
     `${reached.length} / ${rs.length}`,
     m(median(reached)),
     m(mean(rs.map((r) => r.total_distance_m))),
-    `${Math.round(mean(rs.map((r) => r.final_entropy_bits)))} b`,
+    `${Math.round(mean(rs.map((r) => r.final_entropy_bits)))}\u00a0b`,
     `${(100 * mean(rs.map((r) => r.cells_resolved))).toFixed(1)}%`,
     mean(rs.map((r) => r.bits_per_metre)).toFixed(1),
   ];
@@ -117,7 +118,7 @@ test.describe('stopping curve', () => {
     expect(stops.high.distance_m).toBeLessThan(stops.low.distance_m);
     expect(stops.high.share).toBeLessThan(stops.low.share);
     expect(stops.low.reason).toBe('gain_rate');
-    expect(stops.low.text).toMatch(/stops at [\d.]+ m holding \d+ % of the information; the remaining [\d.]+ m would buy \d+ %/);
+    expect(stops.low.text).toMatch(/stops at [\d.]+\sm holding \d+\s% of the information; the remaining [\d.]+\sm would buy \d+\s%/);
     expect(stops.off.share).toBe(1);
     expect(stops.off.text).toContain('the floor never fires');
   });
@@ -174,7 +175,7 @@ test.describe('live ablation table', () => {
       expect(shown.map((r) => r.policy)).toEqual(['lawnmower', 'nearest', 'utility']);
       for (const { policy, cells } of shown) expect(cells, policy).toEqual(expectedCells(native, policy));
       await expect(table.locator('tbody th').last()).toContainText(`= ${wC})`);
-      await expect(table.locator('.at-status')).toContainText(/30 runs computed in [\d.]+ s in \d Web Workers?/);
+      await expect(table.locator('.at-status')).toContainText(/30 runs computed in [\d.]+\ss in \d Web Workers?/);
     }
   });
 

@@ -45,9 +45,9 @@ test('the robustness and SLAM panels have one control per attribute, and say "of
   assert.deepEqual(Object.keys(slam.readout), ['trajectory', 'mapError', 'dopt', 'closures']);
   assert.equal(panel.inputs['d-min'].attrs.max, 5);
   assert.equal(panel.inputs.inflation.attrs.max, 4);
-  assert.equal(controls.robustnessValueText('inflation', 3, 0.15), '3 cells (0.45 m)');
+  assert.equal(controls.robustnessValueText('inflation', 3, 0.15), '3 cells (0.45\u00a0m)');
   assert.equal(controls.robustnessValueText('d-min', 0, 0.15), 'off');
-  assert.equal(controls.robustnessValueText('d-min', 0.5, 0.15), '0.5 m');
+  assert.equal(controls.robustnessValueText('d-min', 0.5, 0.15), '0.5\u00a0m');
   assert.equal(controls.robustnessValueText('split-cells', 12, 0.15), '12 cells');
 });
 

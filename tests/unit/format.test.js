@@ -7,7 +7,7 @@ test('a missing or non-finite figure prints as a dash, a finite one to the digit
   assert.equal(f.fixed(13.75), '13.8');
   assert.equal(f.fixed(4.7, 2), '4.70');
   for (const x of [null, undefined, NaN, Infinity]) assert.equal(f.fixed(x, 2), '—');
-  assert.equal(f.metres(null), '— m');
+  assert.equal(f.metres(null), '—\u00a0m');
 });
 
 test('a value that rounds to zero loses its sign with fixedZero, a larger negative keeps it', () => {
@@ -23,8 +23,8 @@ test('a signed change uses the minus sign and prints a rounded-away change as ±
   assert.equal(f.signed(1.234, 2), '+1.23');
   assert.equal(f.signed(-1.234, 2), '−1.23');
   assert.equal(f.signed(-0.001, 2), '±0.00');
-  assert.equal(f.signedMetres(-0.75), '−0.75 m');
-  assert.equal(f.signedMetres(0), '±0.00 m');
+  assert.equal(f.signedMetres(-0.75), '−0.75\u00a0m');
+  assert.equal(f.signedMetres(0), '±0.00\u00a0m');
 });
 
 test('small criteria keep four significant digits instead of printing 0.0000', () => {
@@ -34,25 +34,25 @@ test('small criteria keep four significant digits instead of printing 0.0000', (
 });
 
 test('shares print as percent: one decimal by default, whole percent for prose', () => {
-  assert.equal(f.percent(0.975), '97.5 %');
-  assert.equal(f.percent(0.625, 0), '63 %');
+  assert.equal(f.percent(0.975), '97.5\u00a0%');
+  assert.equal(f.percent(0.625, 0), '63\u00a0%');
   assert.equal(f.percentOf(0.9871), '98.7');
 });
 
-test('rough metres give one decimal below 10 m and whole metres from there', () => {
-  assert.equal(f.roughMetres(7.46), '7.5 m');
-  assert.equal(f.roughMetres(9.94), '9.9 m');
-  assert.equal(f.roughMetres(10), '10 m');
-  assert.equal(f.roughMetres(64.5), '65 m');
-  assert.equal(f.metres(64.5), '64.5 m');
+test('rough metres give one decimal below 10\u00a0m and whole metres from there', () => {
+  assert.equal(f.roughMetres(7.46), '7.5\u00a0m');
+  assert.equal(f.roughMetres(9.94), '9.9\u00a0m');
+  assert.equal(f.roughMetres(10), '10\u00a0m');
+  assert.equal(f.roughMetres(64.5), '65\u00a0m');
+  assert.equal(f.metres(64.5), '64.5\u00a0m');
 });
 
-test('bits, milliseconds and seconds carry their unit after a space', () => {
-  assert.equal(f.bits(4799.6), '4800 bits');
-  assert.equal(f.bits(0.1234, 3), '0.123 bits');
-  assert.equal(f.milliseconds(36.6), '37 ms');
-  assert.equal(f.milliseconds(0.25, 1), '0.3 ms');
-  assert.equal(f.seconds(1249), '1.25 s');
+test('bits, milliseconds and seconds carry their unit after a no-break space, where no line breaks', () => {
+  assert.equal(f.bits(4799.6), '4800\u00a0bits');
+  assert.equal(f.bits(0.1234, 3), '0.123\u00a0bits');
+  assert.equal(f.milliseconds(36.6), '37\u00a0ms');
+  assert.equal(f.milliseconds(0.25, 1), '0.3\u00a0ms');
+  assert.equal(f.seconds(1249), '1.25\u00a0s');
 });
 
 test('a count takes the plural unless it is one', () => {

@@ -20,7 +20,7 @@ test("each row's cells are the chapter's columns, rounded as the native table pr
   const rows = paint.tableRows(el, table);
   assert.deepEqual(rows.map((r) => r.attrs['data-policy']), ['lawnmower', 'nearest', 'utility']);
   const cells = (r) => findAll(r, (n) => n.tag === 'td').map(text);
-  assert.deepEqual(cells(rows[1]), ['9 / 10', '61.0 m', '98.3 m', '513 b', '90.3%', '43.1']);
+  assert.deepEqual(cells(rows[1]), ['9 / 10', '61.0\u00a0m', '98.3\u00a0m', '513\u00a0b', '90.3%', '43.1']);
   // No run reached the target: a dash, with no unit after it.
   assert.deepEqual(cells(rows[0]).slice(0, 2), ['0 / 10', '—']);
 });
@@ -28,7 +28,7 @@ test("each row's cells are the chapter's columns, rounded as the native table pr
 test('units are spans of their own, so that phone widths can move them to the heading', () => {
   const [, nearest] = paint.tableRows(el, table);
   const units = findAll(nearest, (n) => classes(n).includes('unit')).map(text);
-  assert.deepEqual(units, [' m', ' m', ' b', '%']);
+  assert.deepEqual(units, ['\u00a0m', '\u00a0m', '\u00a0b', '%']);
 });
 
 test("the policy labels name their weights, the utility's at the table's w_C", () => {
@@ -44,7 +44,7 @@ test('the caption gives the seeds per policy, w_C and only the settings that dif
   assert.equal(paint.settingsText(defaults, defaults), '');
   const moved = { ...defaults, windows: true, blacklist: true, d_min_m: 0.5, localization: 'slam', w_g: 400 };
   const settings = paint.settingsText(moved, defaults);
-  assert.equal(settings, 'with windows, blacklist on, d_min 0.5 m, SLAM with odometry drift, w_G = 400 for utility');
+  assert.equal(settings, 'with windows, blacklist on, d_min 0.5\u00a0m, SLAM with odometry drift, w_G = 400 for utility');
   const caption = paint.captionParts(el, table, settings);
   assert.equal(caption.map(text).join(''), `10 seeds per policy at wC = 0.35, ${settings}`);
   assert.equal(paint.captionParts(el, table, '').map(text).join(''), '10 seeds per policy at wC = 0.35');
@@ -64,8 +64,8 @@ test('the frame has seven headings, each with a long and a short form, and an em
 });
 
 test('the status line gives the runs, the wall-clock seconds and the workers', () => {
-  assert.equal(paint.statusText(30, 1249, 2), '30 runs computed in 1.25 s in 2 Web Workers');
-  assert.equal(paint.statusText(30, 3000, 1), '30 runs computed in 3.00 s in 1 Web Worker');
+  assert.equal(paint.statusText(30, 1249, 2), '30 runs computed in 1.25\u00a0s in 2 Web Workers');
+  assert.equal(paint.statusText(30, 3000, 1), '30 runs computed in 3.00\u00a0s in 1 Web Worker');
 });
 
 test('the figure draws each policy\'s median over its quartile band, metre by metre', () => {

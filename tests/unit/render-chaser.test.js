@@ -102,7 +102,7 @@ test('the sparkline draws the recent rate over the average, scaled to both after
     { distance_m: 10, bits_per_metre: 40, recent_bits_per_metre: 120 },
   ];
   paint.drawSparkline(ctx, trace, theme);
-  assert.ok(calls.some(([k, t]) => k === 'fillText' && t === '120 b/m'));
+  assert.ok(calls.some(([k, t]) => k === 'fillText' && t === '120\u00a0b/m'));
   const lines = paths(calls).filter((p) => p.op === 'stroke');
   assert.deepEqual(lines.map((p) => [p.style, p.width]), [['grey', 1.5], ['green', 2]], 'average first, thin; recent on top');
   const ys = calls.filter(([k]) => k === 'lineTo' || k === 'moveTo').map((p) => p[2]);
@@ -146,7 +146,7 @@ test('the view has the six readouts the element fills', () => {
   const view = paint.chaserView(el);
   const outputs = findAll(view.root, (n) => n.tag === 'output').map((n) => n.attrs.class);
   assert.deepEqual(outputs, Object.keys(paint.readoutTexts({ distance_m: 1, entropy_bits: 4000, cells_resolved: 0.5, bits_per_metre: 2, step: 3 }, 4800)));
-  assert.equal(paint.readoutTexts({ distance_m: 1, entropy_bits: 4000, cells_resolved: 0.5, bits_per_metre: 2, step: 3 }, 4800).cleared, '800 bits');
+  assert.equal(paint.readoutTexts({ distance_m: 1, entropy_bits: 4000, cells_resolved: 0.5, bits_per_metre: 2, step: 3 }, 4800).cleared, '800\u00a0bits');
 });
 
 const reasons = limits().chaser.stop_reasons;
@@ -201,7 +201,7 @@ test('with a pose graph the rows, tooltip and announcement carry G; a loop candi
 
 test('the SLAM readouts print each figure, and dashes with ideal localization', () => {
   const t = paint.slamReadoutTexts({ trajectory_error_m: 0.0634, map_error_cells: 1, ln_d_opt: 9.1234, loop_closures: 22 });
-  assert.deepEqual(t, { trajectory: '0.063 m', mapError: '1 cell', dopt: '9.123', closures: '22' });
+  assert.deepEqual(t, { trajectory: '0.063\u00a0m', mapError: '1 cell', dopt: '9.123', closures: '22' });
   assert.deepEqual(Object.values(paint.slamReadoutTexts(null)), ['—', '—', '—', '—']);
 });
 
@@ -236,6 +236,6 @@ test('compare mode draws a line and a label per run, and a ring per crossing on 
   const [ring] = findAll(chart, (n) => classes(n).includes('compare-crossing'));
   assert.deepEqual([ring.attrs.cx, ring.attrs.cy], [134, 172 - 0.45 * 144]);
   assert.deepEqual(findAll(chart, (n) => classes(n).includes('compare-label')).map(text), ['nearest', 'utility']);
-  assert.equal(paint.crossingsText(crossings), 'The curves cross 1 time: at 2.0 m (utility ahead).');
+  assert.equal(paint.crossingsText(crossings), 'The curves cross 1 time: at 2.0\u00a0m (utility ahead).');
   assert.match(paint.crossingsText([]), /never cross/);
 });

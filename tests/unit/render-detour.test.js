@@ -39,15 +39,15 @@ test('a belief bar per cell worth drawing, coloured by the phase', () => {
 test('the title states the robot, the MAP hypothesis and the entropy', () => {
   const { viewBox, children } = paint.corridorFigure(el, scene());
   assert.equal(children[0].tag, 'title');
-  assert.equal(text(children[0]), 'Robot at 3.00 m; MAP hypothesis 1.00 m; H(bel) 1.000 bits.');
+  assert.equal(text(children[0]), 'Robot at 3.00\u00a0m; MAP hypothesis 1.00\u00a0m; H(bel) 1.000\u00a0bits.');
   assert.match(viewBox, /^0 0 800 \d+$/);
 });
 
 test('a narrow figure labels every other door spacing', () => {
   const ticks = (width) => findAll(paint.corridorFigure(el, scene({ width })).children,
-    (n) => n.tag === 'text' && /^\d+( m)?$/.test(n.attrs.text) && n.attrs.y > 220).map((n) => n.attrs.text);
-  assert.deepEqual(ticks(800), ['0', '2', '4 m']);
-  assert.deepEqual(ticks(400), ['0', '4 m']);
+    (n) => n.tag === 'text' && /^\d+(\u00a0m)?$/.test(n.attrs.text) && n.attrs.y > 220).map((n) => n.attrs.text);
+  assert.deepEqual(ticks(800), ['0', '2', '4\u00a0m']);
+  assert.deepEqual(ticks(400), ['0', '4\u00a0m']);
 });
 
 const cand = (name, info, cost, utility) =>
@@ -60,7 +60,7 @@ test('the argmax row is marked; another choice of the policy gets its own badge'
   assert.equal(rows[1].attrs['data-argmax'], false);
   assert.equal(text(rows[0].children[0]), 'alcove detourargmax U');
   assert.equal(text(rows[1].children[0]), 'direct to goalgoal-greedy picks');
-  assert.equal(text(rows[0].children[1]), '−2.50 m');
+  assert.equal(text(rows[0].children[1]), '−2.50\u00a0m');
 });
 
 test('the search root values sit beside the depth-1 bars; other rows get a dash', () => {
@@ -99,6 +99,6 @@ test('the trial sentence names every policy with its label', () => {
     { policy: 'entropy_greedy', trials: 200, success_rate: 0.985, mean_steps: 9, digest: 'a' },
     { policy: 'goal_greedy', trials: 200, success_rate: 0.5, mean_steps: 4, digest: 'b' },
   ] };
-  assert.equal(paint.trialsText(summary), '200 trials at noise 0.100 from seed 24: entropy-greedy 98.5 %, goal-greedy 50.0 %');
+  assert.equal(paint.trialsText(summary), '200 trials at noise 0.100 from seed 24: entropy-greedy 98.5\u00a0%, goal-greedy 50.0\u00a0%');
   assert.equal(paint.trialRows(el, summary)[1].attrs['data-policy'], 'goal_greedy');
 });

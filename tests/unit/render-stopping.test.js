@@ -9,7 +9,7 @@ const stopAt = (point, distance_m, share, reason = 'gain_rate') => ({
   remaining_share: 1 - share, reason, decision_rate: reason === 'gain_rate' ? 3 : null,
 });
 
-// Five states of a 64 m run; decisions at states 0, 2 and 3 with best rates 40, 6 and 3 b/m.
+// Five states of a 64 m run; decisions at states 0, 2 and 3 with best rates 40, 6 and 3\u00a0b/m.
 const chart = {
   total_distance_m: 64, full_cleared_bits: 4000,
   points: [
@@ -57,7 +57,7 @@ test('the curve is solid through the stop and dashed from it to the end of the r
   assert.ok(x < g.right);
 });
 
-test('the distance axis ends on a round tick past the run, and the share axis runs 0–100 %', () => {
+test('the distance axis ends on a round tick past the run, and the share axis runs 0–100\u00a0%', () => {
   const { children, g } = figure(5);
   const ticks = byClass(children, 'sc-tick').map(text);
   assert.deepEqual(ticks.slice(0, 8), ['0', '10', '20', '30', '40', '50', '60', '70']);
@@ -86,7 +86,7 @@ test('a rate above the slider range is a triangle at the top of the panel, not a
   const rates = byClass(children, 'sc-rate');
   assert.deepEqual(rates.map((n) => n.tag), ['path', 'circle', 'circle']);
   assert.ok(rates[0].attrs.d.includes(`,${g.rateTop - 4}Z`), rates[0].attrs.d);
-  assert.equal(text(rates[1]), '20.0 m: best I/C 6.0 b/m');
+  assert.equal(text(rates[1]), '20.0\u00a0m: best I/C 6.0\u00a0b/m');
 });
 
 test('the stop marker sits on the curve at the stop, labelled with its distance and share', () => {
@@ -94,7 +94,7 @@ test('the stop marker sits on the curve at the stop, labelled with its distance 
   const [dot] = byClass(children, 'sc-stop');
   assert.deepEqual([dot.attrs.cx, dot.attrs.cy], [g.x(40), g.y(0.9)]);
   const [label] = byClass(children, 'sc-stop-label');
-  assert.equal(text(label), 'stop: 40 m, 90 %');
+  assert.equal(text(label), 'stop: 40\u00a0m, 90\u00a0%');
   // Right of the middle, the label reads leftwards from the marker.
   assert.equal(label.attrs['text-anchor'], 'end');
   assert.equal(byClass(children, 'sc-stop-line').length, 3);
@@ -113,9 +113,9 @@ test('the figure is named by the readout and sized to its room', () => {
 
 test('the readout says where the floor stops and what the rest buys, or that it never fires', () => {
   assert.equal(paint.describeStop(paint.pickStop(chart.bands, 5), chart, 5),
-    'At ε = 5 b/m the robot stops at 40 m holding 90 % of the information; the remaining 24 m would buy 10 %.');
+    'At ε = 5\u00a0b/m the robot stops at 40\u00a0m holding 90\u00a0% of the information; the remaining 24\u00a0m would buy 10\u00a0%.');
   assert.equal(paint.describeStop(paint.pickStop(chart.bands, 1), chart, 1),
-    'At ε = 1 b/m the floor never fires: the run drives all 64 m and ends (no frontiers) with all 4000 bits it can clear.');
+    'At ε = 1\u00a0b/m the floor never fires: the run drives all 64\u00a0m and ends (no frontiers) with all 4000\u00a0bits it can clear.');
   assert.equal(paint.runText({ seed: 3, policy: 'utility', w_c: 0.35 }, chart, 41.6),
-    'seed 3, utility, w_C = 0.35: 64 m and 4000 bits with the floor off · computed in 42 ms');
+    'seed 3, utility, w_C = 0.35: 64\u00a0m and 4000\u00a0bits with the floor off · computed in 42\u00a0ms');
 });

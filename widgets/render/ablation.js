@@ -1,6 +1,6 @@
 // Drawing for <ablation-table>: pure functions of plain data (the core's ablation table)
 // and a builder (`h` from base.js in the page, a tree builder under node).
-import { fixed, percentOf, seconds } from '../format.js';
+import { UNIT_SPACE, fixed, percentOf, seconds } from '../format.js';
 
 /** The settings that differ from the chapter's run (`defaults`), for the caption. */
 export function settingsText(o, defaults) {
@@ -8,8 +8,8 @@ export function settingsText(o, defaults) {
   if (o.windows !== defaults.windows) parts.push(o.windows ? 'with windows' : 'without windows');
   if (o.inflation !== defaults.inflation) parts.push(`inflation ${o.inflation}`);
   if (o.blacklist !== defaults.blacklist) parts.push(o.blacklist ? 'blacklist on' : 'blacklist off');
-  if (o.d_min_m !== defaults.d_min_m) parts.push(`d_min ${o.d_min_m} m`);
-  if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits} bits`);
+  if (o.d_min_m !== defaults.d_min_m) parts.push(`d_min ${o.d_min_m}${UNIT_SPACE}m`);
+  if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits}${UNIT_SPACE}bits`);
   if (o.split_cells !== defaults.split_cells) parts.push(`regions split over ${o.split_cells} cells`);
   if (o.localization === 'slam') parts.push(`SLAM with odometry drift, w_G = ${o.w_g} for utility`);
   return parts.join(', ');
@@ -30,12 +30,12 @@ const LABELS = {
  */
 export function rowCells(h, row) {
   const withUnit = (text, unit) => [text, h('span', { class: 'unit' }, unit)];
-  const distance = (m) => (m == null ? ['—'] : withUnit(fixed(m), ' m'));
+  const distance = (m) => (m == null ? ['—'] : withUnit(fixed(m), `${UNIT_SPACE}m`));
   return [
     [`${row.reached} / ${row.runs}`],
     distance(row.median_distance_to_target_m),
     distance(row.mean_total_distance_m),
-    withUnit(fixed(row.mean_final_entropy_bits, 0), ' b'),
+    withUnit(fixed(row.mean_final_entropy_bits, 0), `${UNIT_SPACE}b`),
     withUnit(percentOf(row.mean_cells_resolved), '%'),
     [fixed(row.mean_bits_per_metre)],
   ];
@@ -70,8 +70,8 @@ export function tableView(h) {
   const body = h('tbody', {});
   const head = [
     ['policy', 'policy'],
-    ['runs reaching 4000 of 4800 bits', 'reach 4000 b'],
-    ['median distance to 4000 bits', 'median m to 4000 b'],
+    ['runs reaching 4000 of 4800 bits', 'reach 4000\u00a0b'],
+    ['median distance to 4000 bits', 'median m to 4000\u00a0b'],
     ['total distance', 'total m'],
     [hm(h), [...hm(h), ' b']],
     ['cells resolved', 'cells %'],
@@ -100,7 +100,7 @@ export function bandFigure(svg, table) {
   return svg('svg', { viewBox: `0 0 ${w} ${ht}`, class: 'at-figure', role: 'img',
     'aria-label': 'Cells resolved against metres driven: each policy’s median over its seeds, and the band between the quartiles' },
   svg('path', { class: 'at-frame', d: `M${pad},${pad}V${ht - pad}H${w - pad}` }),
-  text(pad, pad - 8, '100 % of cells', 'at-axis'), text(w - pad, ht - 8, `${metres} m`, 'at-axis', 'end'),
+  text(pad, pad - 8, '100 % of cells', 'at-axis'), text(w - pad, ht - 8, `${metres}${UNIT_SPACE}m`, 'at-axis', 'end'),
   ...table.rows.map((r, k) => text(w - pad, ht - pad - 8 - 15 * k, r.policy, `at-label ${r.policy}`, 'end')),
   ...parts);
 }

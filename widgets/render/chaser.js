@@ -1,7 +1,7 @@
 // Drawing for <frontier-chaser>: pure functions of plain data and a context (a canvas 2D
 // context, or `h` for DOM rows), so that node can test them without a browser. The
 // controls (sliders, selects, buttons) are controls/chaser.js's.
-import { bits, fixed, metres, percent, plural } from '../format.js';
+import { UNIT_SPACE, bits, fixed, metres, percent, plural } from '../format.js';
 
 export const CELL_PX = 8; // backing-store pixels per map cell; CSS scales the canvas down
 
@@ -162,7 +162,7 @@ export function drawSparkline(ctx, trace, theme) {
   ctx.fillStyle = theme.muted;
   ctx.font = '20px system-ui, sans-serif';
   ctx.textAlign = 'right';
-  ctx.fillText(`${fixed(maxR, 0)} b/m`, width - pad - 2, 22);
+  ctx.fillText(`${fixed(maxR, 0)}${UNIT_SPACE}b/m`, width - pad - 2, 22);
 }
 
 /** The candidate nearest the point (x, y) in cells, within a couple of cells of its marker; else null. */
@@ -181,8 +181,8 @@ export const graphGainText = (g, digits = 4) => fixed(g, digits);
 
 /** A candidate's terms, `I 12.3 bits` (or `I = 12.3 bits` with `eq`), joined by `sep`. */
 const figures = (c, sep, eq = ' ') => [
-  `I${eq}${fixed(c.info_bits)} bits`,
-  `C${eq}${fixed(c.cost_m, 2)} m`,
+  `I${eq}${fixed(c.info_bits)}${UNIT_SPACE}bits`,
+  `C${eq}${fixed(c.cost_m, 2)}${UNIT_SPACE}m`,
   ...(c.graph_gain == null ? [] : [`G${eq}${graphGainText(c.graph_gain)} nats/dof`]),
   `U${eq}${fixed(c.utility, 2)}`,
 ].join(sep);
@@ -410,7 +410,7 @@ export function compareChart(svg, { runs, crossings }) {
   const text = (tx, ty, s, cls = 'compare-axis', anchor = 'start') => svg('text', { x: tx, y: ty, 'text-anchor': anchor, class: cls }, s);
   return svg('svg', { viewBox: `0 0 ${w} ${ht}`, role: 'img', 'aria-label': 'Cells resolved against distance, one line per policy' },
     svg('path', { class: 'compare-frame', d: `M${pad},${pad}V${ht - pad}H${w - pad}` }),
-    text(pad, pad - 8, '100 % of cells'), text(w - pad, ht - 8, `${fixed(maxD, 0)} m`, 'compare-axis', 'end'),
+    text(pad, pad - 8, '100 % of cells'), text(w - pad, ht - 8, `${fixed(maxD, 0)}${UNIT_SPACE}m`, 'compare-axis', 'end'),
     ...runs.map((r, k) => text(w - pad, ht - pad - 8 - 16 * k, r.policy, `compare-label ${r.policy}`, 'end')),
     ...lines, ...rings);
 }
@@ -418,9 +418,9 @@ export function compareChart(svg, { runs, crossings }) {
 /** The crossings in words, the first few. */
 export const crossingsText = (crossings) => crossings.length === 0
   ? 'The curves never cross: one policy is ahead at every distance both drove.'
-  : `The curves cross ${plural(crossings.length, 'time')}: at ${crossings.slice(0, 6).map((c) => `${fixed(c.distance_m)} m (${c.leader} ahead)`).join(', ')}${crossings.length > 6 ? ', …' : '.'}`;
+  : `The curves cross ${plural(crossings.length, 'time')}: at ${crossings.slice(0, 6).map((c) => `${metres(c.distance_m)} (${c.leader} ahead)`).join(', ')}${crossings.length > 6 ? ', …' : '.'}`;
 
 /** One line per greed win (the core's `GreedWin`), a button that picks its seed and w_C. */
 export const finderRows = (h, wins, pick) => wins.map((g) => h('li', {},
   h('button', { type: 'button', class: 'finder-pick', onclick: () => pick(g) }, `seed ${g.seed}, w_C ${g.w_c}`),
-  ` nearest ahead from ${fixed(g.from_m)} m, by ${fixed(100 * (g.leader_resolved - g.other_resolved))} points at ${fixed(g.largest_at_m)} m`));
+  ` nearest ahead from ${metres(g.from_m)}, by ${fixed(100 * (g.leader_resolved - g.other_resolved))} points at ${metres(g.largest_at_m)}`));

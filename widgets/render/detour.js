@@ -1,6 +1,6 @@
 // Drawing for <disambiguation-detour>: pure functions of plain data and a builder (`svg`
 // or `h` from base.js in the page, a string or tree builder under node).
-import { bits, fixed, fixedZero, metres, percent, signedMetres } from '../format.js';
+import { UNIT_SPACE, bits, fixed, fixedZero, metres, percent, signedMetres } from '../format.js';
 
 /** The figure's precision for bits, metres and utilities: three decimals, never a -0.000. */
 export const fixed3 = (x) => fixedZero(x, 3);
@@ -97,7 +97,7 @@ export function corridorFigure(svg, { corridor: c, width: W, mapM, trueM, entrop
   for (let m = 0; m <= len + 1e-9; m += tick) {
     layer.push(line('axis', x(m), x(m), y(0), y(0) + 4));
     const last = m + tick > len + 1e-9;
-    layer.push(label(x(m), y(0) + 17, last ? `${m} m` : `${m}`, last ? 'end' : 'middle'));
+    layer.push(label(x(m), y(0) + 17, last ? `${m}${UNIT_SPACE}m` : `${m}`, last ? 'end' : 'middle'));
   }
   const summary = `Robot at ${metres(trueM, 2)}; MAP hypothesis ${metres(mapM, 2)}; H(bel) ${bits(entropyBits, 3)}.`;
   return { viewBox: `0 0 ${W} ${H}`, children: [svg('title', { text: summary }), ...layer] };

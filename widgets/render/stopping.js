@@ -1,6 +1,6 @@
 // Drawing for <stopping-curve>: pure functions of plain data (the core's stoppingCurve
 // chart) and a builder (`svg` from base.js in the page, a tree builder under node).
-import { bits, fixed, milliseconds, percent, roughMetres } from '../format.js';
+import { UNIT_SPACE, bits, fixed, metres, milliseconds, percent, roughMetres } from '../format.js';
 
 /** The band whose range `above < ε ≤ up_to` holds ε (the core's bands cover every ε ≥ 0). */
 export function pickStop(bands, epsilon) {
@@ -12,7 +12,7 @@ export function pickStop(bands, epsilon) {
 
 /** The readout sentence, in the chapter's terms but our own words. */
 export function describeStop(stop, chart, epsilon) {
-  const eps = `At ε = ${epsilon} b/m`;
+  const eps = `At ε = ${epsilon}${UNIT_SPACE}b/m`;
   if (stop.reason !== 'gain_rate') {
     return `${eps} the floor never fires: the run drives all ${roughMetres(chart.total_distance_m)} and ends `
       + `(${stop.reason.replace('_', ' ')}) with all ${bits(chart.full_cleared_bits)} it can clear.`;
@@ -109,7 +109,7 @@ function rates(svg, g, decisions, stop, epsilon) {
     const fired = d.point === stop.point && stop.reason === 'gain_rate';
     const cls = `sc-rate${fired ? ' sc-rate-fired' : ''}`;
     const x = g.x(d.distance_m), y = g.yRate(d.best_rate);
-    const tip = svg('title', {}, `${fixed(d.distance_m)} m: best I/C ${fixed(d.best_rate)} b/m`);
+    const tip = svg('title', {}, `${metres(d.distance_m)}: best I/C ${fixed(d.best_rate)}${UNIT_SPACE}b/m`);
     // Off the scale (above the slider's range): a triangle pointing up, not a clipped dot.
     return d.best_rate > g.rateMax
       ? svg('path', { class: cls, d: `M${x - 4},${y + 3}L${x + 4},${y + 3}L${x},${y - 4}Z` }, tip)
