@@ -6,8 +6,9 @@
 #   4. the widgets' pure-JS unit tests (node --test);
 #   5. end-to-end tests of the served page in Chromium (Playwright);
 #   6. the page's seeded results in Firefox and WebKit (W3C WebDriver);
-#   7. the npm package, installed into an author's app and bundled by Vite, and the chapter
-#      as an mdBook (book/), each with the same checks in Chromium (ChromeDriver).
+#   7. the npm package, installed into an author's app built by Vite, webpack, Rollup, esbuild
+#      and no bundler (an import map), and the chapter as an mdBook (book/), each with the same
+#      checks in Chromium (ChromeDriver).
 # Prints each stage's time.
 # Ends with one line "tests: N passed, M failed".
 set -euo pipefail
@@ -100,9 +101,15 @@ stage "the page in Firefox (WebDriver)"
 CH24_ENGINE=firefox node --test tests/engines/ 2>&1 | tee "$log/engine-firefox.txt"
 stage "the page in WebKit (WebDriver, under Xvfb)"
 CH24_ENGINE=webkit xvfb-run -a node --test tests/engines/ 2>&1 | tee "$log/engine-webkit.txt"
-stage "the npm package in an app bundled by Vite, in Chromium (WebDriver)"
-node tests/package/bundle-app.mjs
-CH24_ENGINE=chromium CH24_SITE=target/bundle-app/dist node --test tests/engines/ 2>&1 | tee "$log/engine-bundled.txt"
+# The author's app under every bundler, and with none (an import map: an inline script, so
+# served without the CSP, as a page with one would give it its hash).
+for bundler in vite webpack rollup esbuild importmap; do
+  stage "the npm package in an app built by $bundler, in Chromium (WebDriver)"
+  node tests/package/bundle-app.mjs "$bundler"
+  csp=on; [ "$bundler" != importmap ] || csp=off
+  CH24_ENGINE=chromium CH24_SITE="target/bundle-$bundler/dist" CH24_CSP=$csp node --test tests/engines/ 2>&1 \
+    | tee "$log/engine-bundle-$bundler.txt"
+done
 stage "the chapter as an mdBook, in Chromium (WebDriver)"
 CH24_ENGINE=chromium CH24_SITE=target/book CH24_CSP=off node --test tests/engines/ 2>&1 | tee "$log/engine-book.txt"
 stage "done"
@@ -111,10 +118,10 @@ cargo_passed() { grep -ho 'test result: ok\. [0-9]* passed' "$@" | awk '{s+=$4} 
 node_passed() { awk '/^# pass/ {s+=$3} END {print s+0}' "$@"; }
 printf '\nstage times:\n'
 printf '%s\n' "${times[@]}"
-printf 'by engine: wasm tests Chromium %d, Firefox %d, WebKit %d; page tests Chromium %d, Firefox %d, WebKit %d; bundled app Chromium %d; book Chromium %d\n' \
+printf 'by engine: wasm tests Chromium %d, Firefox %d, WebKit %d; page tests Chromium %d, Firefox %d, WebKit %d; bundled apps Chromium %d; book Chromium %d\n' \
   "$(cargo_passed "$log/wasm-chromium.txt")" "$(cargo_passed "$log/wasm-firefox.txt")" "$(cargo_passed "$log/wasm-webkit.txt")" \
   "$(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}')" \
-  "$(node_passed "$log/engine-firefox.txt")" "$(node_passed "$log/engine-webkit.txt")" "$(node_passed "$log/engine-bundled.txt")" "$(node_passed "$log/engine-book.txt")"
+  "$(node_passed "$log/engine-firefox.txt")" "$(node_passed "$log/engine-webkit.txt")" "$(node_passed "$log"/engine-bundle-*.txt)" "$(node_passed "$log/engine-book.txt")"
 passed=$(( $(cargo_passed "$log/native.txt" "$log"/wasm-*.txt) \
   + $(node_passed "$log/unit.txt" "$log"/engine-*.txt) \
   + $(grep -Eo '^ *[0-9]+ passed' "$log/e2e.txt" | awk '{s+=$1} END {print s+0}') ))

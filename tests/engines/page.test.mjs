@@ -17,7 +17,7 @@ import { freePort, launch } from './webdriver.mjs';
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const ENGINE = process.env.CH24_ENGINE ?? 'firefox';
 // The page to test: dist/ by default, or another build of it (CH24_SITE, a directory under
-// the repository, such as the Vite-bundled app of tests/package/bundle-app.mjs).
+// the repository, such as an app tests/package/bundle-app.mjs built with one of the bundlers).
 const SOURCE = process.env.CH24_SITE ? `${ROOT}${process.env.CH24_SITE}` : `${ROOT}dist`;
 const LABEL = process.env.CH24_SITE ? `${ENGINE}-${process.env.CH24_SITE.split('/').filter(Boolean)[1] ?? 'site'}` : ENGINE;
 const SITE = `${ROOT}target/engines-site-${LABEL}`;
@@ -216,6 +216,40 @@ test('a permalink restores every widget\'s settings', async () => {
     branch: document.querySelector('#dopt').getAttribute('branch'),
   }));
   assert.deepEqual(got, { policy: 'nearest', wc: '1.2', wcInput: '1.2', noise: '0.2', epsilon: '6', branch: 'close_loop' });
+});
+
+test('every widget\'s stylesheets arrive and apply: a bundled build keeps them', async () => {
+  await open();
+  const sheets = await browser.run(async () => {
+    const tags = ['frontier-chaser', 'stopping-curve', 'ablation-table', 'disambiguation-detour', 'd-optimality', 'reference-run'];
+    const els = tags.map((t) => document.querySelector(t));
+    await Promise.all(els.map((el) => el.whenReady()));
+    // A link's sheet is null until it has loaded (and stays null if it cannot).
+    const loaded = (link) => new Promise((resolve) => {
+      if (link.sheet) resolve(true);
+      else {
+        link.addEventListener('load', () => resolve(true), { once: true });
+        link.addEventListener('error', () => resolve(false), { once: true });
+        setTimeout(() => resolve(Boolean(link.sheet)), 5000);
+      }
+    });
+    const out = [];
+    for (const el of els) {
+      const links = [...el.shadowRoot.querySelectorAll('link[rel="stylesheet"]')];
+      const ok = await Promise.all(links.map(loaded));
+      const rules = links.map((l) => l.sheet?.cssRules.length ?? 0);
+      // widgets.css gives every frame its container and border: read back, it is applied.
+      const frame = getComputedStyle(el.shadowRoot.querySelector('.frame'));
+      out.push({ tag: el.localName, links: links.length, loaded: ok.every(Boolean), rules: Math.min(...rules), container: frame.containerType });
+    }
+    return out;
+  });
+  for (const s of sheets) {
+    assert.ok(s.links >= 1, `${s.tag} has no stylesheet`);
+    assert.ok(s.loaded && s.rules > 0, `${s.tag}: a stylesheet did not load (${JSON.stringify(s)})`);
+    assert.equal(s.container, 'inline-size', `${s.tag}: widgets.css is not applied`);
+  }
+  assert.equal(sheets.filter((s) => s.links >= 2).length, 5, 'every widget but <reference-run> has a stylesheet of its own');
 });
 
 test('no error is logged, and a screenshot is kept', async () => {
