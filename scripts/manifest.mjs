@@ -9,7 +9,8 @@
 // widgetLimits(), read from the built wasm module); members and events from the widgets'
 // declarations (index.d.ts); the custom properties from widgets.css. Only the sentences that
 // say what an attribute means are written here. tests/e2e/manifest.spec.js compares both files
-// with the elements on the page.
+// with the elements on the page. With --release (after the build) it also records the API of the
+// version being released, which tests/unit/versioning.test.js holds the next version to.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { ATTRIBUTES, schemaFrom } from '../widgets/attributes.js';
@@ -83,6 +84,9 @@ const MODULES = {
 };
 /** Attributes an element reads that no schema holds (they name another element). */
 const EXTRA = { 'ablation-table': { for: { type: 'id' } } };
+
+/** The last release's API (apiSurface), written by `node scripts/manifest.mjs --release`. */
+export const RELEASED = 'tests/package/released-api.json';
 
 const integer = (x) => (Math.abs(x) === 2 ** 53 - 1 ? '2^53 − 1' : String(x));
 
@@ -238,6 +242,75 @@ export function htmlCustomData(cem, limits) {
   return { version: 1.1, tags };
 }
 
+/**
+ * What an author's page relies on, per tag: each attribute's type, each member's kind, the
+ * events. The version follows semver over it (releases/api.json holds the last release's).
+ */
+export function apiSurface(cem) {
+  const elements = {};
+  for (const d of cem.modules.flatMap((m) => m.declarations).filter((x) => x.customElement)) {
+    elements[d.tagName] = {
+      attributes: Object.fromEntries(d.attributes.map((a) => [a.name, a.type.text])),
+      members: Object.fromEntries(d.members.map((m) => [m.name, m.kind])),
+      events: d.events.map((e) => e.name).sort(),
+    };
+  }
+  return elements;
+}
+
+const enumValues = (type) => (/^'/.test(type) ? type.split(' | ').map((v) => v.slice(1, -1)) : null);
+
+/** How `now` differs from `then` (two apiSurface results): what it breaks, and what it adds. */
+export function compareSurfaces(then, now) {
+  const breaking = [];
+  const added = [];
+  for (const [tag, old] of Object.entries(then)) {
+    const cur = now[tag];
+    if (!cur) { breaking.push(`<${tag}> is gone`); continue; }
+    for (const [attr, type] of Object.entries(old.attributes)) {
+      const t = cur.attributes[attr];
+      const [was, is] = [enumValues(type), enumValues(t ?? '')];
+      if (t === undefined) breaking.push(`<${tag} ${attr}> is gone`);
+      else if (was && is) {
+        const lost = was.filter((v) => !is.includes(v));
+        if (lost.length) breaking.push(`<${tag} ${attr}> no longer takes ${lost.join(', ')}`);
+        const gained = is.filter((v) => !was.includes(v));
+        if (gained.length) added.push(`<${tag} ${attr}> takes ${gained.join(', ')}`);
+      } else if (t !== type) breaking.push(`<${tag} ${attr}> was ${type}, is ${t}`);
+    }
+    for (const [name, kind] of Object.entries(old.members)) {
+      if (!(name in cur.members)) breaking.push(`<${tag}>.${name} is gone`);
+      else if (cur.members[name] !== kind) breaking.push(`<${tag}>.${name} was a ${kind}, is a ${cur.members[name]}`);
+    }
+    for (const e of old.events) if (!cur.events.includes(e)) breaking.push(`<${tag}>'s ${e} event is gone`);
+    for (const attr of Object.keys(cur.attributes)) if (!(attr in old.attributes)) added.push(`<${tag} ${attr}>`);
+    for (const name of Object.keys(cur.members)) if (!(name in old.members)) added.push(`<${tag}>.${name}`);
+    for (const e of cur.events) if (!old.events.includes(e)) added.push(`<${tag}>'s ${e} event`);
+  }
+  for (const tag of Object.keys(now)) if (!then[tag]) added.push(`<${tag}>`);
+  return { breaking, added };
+}
+
+const parts = (v) => v.split('.').map(Number);
+/**
+ * The least version after `released` that semver allows for `change` (compareSurfaces):
+ * a break takes the next major (the next minor before 1.0), an addition the next minor (the next
+ * patch before 1.0); no change asks for no new version.
+ */
+export function leastVersion(released, { breaking, added }) {
+  const [x, y, z] = parts(released);
+  if (breaking.length) return x === 0 ? `0.${y + 1}.0` : `${x + 1}.0.0`;
+  if (added.length) return x === 0 ? `0.${y}.${z + 1}` : `${x}.${y + 1}.0`;
+  return released;
+}
+
+/** Whether version `a` is at least `b`. */
+export function atLeast(a, b) {
+  const [p, q] = [parts(a), parts(b)];
+  for (let i = 0; i < 3; i++) if (p[i] !== q[i]) return p[i] > q[i];
+  return true;
+}
+
 async function main() {
   const root = fileURLToPath(new URL('..', import.meta.url));
   const ts = (await import('typescript')).default;
@@ -252,6 +325,12 @@ async function main() {
   writeFileSync(`${root}dist/widgets/custom-elements.json`, `${JSON.stringify(cem, null, 2)}\n`);
   writeFileSync(`${root}dist/widgets/html-data.json`, `${JSON.stringify(htmlCustomData(cem, limits), null, 2)}\n`);
   console.log('[manifest] dist/widgets/custom-elements.json and html-data.json');
+  if (process.argv.includes('--release')) {
+    // Cutting a release: its API becomes the one the next version is compared with.
+    const version = readFileSync(`${root}crates/ch24_wasm/Cargo.toml`, 'utf8').match(/^version\s*=\s*"([^"]+)"/m)[1];
+    writeFileSync(`${root}${RELEASED}`, `${JSON.stringify({ version, elements: apiSurface(cem) }, null, 2)}\n`);
+    console.log(`[manifest] ${RELEASED}: the API of ${version}`);
+  }
 }
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) await main();

@@ -2,7 +2,7 @@
 // target/npm/package/:
 //   widgets/   the custom elements as the page ships them, with their declarations
 //   pkg/       the wasm core and its glue, which loads it by `new URL(…, import.meta.url)`
-//   package.json, README.md
+//   package.json, README.md, CHANGELOG.md
 // The version is the core crate's (crates/ch24_wasm/Cargo.toml), so the package and the
 // wasm inside it cannot disagree. `npm pack target/npm/package` makes the tarball.
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -46,24 +46,26 @@ const manifest = {
 writeFileSync(`${OUT}/package.json`, `${JSON.stringify(manifest, null, 2)}\n`);
 writeFileSync(`${OUT}/README.md`, `# ${root.name}
 
-${root.description}.
-
-\`\`\`js
-import '${root.name}'; // defines <frontier-chaser>, <ablation-table>, <stopping-curve>,
-                       // <disambiguation-detour>, <d-optimality> and <reference-run>
 \`\`\`
-
-\`\`\`html
+npm install ${root.name}
+import '${root.name}';  // once, in any module of the page
 <frontier-chaser seed="1" policy="utility" w-c="0.35"></frontier-chaser>
 \`\`\`
 
-The widgets load their stylesheets, their Web Worker and the wasm core by
-\`new URL(…, import.meta.url)\`, which bundlers such as Vite follow and emit as assets. Under a
-Content-Security-Policy without \`data:\` in \`style-src\`, tell the bundler not to inline small
-assets (Vite: \`build.assetsInlineLimit: 0\`).
+${root.description}. The import defines \`<frontier-chaser>\`, \`<ablation-table>\`,
+\`<stopping-curve>\`, \`<disambiguation-detour>\`, \`<d-optimality>\` and \`<reference-run>\`.
 
-\`widgets/custom-elements.json\` is the Custom Elements Manifest (package.json's \`customElements\` names it);
-VS Code completes the tags, attributes and values with
-\`"html.customData": ["node_modules/${root.name}/widgets/html-data.json"]\`.
+The widgets load their stylesheets, their Web Worker and the wasm core by
+\`new URL(…, import.meta.url)\`, which Vite and webpack follow and emit as assets. Rollup and
+esbuild leave those URLs as written: add \`widgets/core-worker.js\` as a second entry named
+\`core-worker\`, and copy \`widgets/*.css\` beside the bundle and \`pkg/ch24_wasm_bg.wasm\` into its
+\`../pkg/\`. Under a Content-Security-Policy without \`data:\` in \`style-src\`, tell the bundler not
+to inline small assets (Vite: \`build.assetsInlineLimit: 0\`).
+
+\`widgets/custom-elements.json\` is the Custom Elements Manifest (package.json's \`customElements\`
+names it); VS Code completes the tags, attributes and values with
+\`"html.customData": ["node_modules/${root.name}/widgets/html-data.json"]\`. CHANGELOG.md says
+what each version changed; the versions follow semver over the elements' attributes and API.
 `);
+cpSync(`${ROOT}CHANGELOG.md`, `${OUT}/CHANGELOG.md`);
 console.log(`[package] ${root.name}@${version} in target/npm/package`);

@@ -64,7 +64,7 @@ test('custom-elements.json and html-data.json describe the elements the page def
   expect(found.attributes).toBeGreaterThan(40);
 });
 
-test('the packed package.json names the manifest and marks the widgets as having side effects', async () => {
+test('the packed package names the manifest, marks the widgets as having side effects, and opens its README with the quickstart', async () => {
   const { readFileSync } = await import('node:fs');
   const pkg = JSON.parse(readFileSync(new URL('../../target/npm/package/package.json', import.meta.url), 'utf8'));
   expect(pkg.customElements).toBe('./widgets/custom-elements.json');
@@ -73,4 +73,12 @@ test('the packed package.json names the manifest and marks the widgets as having
   // Every module path the manifest names is a file the package ships.
   for (const m of cem.modules) expect(() => readFileSync(new URL(`../../target/npm/package/${m.path}`, import.meta.url))).not.toThrow();
   expect(pkg.sideEffects).toEqual(['./widgets/*.js']);
+  // Its README opens with the three lines an author needs; its CHANGELOG is the repository's.
+  const readme = readFileSync(new URL('../../target/npm/package/README.md', import.meta.url), 'utf8');
+  expect(readme.split('\n').slice(3, 6)).toEqual([
+    `npm install ${pkg.name}`, `import '${pkg.name}';  // once, in any module of the page`,
+    '<frontier-chaser seed="1" policy="utility" w-c="0.35"></frontier-chaser>',
+  ]);
+  expect(readFileSync(new URL('../../target/npm/package/CHANGELOG.md', import.meta.url), 'utf8'))
+    .toBe(readFileSync(new URL('../../CHANGELOG.md', import.meta.url), 'utf8'));
 });

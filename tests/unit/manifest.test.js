@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import ts from 'typescript';
+import Ajv from 'ajv';
 import { customElementsManifest, describe, htmlCustomData, readCustomProperties, readDeclarations } from '../../scripts/manifest.mjs';
 import { limits } from './limits-fixture.js';
 
@@ -69,4 +70,31 @@ test("VS Code's data offers an enum's values and marks a boolean as one", () => 
   assert.equal(chaser.attributes.find((a) => a.name === 'autoplay').valueSet, 'v');
   assert.match(chaser.attributes.find((a) => a.name === 'w-c').description, /Default: 0\.35\./);
   assert.equal(data.tags.length, 6);
+});
+
+// The formats' own schemas, from their packages on npm (custom-elements-manifest's schema.json,
+// vscode-html-languageservice's customData.schema.json), pinned in package.json.
+const requireJson = (spec) => JSON.parse(readFileSync(new URL(import.meta.resolve(spec)), 'utf8'));
+const ajv = new Ajv({ strict: false, allErrors: true });
+const errorsOf = (schema, data) => {
+  const validate = ajv.compile(schema);
+  return validate(data) ? [] : validate.errors.map((e) => `${e.instancePath} ${e.message}`);
+};
+
+test('the manifest validates against the Custom Elements Manifest schema 2.1.0', () => {
+  const schema = requireJson('custom-elements-manifest/schema.json');
+  assert.deepEqual(errorsOf(schema, cem), []);
+  // The schema can fail: a declaration without its kind is refused.
+  const broken = structuredClone(cem);
+  delete broken.modules[1].declarations[0].kind;
+  assert.notDeepEqual(errorsOf(schema, broken), []);
+});
+
+test("VS Code's data validates against its customData schema", () => {
+  const schema = requireJson('vscode-html-languageservice/docs/customData.schema.json');
+  const data = htmlCustomData(cem, limits());
+  assert.deepEqual(errorsOf(schema, data), []);
+  const broken = structuredClone(data);
+  broken.tags[0].attributes[0].values = 'utility';
+  assert.notDeepEqual(errorsOf(schema, broken), []);
 });
