@@ -25,6 +25,9 @@ const ROBUSTNESS_ABOUT = {
   'split-cells': 'Frontiers longer than this many cells are split into several candidates (0 = off).',
   localization: '`ideal` knows the pose; `slam` estimates it with a pose graph and adds the graph term.',
   'w-g': 'w_G, the price of the graph term; it weighs only the utility policy under `slam`.',
+  range: 'The sensor\'s range in metres, for the range finder and the planner\'s model alike.',
+  fov: 'The sensor\'s field of view in degrees, centred on the heading.',
+  beams: 'How many beams one scan casts (the planner\'s model keeps 12 unless there are fewer).',
 };
 const ABOUT = {
   'frontier-chaser': {

@@ -80,7 +80,7 @@ export function clampNumber(value, min, max, fallback) {
 const SPEED = { type: 'number', min: 1, max: 200, default: 30, step: 1 };
 const OFF = { type: 'bool', default: false };
 
-// The Frontier Chaser's failure modes and remedies, and its localization: attribute → [its spec in
+// The Frontier Chaser's failure modes and remedies, its localization and its sensor: attribute → [its spec in
 // widgetLimits().chaser.robustness, the field of the core's `Robustness`, which is what
 // ExplorationRun, ablationRow and ablationRuns take as `options`].
 const ROBUSTNESS_ATTRIBUTES = {
@@ -92,6 +92,9 @@ const ROBUSTNESS_ATTRIBUTES = {
   'split-cells': ['split_cells', 'split_cells'],
   localization: ['localization', 'localization'],
   'w-g': ['w_g', 'w_g'],
+  range: ['range', 'range_m'],
+  fov: ['fov', 'fov_deg'],
+  beams: ['beams', 'beams'],
 };
 export const ROBUSTNESS_NAMES = Object.keys(ROBUSTNESS_ATTRIBUTES);
 const ROBUSTNESS = Object.fromEntries(Object.entries(ROBUSTNESS_ATTRIBUTES)

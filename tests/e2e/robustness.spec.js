@@ -20,6 +20,17 @@ function nativeRows(flags) {
   ).trim().split('\n').map((l) => JSON.parse(l));
 }
 
+/** The runs of the first table `#ablation` computes with `options` among its settings. */
+function runsOfTable(page, options) {
+  return page.evaluate((wanted) => new Promise((resolve) => {
+    document.querySelector('#ablation').addEventListener('computed', (e) => {
+      if (Object.entries(wanted).every(([k, v]) => e.detail.options[k] === v)) {
+        resolve(e.detail.table.runs.map((r) => ({ policy: r.policy, seed: r.seed, digest: r.digest, stop_reason: r.stop_reason })));
+      }
+    });
+  }), options);
+}
+
 test('every failure mode and remedy, set as attributes, gives its native golden digest', async ({ page }) => {
   test.setTimeout(300_000);
   await page.goto('/');
@@ -124,18 +135,37 @@ test("the ablation table follows the chaser's robustness settings and equals the
   await page.goto('/');
   await fresh(page, { seed: 1 });
   await page.evaluate(() => document.querySelector('#ablation').whenReady());
-  const computed = page.evaluate(() => new Promise((resolve) => {
-    const table = document.querySelector('#ablation');
-    table.addEventListener('computed', (e) => {
-      if (e.detail.options.windows && e.detail.options.blacklist) {
-        resolve(e.detail.table.runs.map((r) => ({ policy: r.policy, seed: r.seed, digest: r.digest, stop_reason: r.stop_reason })));
-      }
-    });
-  }));
+  const computed = runsOfTable(page, { windows: true, blacklist: true });
   await shadow(page, 'details.robustness > summary').click();
   await shadow(page, 'input[name=windows]').check();
   await shadow(page, 'input[name=blacklist]').check();
   const runs = await computed;
   expect(runs).toEqual(native.map((r) => ({ policy: r.policy, seed: r.seed, digest: r.digest, stop_reason: r.stop_reason })));
   await expect(page.locator('#ablation caption')).toHaveText(/with windows, blacklist on$/);
+});
+
+test('a narrow, short sensor set from its sliders gives the native run, and the table follows it', async ({ page }) => {
+  test.setTimeout(600_000);
+  const native = nativeRows(['--fov', '90', '--range', '3']);
+  expect(native).toHaveLength(30);
+  await page.goto('/');
+  await fresh(page, { seed: 1 });
+  await page.evaluate(() => document.querySelector('#ablation').whenReady());
+  const computed = runsOfTable(page, { fov_deg: 90, range_m: 3 });
+  await shadow(page, 'details.robustness > summary').click();
+  for (const [name, presses, text, attribute] of [['fov', 15, '90°', '90'], ['range', 3, '3.0 m', '3']]) {
+    const input = shadow(page, `input[name=${name}]`);
+    await input.focus();
+    for (let k = 0; k < presses; k++) await input.press('ArrowLeft');
+    await expect(shadow(page, `input[name=${name}] + output`)).toHaveText(text);
+    await expect.poll(() => page.evaluate((n) => document.querySelector('#chaser').getAttribute(n), name)).toBe(attribute);
+  }
+  const summary = await page.evaluate(() => document.querySelector('#chaser').runToEnd());
+  const row = native.find((r) => r.policy === 'utility' && r.seed === 1);
+  expect(summary.digest).toBe(row.digest);
+  expect(summary.digest).not.toBe(golden('explore.txt').find((g) => g.name.includes('policy=utility/seed=1/')).digest);
+  const runs = await computed;
+  expect(runs).toEqual(native.map((r) => ({ policy: r.policy, seed: r.seed, digest: r.digest, stop_reason: r.stop_reason })));
+  // The link carries the sensor, as it carries every other setting of the panel.
+  expect(await page.evaluate(() => location.hash)).toMatch(/chaser\.fov=90.*chaser\.range=3|chaser\.range=3.*chaser\.fov=90/);
 });

@@ -36,7 +36,7 @@ test('the robustness and SLAM panels have one control per attribute, and say "of
   const panel = controls.robustnessControls(el, schema, () => 0.15, { change: () => {}, listed: () => {} });
   const changed = [];
   const slam = controls.slamControls(el, schema, { change: (name, value) => changed.push([name, value]) });
-  assert.deepEqual([...Object.keys(panel.inputs), ...Object.keys(slam.inputs)], ROBUSTNESS_NAMES);
+  assert.deepEqual([...Object.keys(panel.inputs), ...Object.keys(slam.inputs)].sort(), [...ROBUSTNESS_NAMES].sort());
   assert.deepEqual(slam.inputs.localization.children.map((o) => o.attrs.value), ['ideal', 'slam']);
   assert.equal(slam.inputs['w-g'].attrs.max, 2000);
   slam.inputs.localization.attrs.onchange({ target: { value: 'slam' } });
@@ -49,6 +49,11 @@ test('the robustness and SLAM panels have one control per attribute, and say "of
   assert.equal(controls.robustnessValueText('d-min', 0, 0.15), 'off');
   assert.equal(controls.robustnessValueText('d-min', 0.5, 0.15), '0.5\u00a0m');
   assert.equal(controls.robustnessValueText('split-cells', 12, 0.15), '12 cells');
+  // The sensor's sliders take the core's ranges and say their unit.
+  assert.deepEqual(['range', 'fov', 'beams'].map((n) => [panel.inputs[n].attrs.min, panel.inputs[n].attrs.max]), [[0.5, 30], [10, 360], [3, 720]]);
+  assert.equal(controls.robustnessValueText('range', 4.5, 0.15), '4.5\u00a0m');
+  assert.equal(controls.robustnessValueText('fov', 90, 0.15), '90°');
+  assert.equal(controls.robustnessValueText('beams', 1, 0.15), '1 beam');
 });
 
 test('the g2o panel has its file input, text area and button, and a hidden figure frame', () => {

@@ -14,7 +14,7 @@ const table = {
   rows: [row('lawnmower', { reached: 0, median_distance_to_target_m: null }), row('nearest'), row('utility')],
   runs: Array.from({ length: 30 }, () => ({})),
 };
-const defaults = { windows: false, inflation: 0, blacklist: false, d_min_m: 0, hysteresis_bits: 0, split_cells: 0, localization: 'ideal', w_g: 0 };
+const defaults = { windows: false, inflation: 0, blacklist: false, d_min_m: 0, hysteresis_bits: 0, split_cells: 0, localization: 'ideal', w_g: 0, range_m: 4.5, fov_deg: 240, beams: 61 };
 
 test("each row's cells are the chapter's columns, rounded as the native table prints them", () => {
   const rows = paint.tableRows(el, table);
@@ -45,6 +45,7 @@ test('the caption gives the seeds per policy, w_C and only the settings that dif
   const moved = { ...defaults, windows: true, blacklist: true, d_min_m: 0.5, localization: 'slam', w_g: 400 };
   const settings = paint.settingsText(moved, defaults);
   assert.equal(settings, 'with windows, blacklist on, d_min 0.5\u00a0m, SLAM with odometry drift, w_G = 400 for utility');
+  assert.equal(paint.settingsText({ ...defaults, fov_deg: 90 }, defaults), 'a sensor of 4.5\u00a0m over 90° with 61 beams');
   const caption = paint.captionParts(el, table, settings);
   assert.equal(caption.map(text).join(''), `10 seeds per policy at wC = 0.35, ${settings}`);
   assert.equal(paint.captionParts(el, table, '').map(text).join(''), '10 seeds per policy at wC = 0.35');

@@ -89,11 +89,12 @@ test("the robustness attributes map to the core's Robustness fields, with the co
   const schema = schemaFrom(ATTRIBUTES['frontier-chaser'], l);
   const k = l.chaser.robustness;
   const tooMuch = String(k.inflation.max + 5);
-  const r = parseAttributes(schema, read({ windows: '', inflation: tooMuch, 'd-min': '0.5', 'split-cells': 'x', localization: 'gps' }));
+  const r = parseAttributes(schema, read({ windows: '', inflation: tooMuch, 'd-min': '0.5', 'split-cells': 'x', localization: 'gps', fov: '400', beams: '8' }));
   assert.deepEqual(robustnessOf(r.values), {
     windows: true, inflation: k.inflation.max, blacklist: k.blacklist.default, d_min_m: 0.5,
     hysteresis_bits: k.hysteresis.default, split_cells: k.split_cells.default,
     localization: k.localization.default, w_g: k.w_g.default,
+    range_m: k.range.default, fov_deg: k.fov.max, beams: 8,
   });
   const vocabulary = `localization="gps" is not one of ${k.localization.values.join(', ')}`;
   assert.ok(r.errors.some((n) => n.includes(vocabulary)), r.errors.join(' '));

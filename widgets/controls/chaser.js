@@ -82,6 +82,11 @@ export function robustnessControls(h, schema, resolution, on) {
       slider('d-min', 'd_min', 'Reject targets closer than this (metres of path) while a farther one remains.'),
       slider('hysteresis', 'hysteresis', 'Re-score every few steps; keep the target unless another beats it by this many bits.'),
       slider('split-cells', 'split regions over', 'Split a frontier region larger than this along its principal axis.')),
+    // The sensor: a short or narrow one is a failure mode of its own.
+    h('div', { class: 'controls' },
+      slider('range', 'sensor range', 'How far a beam reaches: the range finder\'s and the planner\'s model alike.'),
+      slider('fov', 'field of view', 'The angle the beams spread over, centred on the heading.'),
+      slider('beams', 'beams', 'How many beams one scan casts (the planner keeps 12 unless there are fewer).')),
     h('p', { class: 'hint', text: 'A new setting starts the run over. The ablation table below follows these settings.' }),
     listedBody);
   return { root, inputs, outputs, listedBody };
@@ -95,6 +100,9 @@ export function robustnessValueText(name, v, resolution) {
     case 'hysteresis': return v > 0 ? bits(v, 1) : 'off';
     case 'split-cells': return v > 0 ? plural(v, 'cell') : 'off';
     case 'w-g': return fixed(v, 0);
+    case 'range': return metres(v);
+    case 'fov': return `${v}°`;
+    case 'beams': return plural(v, 'beam');
     default: return String(v);
   }
 }

@@ -36,4 +36,16 @@ localization: Localization,
  * The graph term's weight for a SLAM run of the utility policy (kept,
  * and unused, with ideal localization, so a toggle does not lose it).
  */
-w_g: number, };
+w_g: number, 
+/**
+ * The sensor's range, metres.
+ */
+range_m: number, 
+/**
+ * The sensor's field of view, degrees, centred on the heading.
+ */
+fov_deg: number, 
+/**
+ * The sensor's beam count, spread evenly over the field of view.
+ */
+beams: number, };

@@ -12,6 +12,9 @@ export function settingsText(o, defaults) {
   if (o.hysteresis_bits !== defaults.hysteresis_bits) parts.push(`hysteresis ${o.hysteresis_bits}${UNIT_SPACE}bits`);
   if (o.split_cells !== defaults.split_cells) parts.push(`regions split over ${o.split_cells} cells`);
   if (o.localization === 'slam') parts.push(`SLAM with odometry drift, w_G = ${o.w_g} for utility`);
+  if (o.range_m !== defaults.range_m || o.fov_deg !== defaults.fov_deg || o.beams !== defaults.beams) {
+    parts.push(`a sensor of ${o.range_m}${UNIT_SPACE}m over ${o.fov_deg}° with ${o.beams} beams`);
+  }
   return parts.join(', ');
 }
 

@@ -16,7 +16,9 @@
 //! `--blacklist` (targets that fail to grow the map are listed), `--d-min X`
 //! (minimum target distance, metres), `--hysteresis B` (bits a candidate must
 //! beat the current target by), `--split-centroids N` (regions of more than N
-//! cells split along their principal axis); `--exercise-6` prints the table
+//! cells split along their principal axis); the sensor: `--range M` (metres,
+//! default 4.5), `--fov DEG` (default 240), `--beams N` (default 61), for the
+//! range finder and the planner's model alike; `--exercise-6` prints the table
 //! for `d_min` ∈ {0, 0.5, 1.5} m, then with centroid splitting (12 cells).
 //! `--log-csv` prints the decision log of one run (`--policy P`, default
 //! utility; `--seed S`, default 1; with the flags above), one row per
@@ -49,6 +51,7 @@ use ch24_explore::explore::{decisions_csv, greed_wins, w_c_grid, GREED_MARGIN};
 use ch24_explore::explore::{slam_comparison, Localization, W_G_DEFAULT};
 use ch24_explore::explore::{stopping_chart, stopping_csv};
 use ch24_explore::explore::{Config, Explorer, Robustness, Summary};
+use ch24_explore::explore::{SENSOR_BEAMS_DEFAULT, SENSOR_FOV_DEG_DEFAULT, SENSOR_RANGE_DEFAULT};
 
 struct Args {
     seeds: u64,
@@ -183,9 +186,27 @@ fn parse_args() -> Result<Args, String> {
                     .parse()
                     .map_err(|_| format!("--d-min {v:?} is not a number"))?;
             }
+            "--range" => {
+                let v = it.next().ok_or("--range needs a number of metres")?;
+                r.range_m = v
+                    .parse()
+                    .map_err(|_| format!("--range {v:?} is not a number"))?;
+            }
+            "--fov" => {
+                let v = it.next().ok_or("--fov needs a number of degrees")?;
+                r.fov_deg = v
+                    .parse()
+                    .map_err(|_| format!("--fov {v:?} is not a number"))?;
+            }
+            "--beams" => {
+                let v = it.next().ok_or("--beams needs a number of beams")?;
+                r.beams = v
+                    .parse()
+                    .map_err(|_| format!("--beams {v:?} is not a whole number"))?;
+            }
             other => {
                 return Err(format!(
-                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --localization ideal|slam, --w-g X, --golden, --golden-robustness, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --exercise-6)"
+                    "unknown flag {other:?} (use --seeds N, --w-c X, --json, --localization ideal|slam, --w-g X, --golden, --golden-robustness, --window, --inflate N, --blacklist, --d-min X, --hysteresis B, --split-centroids N, --range M, --fov DEG, --beams N, --exercise-6)"
                 ))
             }
         }
@@ -499,7 +520,7 @@ fn failure_modes(args: &Args) {
             continue;
         }
         println!(
-            "Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {} m, hysteresis {} b, split regions over {} cells",
+"Frontier Chaser, seeds 1–{}, w_C = {}: {}, inflation {} cells, blacklist {}, d_min = {} m, hysteresis {} b, split regions over {} cells; sensor {} m, {}°, {} beams",
             args.seeds,
             args.w_c,
             if r.windows { "apartment with windows" } else { "apartment" },
@@ -508,6 +529,9 @@ fn failure_modes(args: &Args) {
             r.d_min_m,
             r.hysteresis_bits,
             if r.split_cells == 0 { "no".to_string() } else { r.split_cells.to_string() },
+            r.range_m,
+            r.fov_deg,
+            r.beams,
         );
         print_rows(&table);
         print_stops(&table);
@@ -528,6 +552,9 @@ const GOLDEN_ROBUSTNESS: [(Policy, u64, Robustness); 7] = {
             split_cells: 0,
             localization: Localization::Ideal,
             w_g: 0.0,
+            range_m: SENSOR_RANGE_DEFAULT,
+            fov_deg: SENSOR_FOV_DEG_DEFAULT,
+            beams: SENSOR_BEAMS_DEFAULT,
         }
     }
     let chapter = with(false, 1, false);

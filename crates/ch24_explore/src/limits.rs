@@ -35,6 +35,9 @@ pub const D_MIN_STEP: f64 = 0.1;
 pub const HYSTERESIS_STEP: f64 = 0.5;
 /// The detector noise slider's step.
 pub const NOISE_STEP: f64 = 0.005;
+/// The sensor sliders' steps: range in metres, field of view in degrees.
+pub const SENSOR_RANGE_STEP: f64 = 0.5;
+pub const SENSOR_FOV_STEP: f64 = 10.0;
 /// Trials in one batch as the widget opens (the golden batch's size).
 pub const DEFAULT_TRIALS: usize = 200;
 /// The σ sliders' smallest values and steps: `(min, step)` for odometry σxy,
@@ -147,6 +150,12 @@ pub struct RobustnessLimits {
     pub localization: Choice,
     /// The graph term's weight `w_G` (SLAM only).
     pub w_g: Range,
+    /// The sensor's range, metres.
+    pub range: Range,
+    /// The sensor's field of view, degrees.
+    pub fov: Range,
+    /// The sensor's beam count.
+    pub beams: Range,
 }
 
 /// `<frontier-chaser>`, `<ablation-table>`, `<stopping-curve>`, `<reference-run>`.
@@ -254,6 +263,23 @@ fn robustness_limits() -> RobustnessLimits {
             explore::W_G_DEFAULT,
             explore::W_G_STEP,
         ),
+        range: Range::number(
+            explore::SENSOR_RANGE_MIN,
+            explore::SENSOR_RANGE_MAX,
+            d.range_m,
+            SENSOR_RANGE_STEP,
+        ),
+        fov: Range::number(
+            explore::SENSOR_FOV_DEG_MIN,
+            explore::SENSOR_FOV_DEG_MAX,
+            d.fov_deg,
+            SENSOR_FOV_STEP,
+        ),
+        beams: Range::int(
+            explore::SENSOR_BEAMS_MIN as u64,
+            explore::SENSOR_BEAMS_MAX as u64,
+            d.beams as u64,
+        ),
     }
 }
 
@@ -331,6 +357,9 @@ mod tests {
             l.chaser.robustness.hysteresis,
             l.chaser.robustness.split_cells,
             l.chaser.robustness.w_g,
+            l.chaser.robustness.range,
+            l.chaser.robustness.fov,
+            l.chaser.robustness.beams,
             l.detour.seed,
             l.detour.noise,
             l.detour.trials,
@@ -358,6 +387,9 @@ mod tests {
             split_cells: r.split_cells.max as usize,
             localization: explore::Localization::Slam,
             w_g: r.w_g.max,
+            range_m: r.range.max,
+            fov_deg: r.fov.max,
+            beams: r.beams.max as usize,
         };
         assert!(top.config(explore::Policy::Utility, W_C_DEFAULT).is_ok());
         assert_eq!(r.localization.values, ["ideal", "slam"]);
@@ -373,6 +405,34 @@ mod tests {
             ..top
         };
         assert!(over.config(explore::Policy::Utility, W_C_DEFAULT).is_err());
+        let least = explore::Robustness {
+            range_m: r.range.min,
+            fov_deg: r.fov.min,
+            beams: r.beams.min as usize,
+            ..top
+        };
+        assert!(least.config(explore::Policy::Utility, W_C_DEFAULT).is_ok());
+        for outside in [
+            explore::Robustness {
+                range_m: r.range.min - r.range.step,
+                ..least
+            },
+            explore::Robustness {
+                fov_deg: r.fov.max + r.fov.step,
+                ..least
+            },
+            explore::Robustness {
+                beams: r.beams.min as usize - 1,
+                ..least
+            },
+        ] {
+            assert!(
+                outside
+                    .config(explore::Policy::Utility, W_C_DEFAULT)
+                    .is_err(),
+                "{outside:?}"
+            );
+        }
     }
 
     #[test]

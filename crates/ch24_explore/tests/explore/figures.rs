@@ -122,3 +122,47 @@ fn the_exercise_6_table_is_the_one_the_core_computes() {
         }
     }
 }
+
+#[test]
+fn the_narrow_and_short_sensor_sentences_are_the_core_s() {
+    use ch24_explore::explore::Robustness;
+    let docs = DOCS.replace("\n  ", " ");
+    let row = |r: Robustness, p: Policy| {
+        let t = ch24_explore::explore::ablation_under(&r, &[p], 0.35, 10).unwrap();
+        t.rows[0].clone()
+    };
+    let chapter = Robustness::default();
+    let narrow = Robustness {
+        fov_deg: 90.0,
+        ..chapter
+    };
+    let short = Robustness {
+        range_m: 2.0,
+        ..chapter
+    };
+    let median = |r: &AblationRow| format!("{:.1} m", r.median_distance_to_target_m.unwrap());
+    let (u90, u240) = (row(narrow, Policy::Utility), row(chapter, Policy::Utility));
+    let sentence = format!(
+        "reaches 4000 bits in {} of {} runs, but after a median {} instead of {}",
+        u90.reached,
+        u90.runs,
+        median(&u90),
+        median(&u240)
+    );
+    assert!(docs.contains(&sentence), "the docs should say: {sentence}");
+    let lawn = row(narrow, Policy::Lawnmower);
+    assert!(docs.contains(&format!(
+        "for the chapter's sensor, in {} of 10",
+        lawn.reached
+    )));
+    let (u2, lawn2) = (row(short, Policy::Utility), row(short, Policy::Lawnmower));
+    let short_words = format!(
+        "utility after {}, the lawnmower in {} of 10 again",
+        median(&u2),
+        lawn2.reached
+    );
+    assert!(
+        docs.contains(&short_words),
+        "the docs should say: {short_words}"
+    );
+}

@@ -8,11 +8,20 @@
 //! SLAM with the graph term (`w_G` prices the utility policy's `Δ`; nearest
 //! frontier is `w_I = w_G = 0` by definition). [`Robustness::default`] is the
 //! chapter's run: no window, one cell of inflation, every remedy off, ideal
-//! localization.
+//! localization, the chapter's sensor.
+//!
+//! The sensor (range, field of view, beam count) is the simulated range
+//! finder's and the planner's model's alike: a 90° LiDAR is a failure mode of
+//! its own (frontiers behind the robot are seen only when it turns). The
+//! planner keeps its coarser beam count unless the sensor has fewer beams.
 
 use serde::{Deserialize, Serialize};
 
 use crate::explore::{validate_w_g, BlacklistRule, Config, Localization, Policy, World};
+use crate::explore::{
+    SENSOR_BEAMS_MAX, SENSOR_BEAMS_MIN, SENSOR_FOV_DEG_DEFAULT, SENSOR_FOV_DEG_MAX,
+    SENSOR_FOV_DEG_MIN, SENSOR_RANGE_MAX, SENSOR_RANGE_MIN,
+};
 
 /// The most obstacle inflation accepted, cells: at 4 (0.6 m) every doorway
 /// of the apartment is closed, so more shows nothing new.
@@ -43,6 +52,12 @@ pub struct Robustness {
     /// The graph term's weight for a SLAM run of the utility policy (kept,
     /// and unused, with ideal localization, so a toggle does not lose it).
     pub w_g: f64,
+    /// The sensor's range, metres.
+    pub range_m: f64,
+    /// The sensor's field of view, degrees, centred on the heading.
+    pub fov_deg: f64,
+    /// The sensor's beam count, spread evenly over the field of view.
+    pub beams: usize,
 }
 
 impl Default for Robustness {
@@ -57,13 +72,16 @@ impl Default for Robustness {
             split_cells: chapter.split_cells,
             localization: chapter.localization,
             w_g: crate::explore::W_G_DEFAULT,
+            range_m: chapter.sensor.max_range,
+            fov_deg: SENSOR_FOV_DEG_DEFAULT,
+            beams: chapter.sensor.n_beams,
         }
     }
 }
 
 impl Robustness {
     /// The field names, as an options object from JavaScript spells them.
-    pub const FIELDS: [&'static str; 8] = [
+    pub const FIELDS: [&'static str; 11] = [
         "windows",
         "inflation",
         "blacklist",
@@ -72,9 +90,12 @@ impl Robustness {
         "split_cells",
         "localization",
         "w_g",
+        "range_m",
+        "fov_deg",
+        "beams",
     ];
     /// The fields that are whole numbers.
-    pub const WHOLE_FIELDS: [&'static str; 2] = ["inflation", "split_cells"];
+    pub const WHOLE_FIELDS: [&'static str; 3] = ["inflation", "split_cells", "beams"];
 
     /// The world these settings explore.
     pub fn world(&self) -> World {
@@ -95,6 +116,12 @@ impl Robustness {
         config.localization = self.localization;
         let priced = config.policy == Policy::Utility && self.localization == Localization::Slam;
         config.weights.w_g = if priced { self.w_g } else { 0.0 };
+        config.sensor.max_range = self.range_m;
+        config.sensor.fov = self.fov_deg.to_radians();
+        config.sensor.n_beams = self.beams;
+        config.planner.max_range = self.range_m;
+        config.planner.fov = config.sensor.fov;
+        config.planner.n_beams = config.planner.n_beams.min(self.beams);
         config
     }
 
@@ -107,8 +134,27 @@ impl Robustness {
     }
 
     /// Refuses what [`Config::validate`] does not cover: inflation and split
-    /// sizes (`d_min` and the hysteresis are checked by [`Self::config`]).
+    /// sizes, the sensor's range, field of view and beams (`d_min` and the
+    /// hysteresis are checked by [`Self::config`]).
     pub fn validate(&self) -> Result<(), String> {
+        if !(SENSOR_RANGE_MIN..=SENSOR_RANGE_MAX).contains(&self.range_m) {
+            return Err(format!(
+                "the sensor's range must be in [{SENSOR_RANGE_MIN}, {SENSOR_RANGE_MAX}] m (got {})",
+                self.range_m
+            ));
+        }
+        if !(SENSOR_FOV_DEG_MIN..=SENSOR_FOV_DEG_MAX).contains(&self.fov_deg) {
+            return Err(format!(
+                "the sensor's field of view must be in [{SENSOR_FOV_DEG_MIN}, {SENSOR_FOV_DEG_MAX}] degrees (got {})",
+                self.fov_deg
+            ));
+        }
+        if !(SENSOR_BEAMS_MIN..=SENSOR_BEAMS_MAX).contains(&self.beams) {
+            return Err(format!(
+                "the sensor's beams must be a whole number in [{SENSOR_BEAMS_MIN}, {SENSOR_BEAMS_MAX}] (got {})",
+                self.beams
+            ));
+        }
         if self.inflation > INFLATION_MAX {
             return Err(format!(
                 "inflation must be a whole number of cells in [0, {INFLATION_MAX}] (got {})",
@@ -154,6 +200,15 @@ impl Robustness {
         if self.localization == Localization::Slam && self.w_g != d.w_g {
             parts.push(format!("w_g={}", self.w_g));
         }
+        if self.range_m != d.range_m {
+            parts.push(format!("range={}", self.range_m));
+        }
+        if self.fov_deg != d.fov_deg {
+            parts.push(format!("fov={}", self.fov_deg));
+        }
+        if self.beams != d.beams {
+            parts.push(format!("beams={}", self.beams));
+        }
         parts
     }
 
@@ -181,6 +236,9 @@ impl Robustness {
                 "split" => r.split_cells = value.parse().map_err(|_| bad())?,
                 "localization" => r.localization = Localization::parse(value)?,
                 "w_g" => r.w_g = value.parse().map_err(|_| bad())?,
+                "range" => r.range_m = value.parse().map_err(|_| bad())?,
+                "fov" => r.fov_deg = value.parse().map_err(|_| bad())?,
+                "beams" => r.beams = value.parse().map_err(|_| bad())?,
                 _ => {}
             }
         }
@@ -213,11 +271,38 @@ mod tests {
             split_cells: 12,
             localization: Localization::Slam,
             w_g: 300.0,
+            range_m: 3.5,
+            fov_deg: 90.0,
+            beams: 31,
         };
         let name = format!("explore/policy=utility/{}", r.describe().join("/"));
         assert_eq!(Robustness::from_description(&name), Ok(r));
         assert!(Robustness::from_description("window=maybe").is_err());
         assert!(Robustness::from_description("inflation=9").is_err());
+    }
+
+    #[test]
+    fn the_sensor_is_the_range_finders_and_the_planners_alike() {
+        let r = Robustness {
+            range_m: 3.0,
+            fov_deg: 90.0,
+            beams: 8,
+            ..Robustness::default()
+        };
+        let c = r.config(Policy::Utility, 0.35).unwrap();
+        assert_eq!((c.sensor.max_range, c.sensor.n_beams), (3.0, 8));
+        assert_eq!(c.sensor.fov, core::f64::consts::FRAC_PI_2);
+        assert_eq!((c.planner.max_range, c.planner.fov), (3.0, c.sensor.fov));
+        // The planner keeps its coarser model (12 beams) unless the sensor has fewer.
+        assert_eq!(c.planner.n_beams, 8);
+        let many = Robustness { beams: 180, ..r }
+            .config(Policy::Utility, 0.35)
+            .unwrap();
+        assert_eq!((many.sensor.n_beams, many.planner.n_beams), (180, 12));
+        assert_eq!(
+            r.describe(),
+            ["range=3", "fov=90", "beams=8"].map(String::from)
+        );
     }
 
     #[test]
@@ -246,6 +331,43 @@ mod tests {
         .contains("hysteresis"));
         for w_g in [f64::NAN, -1.0, crate::explore::W_G_MAX + 1.0] {
             assert!(bad(Robustness { w_g, ..base }).contains("w_G must be a number"));
+        }
+        for (r, words) in [
+            (
+                Robustness {
+                    range_m: 0.4,
+                    ..base
+                },
+                "range must be in [0.5, 30] m",
+            ),
+            (
+                Robustness {
+                    range_m: f64::INFINITY,
+                    ..base
+                },
+                "range",
+            ),
+            (
+                Robustness {
+                    fov_deg: 361.0,
+                    ..base
+                },
+                "field of view must be in [10, 360] degrees",
+            ),
+            (
+                Robustness {
+                    fov_deg: f64::NAN,
+                    ..base
+                },
+                "got NaN",
+            ),
+            (
+                Robustness { beams: 2, ..base },
+                "beams must be a whole number in [3, 720]",
+            ),
+            (Robustness { beams: 721, ..base }, "(got 721)"),
+        ] {
+            assert!(bad(r).contains(words), "{r:?}: {}", bad(r));
         }
     }
 

@@ -8,6 +8,25 @@ use crate::explore::map::bresenham;
 use crate::explore::{OccGrid, Pose, ScanScratch, World};
 use crate::rng::SeededRng;
 
+/// The chapter's sensor: 61 beams over 240°, reaching 4.5 m.
+pub const SENSOR_BEAMS_DEFAULT: usize = 61;
+/// The chapter's field of view, degrees.
+pub const SENSOR_FOV_DEG_DEFAULT: f64 = 240.0;
+/// The chapter's range, metres.
+pub const SENSOR_RANGE_DEFAULT: f64 = 4.5;
+/// The fewest beams a run's sensor may have (3: a left, a centre and a right beam).
+pub const SENSOR_BEAMS_MIN: usize = 3;
+/// The most: one every half degree all round. A scan's cost grows with it.
+pub const SENSOR_BEAMS_MAX: usize = 720;
+/// The narrowest field of view a run accepts, degrees.
+pub const SENSOR_FOV_DEG_MIN: f64 = 10.0;
+/// The widest: all round.
+pub const SENSOR_FOV_DEG_MAX: f64 = 360.0;
+/// The shortest range a run accepts, metres (a little over three cells).
+pub const SENSOR_RANGE_MIN: f64 = 0.5;
+/// The longest, metres: a beam's cost grows with its reach in cells.
+pub const SENSOR_RANGE_MAX: f64 = 30.0;
+
 /// The simulated range finder.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct RangeSensor {
@@ -23,9 +42,9 @@ pub struct RangeSensor {
 impl Default for RangeSensor {
     fn default() -> Self {
         Self {
-            n_beams: 61,
-            fov: 240.0_f64.to_radians(),
-            max_range: 4.5,
+            n_beams: SENSOR_BEAMS_DEFAULT,
+            fov: SENSOR_FOV_DEG_DEFAULT.to_radians(),
+            max_range: SENSOR_RANGE_DEFAULT,
             noise_sigma: 0.03,
         }
     }
