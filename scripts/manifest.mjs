@@ -17,10 +17,10 @@ import { ATTRIBUTES, schemaFrom } from '../widgets/attributes.js';
 
 /** What each element is, and what each attribute means (its range and default are added). */
 const ROBUSTNESS_ABOUT = {
-  windows: 'The apartment with two glass panes the sensor sees through (failure mode: frontiers that cannot be reached).',
+  windows: 'The apartment with two glass panes in its outside walls: glass gives the sensor no echo, so a pane stays a frontier no scan resolves.',
   inflation: 'Cells by which walls are inflated for the planner (3 closes the doorways).',
   blacklist: 'Blacklist a target that made no progress (the remedy for targets that cannot be reached).',
-  'd-min': 'Candidates nearer than this many metres are skipped (0 = off).',
+  'd-min': 'Targets nearer than this many metres of path are passed over while a farther one remains (0 = off).',
   hysteresis: 'Bits a new target must beat the current one by before the robot turns to it (0 = off).',
   'split-cells': 'Frontiers longer than this many cells are split into several candidates (0 = off).',
   localization: '`ideal` knows the pose; `slam` estimates it with a pose graph and adds the graph term.',
@@ -51,7 +51,7 @@ const ABOUT = {
     for: 'The id of the element whose w-c, robustness and localization attributes the table follows.',
     'w-c': 'w_C, used only without `for`.',
     seeds: 'How many seeds (1 to this) each policy runs.',
-    ...ROBUSTNESS_ABOUT,
+    ...Object.fromEntries(Object.entries(ROBUSTNESS_ABOUT).map(([k, v]) => [k, `${v} Used only without \`for\`.`])),
   },
   'reference-run': {
     summary: 'A seeded run and its digest, equal bit for bit to the native build\'s.',
@@ -246,14 +246,20 @@ export function htmlCustomData(cem, limits) {
 }
 
 /**
- * What an author's page relies on, per tag: each attribute's type, each member's kind, the
- * events. The version follows semver over it (releases/api.json holds the last release's).
+ * What an author's page relies on, per tag: each attribute's type (and a number's range, and
+ * whether it must be whole), each member's kind, the events. The version follows semver over it
+ * (tests/package/released-api.json holds the last release's).
  */
-export function apiSurface(cem) {
+export function apiSurface(cem, limits) {
   const elements = {};
   for (const d of cem.modules.flatMap((m) => m.declarations).filter((x) => x.customElement)) {
+    const schema = { ...schemaFrom(ATTRIBUTES[d.tagName], limits), ...EXTRA[d.tagName] };
     elements[d.tagName] = {
-      attributes: Object.fromEntries(d.attributes.map((a) => [a.name, a.type.text])),
+      attributes: Object.fromEntries(d.attributes.map((a) => {
+        const spec = schema[a.name];
+        const range = 'min' in spec ? { min: spec.min, max: spec.max, whole: spec.type === 'int' } : {};
+        return [a.name, { type: a.type.text, ...range }];
+      })),
       members: Object.fromEntries(d.members.map((m) => [m.name, m.kind])),
       events: d.events.map((e) => e.name).sort(),
     };
@@ -263,6 +269,28 @@ export function apiSurface(cem) {
 
 const enumValues = (type) => (/^'/.test(type) ? type.split(' | ').map((v) => v.slice(1, -1)) : null);
 
+/** What an attribute `was` → `is` (apiSurface entries) breaks and adds, in words about `name`. */
+function compareAttribute(name, was, is, breaking, added) {
+  const [then, now] = [enumValues(was.type), enumValues(is.type)];
+  if (then && now) {
+    const lost = then.filter((v) => !now.includes(v));
+    if (lost.length) breaking.push(`${name} no longer takes ${lost.join(', ')}`);
+    const gained = now.filter((v) => !then.includes(v));
+    if (gained.length) added.push(`${name} takes ${gained.join(', ')}`);
+    return;
+  }
+  if (was.type !== is.type) {
+    breaking.push(`${name} was ${was.type}, is ${is.type}`);
+    return;
+  }
+  if (!('min' in was)) return;
+  if (is.min > was.min || is.max < was.max || (is.whole && !was.whole)) {
+    breaking.push(`${name} takes ${was.min}–${was.max}${was.whole ? ' (whole)' : ''}, now ${is.min}–${is.max}${is.whole ? ' (whole)' : ''}`);
+  } else if (is.min < was.min || is.max > was.max || (was.whole && !is.whole)) {
+    added.push(`${name} takes ${is.min}–${is.max}${is.whole ? ' (whole)' : ''}`);
+  }
+}
+
 /** How `now` differs from `then` (two apiSurface results): what it breaks, and what it adds. */
 export function compareSurfaces(then, now) {
   const breaking = [];
@@ -270,16 +298,9 @@ export function compareSurfaces(then, now) {
   for (const [tag, old] of Object.entries(then)) {
     const cur = now[tag];
     if (!cur) { breaking.push(`<${tag}> is gone`); continue; }
-    for (const [attr, type] of Object.entries(old.attributes)) {
-      const t = cur.attributes[attr];
-      const [was, is] = [enumValues(type), enumValues(t ?? '')];
-      if (t === undefined) breaking.push(`<${tag} ${attr}> is gone`);
-      else if (was && is) {
-        const lost = was.filter((v) => !is.includes(v));
-        if (lost.length) breaking.push(`<${tag} ${attr}> no longer takes ${lost.join(', ')}`);
-        const gained = is.filter((v) => !was.includes(v));
-        if (gained.length) added.push(`<${tag} ${attr}> takes ${gained.join(', ')}`);
-      } else if (t !== type) breaking.push(`<${tag} ${attr}> was ${type}, is ${t}`);
+    for (const [attr, was] of Object.entries(old.attributes)) {
+      if (!(attr in cur.attributes)) breaking.push(`<${tag} ${attr}> is gone`);
+      else compareAttribute(`<${tag} ${attr}>`, was, cur.attributes[attr], breaking, added);
     }
     for (const [name, kind] of Object.entries(old.members)) {
       if (!(name in cur.members)) breaking.push(`<${tag}>.${name} is gone`);
@@ -331,7 +352,7 @@ async function main() {
   if (process.argv.includes('--release')) {
     // Cutting a release: its API becomes the one the next version is compared with.
     const version = readFileSync(`${root}crates/ch24_wasm/Cargo.toml`, 'utf8').match(/^version\s*=\s*"([^"]+)"/m)[1];
-    writeFileSync(`${root}${RELEASED}`, `${JSON.stringify({ version, elements: apiSurface(cem) }, null, 2)}\n`);
+    writeFileSync(`${root}${RELEASED}`, `${JSON.stringify({ version, elements: apiSurface(cem, limits) }, null, 2)}\n`);
     console.log(`[manifest] ${RELEASED}: the API of ${version}`);
   }
 }

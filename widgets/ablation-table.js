@@ -1,6 +1,6 @@
 // <ablation-table for="chaser">: the chapter's "Putting it together" table, live. The
-// three policies over seeds 1–10 at the w_C and robustness settings (windows, inflation,
-// blacklist, d_min, hysteresis, splitting) of the element named by `for` (normally the
+// three policies over seeds 1–10 at the w_C and the settings (windows, inflation, blacklist,
+// d_min, hysteresis, splitting, localization and w_G, the sensor) of the element named by `for` (normally the
 // <frontier-chaser>), recomputed in Web Workers (each policy's seeds shared among them,
 // see worker-pool.js) while that element's settings move: each batch starts from the
 // newest settings and is shown when it lands, so a drag is followed table by table. The

@@ -14,7 +14,7 @@ import { runInPool, warmPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
 import * as paint from './render/dopt.js';
 import { g2oView } from './controls/dopt.js';
-import { fixed, fixedSmall, metres } from './format.js';
+import { UNIT_SPACE, fixed, fixedSmall, metres } from './format.js';
 
 const { BRANCH_SHORT, describe } = paint;
 const STYLESHEET = new URL('./d-optimality.css', import.meta.url).href;
@@ -165,7 +165,7 @@ export class DOptimality extends ChapterWidget {
   syncSlider(name, value) {
     const { input, out, unit } = this.sliders[name];
     input.value = String(value);
-    out.textContent = `${round(value)} ${unit}`;
+    out.textContent = `${round(value)}${UNIT_SPACE}${unit}`;
   }
 
   onSlider(name, input) {
@@ -250,7 +250,7 @@ export class DOptimality extends ChapterWidget {
     if (this.previewing && this.previewing !== this.taken) where += ` Previewing “${BRANCH_SHORT[this.previewing]}”.`;
     this.status.textContent =
       `${where} Seed ${this.values.seed}; the decision graph has ${d.nodes.length} nodes, ` +
-      `log det ${fixed(d.criteria.log_det, 2)} nats, Dopt ${fixed(d.criteria.d_opt, 2)}, ` +
+      `log det ${fixed(d.criteria.log_det, 2)}${UNIT_SPACE}nats, Dopt ${fixed(d.criteria.d_opt, 2)}, ` +
       `trajectory error at the decision ${metres(d.error_m, 2)}. Each branch drives ${this.limits.branch_steps} more steps.`;
     const shown = this.shownBranch();
     const digest = shown ? this.views[shown].digest : '';
@@ -327,7 +327,7 @@ export class DOptimality extends ChapterWidget {
       return null;
     }
     this.g2oResult(
-      `${counts} · log det Ω ${fixed(c.log_det, 3)} nats · ` +
+      `${counts} · log det Ω ${fixed(c.log_det, 3)}${UNIT_SPACE}nats · ` +
         `Dopt ${fixed(c.d_opt, 3)} · A-opt ${fixed(c.a_opt, 3)} · E-opt ${fixedSmall(c.e_opt)}`,
       false,
     );

@@ -24,8 +24,8 @@ export class DisambiguationDetour extends ChapterWidget {
   static attributeSpecs = ATTRIBUTES['disambiguation-detour'];
   static permalink = ['noise', 'policy', 'layout', 'seed'];
   static fallbackText =
-    'A robot in a corridor with a door every 2.5 m does not know which of two doors it faces. ' +
-    'Moves by whole door spacings are worth 0 bits; only the alcove behind it tells the places apart.';
+    'A robot in a corridor with a door every 2.5\u00a0m does not know which of two doors it faces. ' +
+    'Moves by whole door spacings are worth 0\u00a0bits; only the alcove behind it tells the places apart.';
 
   setup(core, values) {
     this.shadowRoot.append(h('link', { rel: 'stylesheet', href: STYLESHEET }));

@@ -8,7 +8,7 @@
 import { ChapterWidget, asJson, h, onResize, svg } from './base.js';
 import { runInPool } from './worker-pool.js';
 import { ATTRIBUTES } from './attributes.js';
-import { fixed } from './format.js';
+import { UNIT_SPACE, fixed } from './format.js';
 import * as paint from './render/stopping.js';
 
 export class StoppingCurve extends ChapterWidget {
@@ -32,7 +32,7 @@ export class StoppingCurve extends ChapterWidget {
     this.body.append(
       h('div', { class: 'sc-plot' }, this.figure),
       h('div', { class: 'controls' },
-        h('label', { for: 'sc-epsilon' }, 'floor ε', this.slider, h('span', {}, this.epsilonOut, ' b/m')),
+        h('label', { for: 'sc-epsilon' }, 'floor ε', this.slider, h('span', {}, this.epsilonOut, `${UNIT_SPACE}b/m`)),
         this.copyLinkButton(), ' ',
         this.saveButtons({
           csv: () => this.chart && this.core.stoppingCsv(this.chart.seed, this.chart.policy, this.chart.w_c),

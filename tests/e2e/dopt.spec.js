@@ -319,7 +319,7 @@ test('a graph of thousands of nodes is drawn at once and its criteria, equal to 
   expect(r.texts.slice(0, 2)).toEqual(['spiral.g2o: reading…', 'spiral.g2o: 3000 nodes, 3072 edges · computing the criteria…']);
   expect(r.dots).toBe(3000);
   expect(r.final).toBe(
-    `spiral.g2o: ${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
+    `spiral.g2o: ${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)}\u00a0nats · ` +
       `Dopt ${want.d_opt.toFixed(3)} · A-opt ${want.a_opt.toFixed(3)} · E-opt ${small(want.e_opt)}`,
   );
   expect(r.maxGap).toBeLessThan(250); // the page never froze
@@ -365,7 +365,7 @@ for (const [nodes, edges] of [[3500, 5453], [10000, 20000]]) {
       `${(best('page') / best('native')).toFixed(2)} × (best of 5 each, alternating; pair by pair ${pairs.map((p) => (p.page / p.native).toFixed(2)).join(', ')})`);
     const small = (x) => (Math.abs(x) < 1e-3 ? x.toPrecision(4) : x.toFixed(4));
     expect(r.final).toContain(
-      `${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)} nats · ` +
+      `${want.nodes} nodes, ${want.edges} edges · log det Ω ${want.log_det.toFixed(3)}\u00a0nats · ` +
         `Dopt ${want.d_opt.toFixed(3)} · A-opt ${want.a_opt.toFixed(3)} · E-opt ${small(want.e_opt)}`,
     );
   });
@@ -390,7 +390,7 @@ test('the newest g2o wins: a small graph pasted while a large one computes is th
     await Promise.all([widget.loadG2o(big, 'big.g2o'), widget.loadG2o(small, 'small.g2o')]);
     return widget.shadowRoot.querySelector('.g2o-result').textContent;
   }, [spiralG2o(3000, 40), 'VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 400 0 0 400 0 1111.111111111111\n']);
-  expect(final).toContain('small.g2o: 2 nodes, 1 edges · log det Ω 18.996 nats');
+  expect(final).toContain('small.g2o: 2 nodes, 1 edges · log det Ω 18.996\u00a0nats');
 });
 
 test('at 1200 and 390 px, light and dark, hovering close-loop previews its edge, inside the figure (screenshots kept)', async ({ page }) => {

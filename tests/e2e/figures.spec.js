@@ -24,10 +24,19 @@ async function expectSameDrawing(page, chart, file) {
   expect(got.differ, 'share of pixels drawn otherwise').toBeLessThanOrEqual(MOST_DIFFER);
 }
 
+// The widget `id`, settled, on a page that holds still: every widget settled and none playing,
+// since a table filling or a run playing above the chart moves it between the screenshot's
+// scroll and its capture (which then shows the wrong part of the page).
 async function started(page, id) {
   const el = page.locator(`#${id}`);
   await el.scrollIntoViewIfNeeded();
-  await page.evaluate((id) => document.getElementById(id).whenSettled(), id);
+  await page.evaluate(async () => {
+    const all = [...document.querySelectorAll('frontier-chaser, stopping-curve, ablation-table, disambiguation-detour, d-optimality, reference-run')];
+    await Promise.all(all.map((w) => w.whenSettled()));
+    for (const w of all) w.playing = false;
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  });
+  await el.scrollIntoViewIfNeeded();
   return el;
 }
 

@@ -39,7 +39,8 @@ export function layoutProblems(el) {
   }
 
   // Numbers and their units, one text node at a time.
-  const NUMBER = /[−+-]?(?:\d[\d,]*(?:\.\d+)?|\.\d+)(?:[eE][−+-]?\d+)?(?:[  ]?(?:b\/m|m²|ms|m|b|s|%|°|rad)(?![\p{L}\d]))?/gu;
+  const UNIT = '(?:b\\/m|bits|nats\\/dof|nats|rad|m²|ms|m|b|s|%|°)(?![\\p{L}\\d])';
+  const NUMBER = new RegExp(`[−+-]?(?:\\d[\\d,]*(?:\\.\\d+)?|\\.\\d+)(?:[eE][−+-]?\\d+)?(?:[ \\u00a0]?${UNIT})?`, 'gu');
   const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
   for (let t = walker.nextNode(); t; t = walker.nextNode()) {
     const parent = t.parentElement;
@@ -49,6 +50,15 @@ export function layoutProblems(el) {
       range.setStart(t, m.index);
       range.setEnd(t, m.index + m[0].length);
       if (lines(range.getClientRects()) > 1) problems.push(`"${m[0]}" breaks across lines (in ${where(t)})`);
+    }
+    // A unit in a text node of its own after the element that holds its number (an <output>).
+    const prev = t.previousSibling;
+    const unit = t.data.match(new RegExp(`^[ \\u00a0]?${UNIT}`, 'u'));
+    if (unit && prev?.nodeType === Node.ELEMENT_NODE && /^[−+-]?[\d.,]+$/.test(prev.textContent.trim()) && rendered(prev)) {
+      const range = document.createRange();
+      range.setStart(prev, 0);
+      range.setEnd(t, unit[0].length);
+      if (lines(range.getClientRects()) > 1) problems.push(`"${prev.textContent}${unit[0]}" breaks across lines (in ${where(t)})`);
     }
   }
 

@@ -190,7 +190,7 @@ test('with a pose graph the rows, tooltip and announcement carry G; a loop candi
   assert.equal(text(rows[0].children[4]), '-0.001');
   assert.equal(text(rows[1].children[4]), '0.073');
   assert.match(rows[1].attrs['aria-label'], /loop closure with node 17/);
-  assert.match(paint.tooltipText(loop, 1), /G = 0\.0734 nats\/dof · U = /);
+  assert.match(paint.tooltipText(loop, 1), /G = 0\.0734\u00a0nats\/dof · U = /);
   assert.match(paint.decisionText(loop), /^Going back to close the loop with node 17 at 4, 5: .*G 0\.0734/);
   // Without a pose graph G is absent, not a zero.
   const ideal = { ...candidate(9, 30, true), graph_gain: null, close_loop: null };

@@ -18,7 +18,7 @@ test('no length in rem, vw or vh, and no @media query on the window\'s size', ()
   const found = [];
   for (const [file, css] of sheets) {
     for (const m of css.matchAll(/[\d.]+(rem|vw|vh|vmin|vmax)\b/g)) found.push(`${file}: ${m[0]}`);
-    for (const m of css.matchAll(/@media[^{]*\b(min|max)-(width|height)/g)) found.push(`${file}: ${m[0]}`);
+    for (const m of css.matchAll(/@media[^{]*\((?:min-|max-)?(?:width|height)\b/g)) found.push(`${file}: ${m[0]}`);
   }
   assert.deepEqual(found, []);
 });

@@ -16,7 +16,7 @@ const now = apiSurface(customElementsManifest({
   limits: limits(),
   declarations: readDeclarations(ts, read('widgets/index.d.ts')),
   properties: readCustomProperties(read('widgets/widgets.css')),
-}));
+}), limits());
 const released = JSON.parse(read(RELEASED));
 const version = read('crates/ch24_wasm/Cargo.toml').match(/^version\s*=\s*"([^"]+)"/m)[1];
 
@@ -38,10 +38,17 @@ test('removing, renaming or narrowing is breaking; adding is not', () => {
   assert.deepEqual(edit(() => {}), { breaking: [], added: [] });
   const renamed = edit((s) => { s['frontier-chaser'].attributes['w-cost'] = s['frontier-chaser'].attributes['w-c']; delete s['frontier-chaser'].attributes['w-c']; });
   assert.deepEqual(renamed, { breaking: ['<frontier-chaser w-c> is gone'], added: ['<frontier-chaser w-cost>'] });
-  const narrowed = edit((s) => { s['frontier-chaser'].attributes.policy = "'nearest' | 'utility' | 'explore_lite'"; });
+  const narrowed = edit((s) => { s['frontier-chaser'].attributes.policy.type = "'nearest' | 'utility' | 'explore_lite'"; });
   assert.deepEqual(narrowed, { breaking: ['<frontier-chaser policy> no longer takes lawnmower'], added: ['<frontier-chaser policy> takes explore_lite'] });
-  const retyped = edit((s) => { s['d-optimality'].attributes.seed = 'string'; });
+  const retyped = edit((s) => { s['d-optimality'].attributes.seed = { type: 'string' }; });
   assert.deepEqual(retyped.breaking, ['<d-optimality seed> was number, is string']);
+  // A number's range: narrowed (or made whole) breaks, widened adds.
+  const fewer = edit((s) => { s['frontier-chaser'].attributes.beams.max = 100; });
+  assert.deepEqual(fewer.breaking, ['<frontier-chaser beams> takes 3–720 (whole), now 3–100 (whole)']);
+  const whole = edit((s) => { s['frontier-chaser'].attributes['w-c'].whole = true; });
+  assert.equal(whole.breaking.length, 1);
+  const wider = edit((s) => { s['frontier-chaser'].attributes.range.max = 60; });
+  assert.deepEqual(wider, { breaking: [], added: ['<frontier-chaser range> takes 0.5–60'] });
   const gone = edit((s) => { delete s['reference-run']; s['stopping-curve'].events = s['stopping-curve'].events.filter((e) => e !== 'stop'); delete s['ablation-table'].members.nextTable; });
   assert.deepEqual(gone.breaking.sort(), ['<ablation-table>.nextTable is gone', '<reference-run> is gone', "<stopping-curve>'s stop event is gone"].sort());
   const grown = edit((s) => { s['frontier-chaser'].attributes.map = 'string'; s['frontier-chaser'].events.push('loaded'); });

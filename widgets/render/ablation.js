@@ -73,10 +73,10 @@ export function tableView(h) {
   const body = h('tbody', {});
   const head = [
     ['policy', 'policy'],
-    ['runs reaching 4000 of 4800 bits', 'reach 4000\u00a0b'],
-    ['median distance to 4000 bits', 'median m to 4000\u00a0b'],
+    ['runs reaching 4000 of 4800\u00a0bits', 'reach 4000\u00a0b'],
+    ['median distance to 4000\u00a0bits', 'median m to 4000\u00a0b'],
     ['total distance', 'total m'],
-    [hm(h), [...hm(h), ' b']],
+    [hm(h), [...hm(h), `${UNIT_SPACE}b`]],
     ['cells resolved', 'cells %'],
     ['bits per metre', 'b/m'],
   ].map(([long, short]) => [h('span', { class: 'long' }, long), h('span', { class: 'short', 'aria-hidden': 'true' }, short)]);

@@ -183,7 +183,7 @@ export const graphGainText = (g, digits = 4) => fixed(g, digits);
 const figures = (c, sep, eq = ' ') => [
   `I${eq}${fixed(c.info_bits)}${UNIT_SPACE}bits`,
   `C${eq}${fixed(c.cost_m, 2)}${UNIT_SPACE}m`,
-  ...(c.graph_gain == null ? [] : [`G${eq}${graphGainText(c.graph_gain)} nats/dof`]),
+  ...(c.graph_gain == null ? [] : [`G${eq}${graphGainText(c.graph_gain)}${UNIT_SPACE}nats/dof`]),
   `U${eq}${fixed(c.utility, 2)}`,
 ].join(sep);
 

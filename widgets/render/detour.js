@@ -193,7 +193,7 @@ export function detourView(h) {
     entropy: out('entropy'), steps: out('steps'), reading: out('reading'), outcome: out('outcome'), decisionMs: out('decision-ms'),
   };
   r.root = h('div', { class: 'readouts' },
-    h('span', {}, 'H(bel) = ', r.entropy, ' bits'),
+    h('span', {}, 'H(bel) = ', r.entropy, `${UNIT_SPACE}bits`),
     h('span', {}, 'decisions: ', r.steps),
     h('span', {}, 'last reading: ', r.reading),
     h('span', {}, 'time per decision: ', r.decisionMs),

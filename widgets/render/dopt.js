@@ -1,6 +1,6 @@
 // Drawing for <d-optimality>: pure functions of plain data (the core's views) and a
 // builder (`svg` or `h` from base.js in the page, a string or tree builder under node).
-import { fixed, signed } from '../format.js';
+import { UNIT_SPACE, fixed, signed } from '../format.js';
 
 export const BRANCH_SHORT = { push_on: 'push on', close_loop: 'close the loop' };
 // The ellipse magnification is a "nice" number so that the stated scale reads easily.
@@ -180,10 +180,10 @@ export function workedExample(h, w) {
       row(`${lc.steps}-step chain + 1 loop closure`, lc.steps, lc.steps + 1, fixed(lc.log_det_after, 2), fixed(lc.d_opt_after, 2))));
   return [
     h('summary', { text: 'The chain table, recomputed on our seeded chains' }),
-    h('p', { text: `Per factor, σ = (0.05 m, 0.05 m, 0.03 rad): log det Ω_e = ${fixed(w.per_edge_log_det, 3)} nats.` }),
+    h('p', { text: `Per factor, σ = (0.05${UNIT_SPACE}m, 0.05${UNIT_SPACE}m, 0.03${UNIT_SPACE}rad): log det Ω_e = ${fixed(w.per_edge_log_det, 3)}${UNIT_SPACE}nats.` }),
     table,
     h('p', {
-      text: `Closing 0 → ${lc.steps} with σθ = 0.02 adds ${fixed(lc.increment, 3)} nats (determinant lemma: ` +
+      text: `Closing 0 → ${lc.steps} with σθ = 0.02 adds ${fixed(lc.increment, 3)}${UNIT_SPACE}nats (determinant lemma: ` +
         `${fixed(lc.closed_form, 3)}). The chapter's 8.675 came from its own random chain.`,
     }),
   ];
