@@ -14,6 +14,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { ATTRIBUTES, schemaFrom } from '../widgets/attributes.js';
+import { crateVersion } from './version.mjs';
 
 /** What each element is, and what each attribute means (its range and default are added). */
 const ROBUSTNESS_ABOUT = {
@@ -87,6 +88,10 @@ const MODULES = {
 };
 /** Attributes an element reads that no schema holds (they name another element). */
 const EXTRA = { 'ablation-table': { for: { type: 'id' } } };
+/** Every attribute `tag` reads, with the spec it is parsed by. */
+const schemaOf = (tag, limits) => ({ ...schemaFrom(ATTRIBUTES[tag], limits), ...EXTRA[tag] });
+/** The manifest's custom-element declarations. */
+const elementsOf = (cem) => cem.modules.flatMap((m) => m.declarations).filter((d) => d.customElement);
 
 /** The last release's API (apiSurface), written by `node scripts/manifest.mjs --release`. */
 export const RELEASED = 'tests/package/released-api.json';
@@ -191,7 +196,7 @@ export function customElementsManifest({ limits, declarations, properties }) {
     const own = classes[name];
     if (!own) throw new Error(`index.d.ts declares no class for <${tag}>`);
     const about = ABOUT[tag];
-    const schema = { ...schemaFrom(ATTRIBUTES[tag], limits), ...EXTRA[tag] };
+    const schema = schemaOf(tag, limits);
     const attributes = Object.entries(schema).map(([attr, spec]) => {
       const d = describe(spec);
       if (!about[attr]) throw new Error(`no description of <${tag} ${attr}>`);
@@ -226,22 +231,18 @@ export function customElementsManifest({ limits, declarations, properties }) {
 
 /** VS Code's HTML custom data from the manifest: each tag, its attributes, their values. */
 export function htmlCustomData(cem, limits) {
-  const tags = [];
-  for (const m of cem.modules) {
-    for (const d of m.declarations) {
-      if (!d.customElement) continue;
-      const schema = { ...schemaFrom(ATTRIBUTES[d.tagName], limits), ...EXTRA[d.tagName] };
-      tags.push({
-        name: d.tagName,
-        description: d.description,
-        attributes: d.attributes.map((a) => {
-          const spec = schema[a.name];
-          const values = spec.type === 'enum' ? { values: spec.values.map((v) => ({ name: v })) } : spec.type === 'bool' ? { valueSet: 'v' } : {};
-          return { name: a.name, description: `${a.description} Default: ${a.default ?? 'none'}.`, ...values };
-        }),
-      });
-    }
-  }
+  const tags = elementsOf(cem).map((d) => {
+    const schema = schemaOf(d.tagName, limits);
+    return {
+      name: d.tagName,
+      description: d.description,
+      attributes: d.attributes.map((a) => {
+        const spec = schema[a.name];
+        const values = spec.type === 'enum' ? { values: spec.values.map((v) => ({ name: v })) } : spec.type === 'bool' ? { valueSet: 'v' } : {};
+        return { name: a.name, description: `${a.description} Default: ${a.default ?? 'none'}.`, ...values };
+      }),
+    };
+  });
   return { version: 1.1, tags };
 }
 
@@ -252,8 +253,8 @@ export function htmlCustomData(cem, limits) {
  */
 export function apiSurface(cem, limits) {
   const elements = {};
-  for (const d of cem.modules.flatMap((m) => m.declarations).filter((x) => x.customElement)) {
-    const schema = { ...schemaFrom(ATTRIBUTES[d.tagName], limits), ...EXTRA[d.tagName] };
+  for (const d of elementsOf(cem)) {
+    const schema = schemaOf(d.tagName, limits);
     elements[d.tagName] = {
       attributes: Object.fromEntries(d.attributes.map((a) => {
         const spec = schema[a.name];
@@ -351,7 +352,7 @@ async function main() {
   console.log('[manifest] dist/widgets/custom-elements.json and html-data.json');
   if (process.argv.includes('--release')) {
     // Cutting a release: its API becomes the one the next version is compared with.
-    const version = readFileSync(`${root}crates/ch24_wasm/Cargo.toml`, 'utf8').match(/^version\s*=\s*"([^"]+)"/m)[1];
+    const version = crateVersion(root);
     writeFileSync(`${root}${RELEASED}`, `${JSON.stringify({ version, elements: apiSurface(cem, limits) }, null, 2)}\n`);
     console.log(`[manifest] ${RELEASED}: the API of ${version}`);
   }

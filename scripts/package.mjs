@@ -7,13 +7,12 @@
 // wasm inside it cannot disagree. `npm pack target/npm/package` makes the tarball.
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { crateVersion } from './version.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const OUT = `${ROOT}target/npm/package`;
 
-const cargo = readFileSync(`${ROOT}crates/ch24_wasm/Cargo.toml`, 'utf8');
-const version = cargo.match(/^version\s*=\s*"([^"]+)"/m)?.[1];
-if (!version) throw new Error('no version in crates/ch24_wasm/Cargo.toml');
+const version = crateVersion(ROOT);
 const root = JSON.parse(readFileSync(`${ROOT}package.json`, 'utf8'));
 
 rmSync(OUT, { recursive: true, force: true });

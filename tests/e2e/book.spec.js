@@ -10,12 +10,13 @@ import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { contrastFailures } from './contrast.js';
 import { layoutProblems } from './layout.js';
+import { WIDGET_TAGS, holdStill } from './still.js';
 import { freePort } from '../engines/webdriver.mjs';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const BOOK = `${ROOT}target/book`;
 let PORT;
-const TAGS = 'frontier-chaser, stopping-curve, ablation-table, disambiguation-detour, d-optimality, reference-run';
+const TAGS = WIDGET_TAGS.join(', ');
 const DARK = new Set(['coal', 'navy', 'ayu']);
 
 let server;
@@ -80,17 +81,7 @@ for (const width of [1200, 390]) {
     await page.setViewportSize({ width, height: 900 });
     await page.goto(`http://127.0.0.1:${PORT}/chapter-24.html`);
     const els = page.locator(TAGS);
-    await page.evaluate(async (tags) => {
-      await Promise.all(tags.split(', ').map((t) => customElements.whenDefined(t)));
-      const all = [...document.querySelectorAll(tags)];
-      await Promise.all(all.map((el) => el.whenReady()));
-      await Promise.all(all.map((el) => el.whenSettled()));
-      for (const el of all) {
-        el.playing = false;
-        for (const d of el.shadowRoot.querySelectorAll('details')) d.open = true;
-      }
-      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    }, TAGS);
+    await holdStill(page, { open: true });
     const found = [];
     for (const el of await els.all()) {
       const tag = await el.evaluate((node) => node.localName);

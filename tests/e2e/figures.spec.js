@@ -5,6 +5,7 @@ import { writeFileSync } from 'node:fs';
 import { test, expect } from '@playwright/test';
 import { compareCanvas, compareDrawing, savedBytes, savedFile } from './saved.js';
 import { fresh, shadow } from './chaser-page.js';
+import { holdStill } from './still.js';
 
 /** At most this share of a chart's pixels may differ (anti-aliased edges and glyphs). */
 const MOST_DIFFER = 0.01;
@@ -24,18 +25,12 @@ async function expectSameDrawing(page, chart, file) {
   expect(got.differ, 'share of pixels drawn otherwise').toBeLessThanOrEqual(MOST_DIFFER);
 }
 
-// The widget `id`, settled, on a page that holds still: every widget settled and none playing,
-// since a table filling or a run playing above the chart moves it between the screenshot's
-// scroll and its capture (which then shows the wrong part of the page).
+// The widget `id` on a page that holds still (still.js): a widget moving above the chart
+// between the screenshot's scroll and its capture would put the wrong part of the page in it.
 async function started(page, id) {
   const el = page.locator(`#${id}`);
   await el.scrollIntoViewIfNeeded();
-  await page.evaluate(async () => {
-    const all = [...document.querySelectorAll('frontier-chaser, stopping-curve, ablation-table, disambiguation-detour, d-optimality, reference-run')];
-    await Promise.all(all.map((w) => w.whenSettled()));
-    for (const w of all) w.playing = false;
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-  });
+  await holdStill(page);
   await el.scrollIntoViewIfNeeded();
   return el;
 }

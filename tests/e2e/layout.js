@@ -41,6 +41,7 @@ export function layoutProblems(el) {
   // Numbers and their units, one text node at a time.
   const UNIT = '(?:b\\/m|bits|nats\\/dof|nats|rad|m²|ms|m|b|s|%|°)(?![\\p{L}\\d])';
   const NUMBER = new RegExp(`[−+-]?(?:\\d[\\d,]*(?:\\.\\d+)?|\\.\\d+)(?:[eE][−+-]?\\d+)?(?:[ \\u00a0]?${UNIT})?`, 'gu');
+  const LEADING_UNIT = new RegExp(`^[ \\u00a0]?${UNIT}`, 'u');
   const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
   for (let t = walker.nextNode(); t; t = walker.nextNode()) {
     const parent = t.parentElement;
@@ -53,7 +54,7 @@ export function layoutProblems(el) {
     }
     // A unit in a text node of its own after the element that holds its number (an <output>).
     const prev = t.previousSibling;
-    const unit = t.data.match(new RegExp(`^[ \\u00a0]?${UNIT}`, 'u'));
+    const unit = t.data.match(LEADING_UNIT);
     if (unit && prev?.nodeType === Node.ELEMENT_NODE && /^[−+-]?[\d.,]+$/.test(prev.textContent.trim()) && rendered(prev)) {
       const range = document.createRange();
       range.setStart(prev, 0);

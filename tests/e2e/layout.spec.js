@@ -5,22 +5,14 @@
 import { test, expect } from '@playwright/test';
 import { mkdirSync } from 'node:fs';
 import { layoutProblems } from './layout.js';
+import { WIDGET_TAGS as TAGS, holdStill } from './still.js';
 
-const TAGS = ['frontier-chaser', 'stopping-curve', 'ablation-table', 'disambiguation-detour', 'd-optimality', 'reference-run'];
 const WIDTHS = Array.from({ length: 23 }, (_, i) => 320 + 40 * i);
 
 test.beforeEach(async ({ page }) => {
   await page.setViewportSize({ width: 1300, height: 900 });
   await page.goto('/');
-  await page.evaluate(async (tags) => {
-    const els = tags.map((t) => document.querySelector(t));
-    await Promise.all(els.map((el) => el.whenReady()));
-    await Promise.all(els.map((el) => el.whenSettled()));
-    for (const el of els) {
-      el.playing = false;
-      for (const d of el.shadowRoot.querySelectorAll('details')) d.open = true;
-    }
-  }, TAGS);
+  await holdStill(page, { open: true });
 });
 
 for (const tag of TAGS) {

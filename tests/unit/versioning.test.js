@@ -10,6 +10,8 @@ import {
   RELEASED, apiSurface, atLeast, compareSurfaces, customElementsManifest, leastVersion, readCustomProperties, readDeclarations,
 } from '../../scripts/manifest.mjs';
 import { limits } from './limits-fixture.js';
+import { crateVersion } from '../../scripts/version.mjs';
+import { fileURLToPath } from 'node:url';
 
 const read = (p) => readFileSync(new URL(`../../${p}`, import.meta.url), 'utf8');
 const now = apiSurface(customElementsManifest({
@@ -18,7 +20,7 @@ const now = apiSurface(customElementsManifest({
   properties: readCustomProperties(read('widgets/widgets.css')),
 }), limits());
 const released = JSON.parse(read(RELEASED));
-const version = read('crates/ch24_wasm/Cargo.toml').match(/^version\s*=\s*"([^"]+)"/m)[1];
+const version = crateVersion(fileURLToPath(new URL('../../', import.meta.url)));
 
 test('the version is at least what the change since the last release asks for', () => {
   const change = compareSurfaces(released.elements, now);

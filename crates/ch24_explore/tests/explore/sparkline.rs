@@ -1,6 +1,6 @@
-//! The sparkline the chapter describes: "spikes every time Rusty crosses a
-//! threshold and a whole room resolves at once, then decays as the room fills
-//! in". It draws the rate over the last stretch of path
+//! The sparkline as the chapter describes it: a sharp rise each time the robot
+//! passes a doorway and a room becomes known in one go, and a slow fall while
+//! that room is filled in. It draws the rate over the last stretch of path
 //! (`TracePoint::recent_bits_per_metre`); the run's average
 //! (`bits_per_metre`) only settles, and is the quieter line.
 

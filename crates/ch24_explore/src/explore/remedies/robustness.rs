@@ -137,24 +137,12 @@ impl Robustness {
     /// sizes, the sensor's range, field of view and beams (`d_min` and the
     /// hysteresis are checked by [`Self::config`]).
     pub fn validate(&self) -> Result<(), String> {
-        if !(SENSOR_RANGE_MIN..=SENSOR_RANGE_MAX).contains(&self.range_m) {
-            return Err(format!(
-                "the sensor's range must be in [{SENSOR_RANGE_MIN}, {SENSOR_RANGE_MAX}] m (got {})",
-                self.range_m
-            ));
-        }
-        if !(SENSOR_FOV_DEG_MIN..=SENSOR_FOV_DEG_MAX).contains(&self.fov_deg) {
-            return Err(format!(
-                "the sensor's field of view must be in [{SENSOR_FOV_DEG_MIN}, {SENSOR_FOV_DEG_MAX}] degrees (got {})",
-                self.fov_deg
-            ));
-        }
-        if !(SENSOR_BEAMS_MIN..=SENSOR_BEAMS_MAX).contains(&self.beams) {
-            return Err(format!(
-                "the sensor's beams must be a whole number in [{SENSOR_BEAMS_MIN}, {SENSOR_BEAMS_MAX}] (got {})",
-                self.beams
-            ));
-        }
+        let range = (SENSOR_RANGE_MIN, SENSOR_RANGE_MAX);
+        let fov = (SENSOR_FOV_DEG_MIN, SENSOR_FOV_DEG_MAX);
+        let beams = (SENSOR_BEAMS_MIN, SENSOR_BEAMS_MAX);
+        sensor_within("range", "", " m", self.range_m, range)?;
+        sensor_within("field of view", "", " degrees", self.fov_deg, fov)?;
+        sensor_within("beams", "a whole number ", "", self.beams, beams)?;
         if self.inflation > INFLATION_MAX {
             return Err(format!(
                 "inflation must be a whole number of cells in [0, {INFLATION_MAX}] (got {})",
@@ -244,6 +232,24 @@ impl Robustness {
         }
         r.validate()?;
         Ok(r)
+    }
+}
+
+/// Refuses a sensor setting outside `[min, max]` (NaN included), naming it, what kind of
+/// number it must be (`"a whole number "` or nothing) and its unit.
+fn sensor_within<T: PartialOrd + core::fmt::Display>(
+    what: &str,
+    kind: &str,
+    unit: &str,
+    value: T,
+    (min, max): (T, T),
+) -> Result<(), String> {
+    if min <= value && value <= max {
+        Ok(())
+    } else {
+        Err(format!(
+            "the sensor's {what} must be {kind}in [{min}, {max}]{unit} (got {value})"
+        ))
     }
 }
 
